@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.21)
+project(wsan VERSION 0.1.0 DESCRIPTION "UGV navigation and coverage-hole patching in coordinate-free WSANs" LANGUAGES CXX)
+
+# One header-only INTERFACE target over lib/; everything else is gated by options.
+option(WSAN_BUILD_TESTS "Build unit tests, properties and consumer checks" ${PROJECT_IS_TOP_LEVEL})
+option(WSAN_BUILD_APPS "Build the wsan command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(WSAN_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
+option(WSAN_WERROR "Treat warnings as errors in wsan's own targets" OFF)
+option(WSAN_SANITIZE "Build wsan's own targets with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+
+add_library(wsan INTERFACE)
+add_library(wsan::wsan ALIAS wsan)
+target_include_directories(wsan INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib> $<INSTALL_INTERFACE:include>)
+target_link_libraries(wsan INTERFACE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
+target_compile_features(wsan INTERFACE cxx_std_20)
+
+# --- install + find_package(wsan) ---
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY lib/wsan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS wsan EXPORT wsanTargets)
+install(EXPORT wsanTargets NAMESPACE wsan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wsan)
+configure_package_config_file(cmake/wsanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/wsanConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wsan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wsanConfigVersion.cmake COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wsanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/wsanConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wsan)
+
+if(NOT PROJECT_IS_TOP_LEVEL)
+  return()
+endif()
+
+# --- wsan's own targets: warnings, sanitizers ---
+add_library(wsan_project_options INTERFACE)
+target_compile_options(wsan_project_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(WSAN_WERROR)
+  target_compile_options(wsan_project_options INTERFACE -Werror)
+endif()
+if(WSAN_SANITIZE)
+  target_compile_options(wsan_project_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(wsan_project_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(WSAN_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(WSAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(properties)
+endif()
+if(WSAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,237 @@
+// wsan — the command-line tool. Every command prints a key=value summary on stdout and writes files for
+// the rest; errors go to stderr as "wsan: error: ..." with exit code 1 (bad input) or 2 (bad usage).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "wsan/deployment.hpp"
+#include "wsan/level_assignment.hpp"
+#include "wsan/run/event_sim.hpp"
+#include "wsan/run/observer.hpp"
+#include "wsan/run/rounds.hpp"
+#include "wsan/scenario.hpp"
+
+namespace {
+
+using namespace wsan;
+
+struct usage_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// "fixed:1", "uniform:0.5,1.5", "exponential:1" (or "exp:1").
+delay_model parse_delay(const std::string& s) {
+  const auto colon = s.find(':');
+  const std::string kind = s.substr(0, colon);
+  std::vector<double> args;
+  if (colon != std::string::npos) {
+    std::stringstream ss(s.substr(colon + 1));
+    std::string tok;
+    while (std::getline(ss, tok, ',')) {
+      try {
+        std::size_t used = 0;
+        args.push_back(std::stod(tok, &used));
+        if (used != tok.size()) throw std::invalid_argument(tok);
+      } catch (const std::exception&) {
+        throw usage_error("--delay: \"" + tok + "\" is not a number");
+      }
+    }
+  }
+  delay_model d;
+  if (kind == "fixed" && args.size() == 1) d = delay_model::fixed(args[0]);
+  else if (kind == "uniform" && args.size() == 2) d = delay_model::uniform(args[0], args[1]);
+  else if ((kind == "exponential" || kind == "exp") && args.size() == 1) d = delay_model::exponential(args[0]);
+  else throw usage_error("--delay: expected fixed:D, uniform:A,B or exponential:MEAN, got \"" + s + "\"");
+  try { d.validate(); } catch (const std::invalid_argument& e) { throw usage_error(std::string("--delay: ") + e.what()); }
+  return d;
+}
+
+// ----------------------------------------------------------------------------------------- deploy
+struct deploy_args {
+  std::size_t nodes = 400;
+  double width = 800, height = 600, rc = 35, ra = 0, rs = 0, spacing = 0;
+  std::string layout = "uniform", out;
+  std::size_t targets = 1, ugvs = 0;
+  std::uint64_t seed = 1;
+  bool connected = false;
+};
+
+int run_deploy(const deploy_args& a) {
+  const layout l = parse_layout(a.layout);
+  if (a.rc <= 0) throw usage_error("--rc must be > 0");
+  if (a.ra != 0 && a.ra < 2 * a.rc) throw usage_error("--ra must be >= 2*rc (Assumption 4)");
+  std::vector<point> pts;
+  double spacing = a.spacing;
+  switch (l) {
+    case layout::uniform:
+      pts = a.connected ? deploy_connected(a.nodes, a.width, a.height, a.rc, rng::derive(a.seed, 0))
+                        : deploy_uniform(a.nodes, a.width, a.height, rng::derive(a.seed, 0));
+      break;
+    case layout::grid:
+      if (spacing <= 0) spacing = spacing_for(l, a.nodes, a.width, a.height);
+      pts = deploy_grid(a.width, a.height, spacing);
+      break;
+    case layout::triangular:
+      if (spacing <= 0) spacing = spacing_for(l, a.nodes, a.width, a.height);
+      pts = deploy_triangular(a.width, a.height, spacing);
+      break;
+  }
+  if (a.targets > pts.size()) throw usage_error("--targets " + std::to_string(a.targets) + " exceeds the " + std::to_string(pts.size()) + " deployed nodes");
+  world w = make_world(std::move(pts), rectangle{0, 0, a.width, a.height}, a.rc,
+                       a.ra > 0 ? std::optional<double>(a.ra) : std::nullopt, a.rs > 0 ? std::optional<double>(a.rs) : std::nullopt);
+  w.targets = choose_nodes(w.num_nodes(), a.targets, rng::derive(a.seed, 1));
+  // UGVs: each next to a random node that is connected to a target (Assumption 7 by construction).
+  if (a.ugvs > 0) {
+    const auto lv = centralized_levels(w.comm, w.targets);
+    std::vector<node_id> reachable;
+    for (node_id v = 0; v < w.num_nodes(); ++v)
+      if (lv[v] != unreached) reachable.push_back(v);
+    if (reachable.empty()) throw usage_error("--ugvs: no node is connected to a target");
+    rng r(rng::derive(a.seed, 2));
+    for (std::size_t u = 0; u < a.ugvs; ++u) {
+      const point& base = w.positions[reachable[r.below(reachable.size())]];
+      point p = base;
+      for (int tries = 0; tries < 64; ++tries) {
+        const double ang = r.uniform(0, 6.283185307179586), rad = 0.5 * a.rc * std::sqrt(r.uniform01());
+        point q = base + rad * point(std::cos(ang), std::sin(ang));
+        if (w.field.contains(q)) { p = q; break; }
+      }
+      w.ugvs.push_back({"u" + std::to_string(u + 1), p, 0, no_node});
+    }
+  }
+  nlohmann::json meta{{"generator", "wsan deploy"}, {"layout", a.layout}, {"seed", a.seed}};
+  save_scenario(a.out, w, meta);
+  std::vector<std::uint32_t> comp;
+  std::cout << "nodes=" << w.num_nodes() << "\nedges=" << w.comm.num_edges() << "\nmean_degree=" << w.comm.mean_degree()
+            << "\ndensity=" << w.density() << "\ncomponents=" << connected_components(w.comm, comp)
+            << "\ntargets=" << w.targets.size() << "\nugvs=" << w.ugvs.size() << "\nlayout=" << a.layout;
+  if (l != layout::uniform) std::cout << "\nspacing=" << spacing;
+  std::cout << "\nseed=" << a.seed << "\nout=" << a.out << "\n";
+  return 0;
+}
+
+// ----------------------------------------------------------------------------------------- levels
+struct levels_args {
+  std::string scenario, driver = "rounds", out, delay = "uniform:0.5,1.5";
+  std::uint64_t seed = 1;
+  double loss = 0;
+  bool strict = false;
+};
+
+int run_levels(const levels_args& a) {
+  if (a.driver != "rounds" && a.driver != "async" && a.driver != "centralized")
+    throw usage_error("--driver: expected rounds, async or centralized, got \"" + a.driver + "\"");
+  if (!(a.loss >= 0 && a.loss < 1)) throw usage_error("--loss must be in [0, 1)");
+  const delay_model delay = parse_delay(a.delay);
+  scenario_options opt;
+  opt.strict = a.strict;
+  opt.require_targets = true;
+  const scenario sc = load_scenario(a.scenario, opt);
+  for (const auto& w : sc.warnings) std::cerr << "wsan: warning: " << w << "\n";
+  const world& w = sc.w;
+  const std::size_t n = w.num_nodes();
+  const auto reference = centralized_levels(w.comm, w.targets, w.dead);
+  std::vector<level> lv;
+  message_counter counter(n);
+  run_result rr;
+  if (a.driver == "centralized") {
+    lv = reference;
+  } else {
+    const level_assignment_program prog(n, w.targets);
+    if (a.driver == "rounds") {
+      round_driver<level_assignment_program, message_counter> d(w.comm, prog, counter);
+      d.set_dead(w.dead);
+      rr = d.run(~std::uint64_t{0});
+      lv = levels_of(d.states());
+    } else {
+      async_options o{delay, a.loss, a.seed};
+      event_simulator<level_assignment_program, message_counter> d(w.comm, prog, o, counter);
+      d.set_dead(w.dead);
+      rr = d.run();
+      lv = levels_of(d.states());
+    }
+  }
+  level max_level = 0;
+  std::size_t unreached_count = 0, dead_count = 0;
+  for (node_id v = 0; v < n; ++v) {
+    if (w.is_dead(v)) { ++dead_count; continue; }
+    if (lv[v] == unreached) ++unreached_count;
+    else max_level = std::max(max_level, lv[v]);
+  }
+  if (!a.out.empty()) {
+    detail::write_file_atomically(a.out, [&](std::ostream& o) {
+      o << "id,level\n";
+      for (node_id v = 0; v < n; ++v) {
+        o << v << ',';
+        if (lv[v] == unreached) o << (w.is_dead(v) ? "dead" : "unreached");
+        else o << lv[v];
+        o << '\n';
+      }
+    });
+  }
+  std::cout << "nodes=" << n << "\nedges=" << w.comm.num_edges() << "\ntargets=" << w.targets.size() << "\ndead=" << dead_count
+            << "\nmax_level=" << max_level << "\nunreached=" << unreached_count << "\nmessages=" << counter.messages()
+            << "\nmessages_per_node=" << counter.messages_per_node() << "\ndeliveries=" << counter.deliveries
+            << "\ndropped=" << counter.drops << "\ndriver=" << a.driver;
+  if (a.driver == "rounds") std::cout << "\nrounds=" << rr.end_time;
+  if (a.driver == "async") std::cout << "\ntime=" << rr.end_time << "\ndelay=" << delay.describe() << "\nloss=" << a.loss;
+  std::cout << "\nquiescent=" << (a.driver == "centralized" || rr.quiescent ? "true" : "false")
+            << "\nmatches_centralized=" << (lv == reference ? "true" : "false") << "\nseed=" << a.seed;
+  if (!a.out.empty()) std::cout << "\nout=" << a.out;
+  std::cout << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wsan: UGV navigation and coverage-hole patching in coordinate-free wireless sensor and actuator networks"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Help for every command");
+
+  deploy_args da;
+  auto* deploy = app.add_subcommand("deploy", "Write a seeded scenario: uniform, grid or triangular-lattice deployment");
+  deploy->add_option("--nodes", da.nodes, "Number of nodes (grid/triangular: approximate, sets the spacing)")->capture_default_str()->check(CLI::PositiveNumber);
+  deploy->add_option("--width", da.width, "Field width")->capture_default_str()->check(CLI::PositiveNumber);
+  deploy->add_option("--height", da.height, "Field height")->capture_default_str()->check(CLI::PositiveNumber);
+  deploy->add_option("--rc", da.rc, "Communication radius r_c")->capture_default_str()->check(CLI::PositiveNumber);
+  deploy->add_option("--ra", da.ra, "Actuation range r_a (default 2 r_c; must be >= 2 r_c)");
+  deploy->add_option("--rs", da.rs, "Sensing radius r_s (default r_c/sqrt(3))");
+  deploy->add_option("--layout", da.layout, "uniform | grid | triangular")->capture_default_str()->check(CLI::IsMember({"uniform", "grid", "triangular"}));
+  deploy->add_option("--spacing", da.spacing, "Grid/lattice spacing (default: from --nodes)");
+  deploy->add_flag("--connected", da.connected, "Uniform layout grown so that the unit-disk graph is connected");
+  deploy->add_option("--targets", da.targets, "Number of random target (level-0) nodes")->capture_default_str();
+  deploy->add_option("--ugvs", da.ugvs, "Number of UGVs, each placed near a node connected to a target")->capture_default_str();
+  deploy->add_option("--seed", da.seed, "Random seed")->capture_default_str();
+  deploy->add_option("--out", da.out, "Scenario file to write (JSON)")->required();
+
+  levels_args la;
+  auto* levels = app.add_subcommand("levels", "Hop levels to the targets: Algorithm 2 under a driver, or Algorithm 1");
+  levels->add_option("--scenario", la.scenario, "Scenario file (JSON)")->required();
+  levels->add_option("--driver", la.driver, "rounds | async | centralized")->capture_default_str()->check(CLI::IsMember({"rounds", "async", "centralized"}));
+  levels->add_option("--seed", la.seed, "Seed of the asynchronous driver")->capture_default_str();
+  levels->add_option("--delay", la.delay, "Async delay model: fixed:D | uniform:A,B | exponential:MEAN")->capture_default_str();
+  levels->add_option("--loss", la.loss, "Async per-message loss probability in [0,1)")->capture_default_str();
+  levels->add_flag("--strict", la.strict, "Unknown scenario keys are errors, not warnings");
+  levels->add_option("--out", la.out, "Write id,level rows (CSV; 'unreached' / 'dead' for nodes without a level)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*deploy) return run_deploy(da);
+    if (*levels) return run_levels(la);
+  } catch (const usage_error& e) {
+    std::cerr << "wsan: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "wsan: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

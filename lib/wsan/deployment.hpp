@@ -1,0 +1,125 @@
+// wsan/deployment.hpp — seeded node deployments in a W×H field: uniform random, square grid,
+// triangular lattice (the "equilateral triangle" network of Ch. 7, Fig. 7.1), connected random growth.
+#pragma once
+
+#include <algorithm>  // std::sort
+#include <cmath>      // std::sqrt, std::cos, std::sin
+#include <cstdint>    // std::uint64_t
+#include <stdexcept>  // std::invalid_argument
+#include <string>     // std::string
+#include <utility>    // std::swap
+#include <vector>     // std::vector
+
+#include "wsan/geometry.hpp"
+#include "wsan/random.hpp"
+#include "wsan/topology.hpp"
+
+namespace wsan {
+
+enum class layout { uniform, grid, triangular };
+
+inline const char* to_string(layout l) {
+  switch (l) {
+    case layout::uniform: return "uniform";
+    case layout::grid: return "grid";
+    case layout::triangular: return "triangular";
+  }
+  return "?";
+}
+
+inline layout parse_layout(const std::string& s) {
+  if (s == "uniform") return layout::uniform;
+  if (s == "grid") return layout::grid;
+  if (s == "triangular") return layout::triangular;
+  throw std::invalid_argument("unknown layout \"" + s + "\" (expected uniform, grid or triangular)");
+}
+
+namespace detail {
+inline void check_field(double w, double h) {
+  if (!(w > 0) || !(h > 0) || !std::isfinite(w) || !std::isfinite(h))
+    throw std::invalid_argument("field width and height must be finite and > 0");
+}
+}  // namespace detail
+
+/// n points uniform in [0,W)×[0,H), numbered in spatial order (see spatial_order) when `spatial_ids`.
+/// Decision: ids are renumbered spatially by default because the seed gives ids no geometric meaning and
+/// spatial numbering makes every graph sweep cache-friendly; pass false for ids in generation order.
+inline std::vector<point> deploy_uniform(std::size_t n, double w, double h, std::uint64_t seed, bool spatial_ids = true,
+                                         double cell_hint = 0) {
+  detail::check_field(w, h);
+  rng r(seed);
+  std::vector<point> pts(n);
+  for (auto& p : pts) {
+    const double x = r.uniform(0, w);
+    p = point(x, r.uniform(0, h));
+  }
+  if (!spatial_ids || n == 0) return pts;
+  const double cell = cell_hint > 0 ? cell_hint : std::sqrt(w * h / double(n)) * 2;
+  const auto perm = spatial_order(pts, cell);
+  std::vector<point> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = pts[perm[i]];
+  return out;
+}
+
+/// A square grid with spacing `s` covering [0,W]×[0,H] (points at multiples of s, offset s/2).
+inline std::vector<point> deploy_grid(double w, double h, double s) {
+  detail::check_field(w, h);
+  if (!(s > 0)) throw std::invalid_argument("grid spacing must be > 0");
+  std::vector<point> pts;
+  for (double y = s / 2; y <= h; y += s)
+    for (double x = s / 2; x <= w; x += s) pts.emplace_back(x, y);
+  return pts;
+}
+
+/// A triangular lattice of side `s` (every bounded face an equilateral triangle of side s; Ch. 7):
+/// rows s·√3/2 apart, odd rows shifted by s/2.
+inline std::vector<point> deploy_triangular(double w, double h, double s) {
+  detail::check_field(w, h);
+  if (!(s > 0)) throw std::invalid_argument("lattice side must be > 0");
+  std::vector<point> pts;
+  const double dy = s * std::sqrt(3.0) / 2;
+  int row = 0;
+  for (double y = s / 2; y <= h; y += dy, ++row)
+    for (double x = (row % 2 ? s : s / 2); x <= w; x += s) pts.emplace_back(x, y);
+  return pts;
+}
+
+/// Grid or lattice spacing that yields about n nodes in W×H.
+inline double spacing_for(layout l, std::size_t n, double w, double h) {
+  if (n == 0) throw std::invalid_argument("need at least one node");
+  const double a = w * h / double(n);
+  return l == layout::triangular ? std::sqrt(2 * a / std::sqrt(3.0)) : std::sqrt(a);
+}
+
+/// n points, each new one uniform within distance `step` (<= rc) of a uniformly chosen earlier one and
+/// kept inside [0,W)×[0,H): the unit-disk graph with radius rc >= step is connected by construction.
+inline std::vector<point> deploy_connected(std::size_t n, double w, double h, double step, std::uint64_t seed) {
+  detail::check_field(w, h);
+  if (!(step > 0)) throw std::invalid_argument("growth step must be > 0");
+  rng r(seed);
+  std::vector<point> pts;
+  if (n == 0) return pts;
+  pts.emplace_back(r.uniform(0, w), r.uniform(0, h));
+  while (pts.size() < n) {
+    const point& base = pts[r.below(pts.size())];
+    const double ang = r.uniform(0, 2 * 3.14159265358979323846), rad = step * std::sqrt(r.uniform01());
+    point p = base + rad * point(std::cos(ang), std::sin(ang));
+    if (p.x() < 0 || p.x() >= w || p.y() < 0 || p.y() >= h) continue;
+    pts.push_back(p);
+  }
+  return pts;
+}
+
+/// `k` distinct node ids chosen uniformly from 0..n-1 (partial Fisher–Yates), in ascending order.
+inline std::vector<node_id> choose_nodes(std::size_t n, std::size_t k, std::uint64_t seed) {
+  if (k > n) throw std::invalid_argument("cannot choose " + std::to_string(k) + " of " + std::to_string(n) + " nodes");
+  rng r(seed);
+  std::vector<node_id> ids(n);
+  for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<node_id>(i);
+  for (std::size_t i = 0; i < k; ++i) std::swap(ids[i], ids[i + r.below(n - i)]);
+  ids.resize(k);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+}  // namespace wsan

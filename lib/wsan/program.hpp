@@ -1,0 +1,100 @@
+// wsan/program.hpp — the node-program concept (DESIGN.md, "the one idea"; dissertation Algorithm 4).
+//
+// A node program is a pure, deterministic state machine. It is a const object P (parameters and each
+// node's *local* knowledge, e.g. "am I a target") plus a per-node value type P::state. Drivers call
+//   P::state s = p.initial_state(id);
+//   p.on_start(s, ctx);  p.on_message(s, from, msg, ctx);  p.on_timer(s, timer, ctx);
+// and the program answers only by recording effects in the context's outbox: broadcast, send,
+// set_timer, cancel_timer, actuate_on/off, report. It owns no clock, socket, RNG or thread, and the
+// context exposes no coordinate, distance or world: a node learns about the world only through messages
+// and sensor readings. The same program therefore runs unchanged under synchronous rounds
+// (run/rounds.hpp), the discrete-event simulator (run/event_sim.hpp), the interleaving explorer, and the
+// hardware adapter.
+//
+// States and messages are values: equality-comparable and hashable through an ADL `hash_value(x)`
+// returning std::uint64_t, so that an explorer can fingerprint global states.
+#pragma once
+
+#include <concepts>     // std::equality_comparable, std::same_as
+#include <cstdint>      // std::uint64_t
+#include <string_view>  // std::string_view
+#include <vector>       // std::vector
+
+#include "wsan/topology.hpp"
+
+namespace wsan {
+
+/// Timer name chosen by the program (re-arming a timer replaces its pending firing).
+using timer_id = std::uint32_t;
+/// Actuation frequency index f_k, k in {0,1,2} (Assumption 1).
+using frequency = std::uint8_t;
+
+enum class effect_kind : std::uint8_t { broadcast, send, set_timer, cancel_timer, actuate_on, actuate_off, report };
+
+/// One effect recorded by a handler. `delay` is in the driver's time unit (rounds or seconds).
+template <class Msg>
+struct effect {
+  effect_kind kind;
+  node_id to = no_node;      ///< send
+  timer_id timer = 0;        ///< set_timer / cancel_timer
+  frequency freq = 0;        ///< actuate_on / actuate_off
+  double value = 0;          ///< set_timer: delay; actuate_on: amplitude a; report: the value
+  std::string_view key{};    ///< report: the key (must be a string literal or otherwise outlive the run)
+  Msg msg{};                 ///< broadcast / send
+};
+
+/// The only window a node program has on the world: its own id, its radio, its timers, its actuator.
+template <class Msg>
+class context {
+public:
+  context(node_id self, std::vector<effect<Msg>>& out) : self_(self), out_(&out) {}
+
+  node_id self() const { return self_; }
+
+  /// One radio transmission heard by every alive neighbour within r_c (counts as one message).
+  void broadcast(const Msg& m) { out_->push_back(effect<Msg>{effect_kind::broadcast, no_node, 0, 0, 0, {}, m}); }
+  /// A unicast to neighbour `to` (delivered only if `to` is a neighbour; otherwise lost).
+  void send(node_id to, const Msg& m) { out_->push_back(effect<Msg>{effect_kind::send, to, 0, 0, 0, {}, m}); }
+  /// Fires on_timer(t) after `delay` (> 0); re-arming t replaces the pending firing.
+  void set_timer(timer_id t, double delay) { out_->push_back(effect<Msg>{effect_kind::set_timer, no_node, t, 0, delay, {}, {}}); }
+  void cancel_timer(timer_id t) { out_->push_back(effect<Msg>{effect_kind::cancel_timer, no_node, t, 0, 0, {}, {}}); }
+  /// Starts emitting the actuation signal at frequency f with amplitude a (Eq. 3.1).
+  void actuate_on(frequency f, double amplitude = 1.0) {
+    out_->push_back(effect<Msg>{effect_kind::actuate_on, no_node, 0, f, amplitude, {}, {}});
+  }
+  void actuate_off(frequency f) { out_->push_back(effect<Msg>{effect_kind::actuate_off, no_node, 0, f, 0, {}, {}}); }
+  /// A named observation for the experimenter (never read back by programs).
+  void report(std::string_view key, double value) { out_->push_back(effect<Msg>{effect_kind::report, no_node, 0, 0, value, key, {}}); }
+
+private:
+  node_id self_;
+  std::vector<effect<Msg>>* out_;
+};
+
+/// Values the explorer can fingerprint: equality plus an ADL `hash_value(const T&) -> uint64`.
+template <class T>
+concept hashable_value = std::equality_comparable<T> && std::copyable<T> && requires(const T& t) {
+  { hash_value(t) } -> std::convertible_to<std::uint64_t>;
+};
+
+/// The node-program concept.
+template <class P>
+concept node_program = requires(const P& p, typename P::state& s, context<typename P::message>& ctx, node_id from,
+                                const typename P::message& m, timer_id t) {
+  typename P::state;
+  typename P::message;
+  { p.initial_state(node_id{}) } -> std::same_as<typename P::state>;
+  p.on_start(s, ctx);
+  p.on_message(s, from, m, ctx);
+  p.on_timer(s, t, ctx);
+} && hashable_value<typename P::state> && hashable_value<typename P::message>;
+
+/// 64-bit mixing used by hash_value implementations (splitmix64 finaliser + combine).
+inline std::uint64_t hash_mix(std::uint64_t h, std::uint64_t v) {
+  std::uint64_t z = h ^ (v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2));
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace wsan

@@ -1,0 +1,239 @@
+// wsan/topology.hpp — the communication graph: a compact adjacency array (CSR), built from
+// positions as a unit-disk graph (Assumption 3: i ~ j iff |p_i - p_j| <= r_c) by spatial hashing,
+// or from an explicit edge list. Boost.Graph adaptors are in wsan/boost_graph.hpp.
+#pragma once
+
+#include <algorithm>  // std::sort, std::unique, std::max
+#include <cmath>      // std::floor, std::ceil, std::sqrt
+#include <cstdint>    // std::uint32_t
+#include <limits>     // std::numeric_limits
+#include <span>       // std::span
+#include <stdexcept>  // std::invalid_argument
+#include <string>     // std::to_string
+#include <utility>    // std::pair
+#include <vector>     // std::vector
+
+#include "wsan/geometry.hpp"
+
+namespace wsan {
+
+/// Node identifier: a dense index 0..n-1. It is also the node's ordinal id (leader election).
+using node_id = std::uint32_t;
+inline constexpr node_id no_node = std::numeric_limits<node_id>::max();
+
+/// Undirected graph as a compressed adjacency array: neighbours of v are
+/// `adjacency[offsets[v] .. offsets[v+1])`, sorted ascending, without self-loops or duplicates.
+/// Memory: 4(n+1) + 8m bytes for n nodes and m undirected edges.
+class graph {
+public:
+  graph() : offsets_(1, 0) {}
+
+  /// Builds from an edge list over nodes 0..n-1; duplicates and both orientations are merged.
+  /// Throws std::invalid_argument on a self-loop or an endpoint >= n.
+  static graph from_edges(std::size_t n, std::span<const std::pair<node_id, node_id>> edges) {
+    graph g;
+    g.offsets_.assign(n + 1, 0);
+    for (auto [u, v] : edges) {
+      if (u >= n || v >= n)
+        throw std::invalid_argument("edge (" + std::to_string(u) + "," + std::to_string(v) +
+                                    ") names a node >= n=" + std::to_string(n));
+      if (u == v) throw std::invalid_argument("self-loop on node " + std::to_string(u));
+      ++g.offsets_[u + 1];
+      ++g.offsets_[v + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) g.offsets_[i + 1] += g.offsets_[i];
+    g.adjacency_.resize(g.offsets_[n]);
+    std::vector<std::uint32_t> fill(g.offsets_.begin(), g.offsets_.end() - 1);
+    for (auto [u, v] : edges) {
+      g.adjacency_[fill[u]++] = v;
+      g.adjacency_[fill[v]++] = u;
+    }
+    g.sort_and_dedupe();
+    return g;
+  }
+
+  std::size_t num_nodes() const { return offsets_.size() - 1; }
+  /// Number of undirected edges.
+  std::size_t num_edges() const { return adjacency_.size() / 2; }
+  std::span<const node_id> neighbours(node_id v) const {
+    return {adjacency_.data() + offsets_[v], adjacency_.data() + offsets_[v + 1]};
+  }
+  std::size_t degree(node_id v) const { return offsets_[v + 1] - offsets_[v]; }
+  bool adjacent(node_id u, node_id v) const {
+    auto nb = neighbours(u);
+    return std::binary_search(nb.begin(), nb.end(), v);
+  }
+  double mean_degree() const { return num_nodes() ? double(adjacency_.size()) / double(num_nodes()) : 0.0; }
+
+  const std::vector<std::uint32_t>& offsets() const { return offsets_; }
+  const std::vector<node_id>& adjacency() const { return adjacency_; }
+
+  /// Each undirected edge once, as (u, v) with u < v, in ascending order.
+  std::vector<std::pair<node_id, node_id>> edge_list() const {
+    std::vector<std::pair<node_id, node_id>> out;
+    out.reserve(num_edges());
+    for (node_id u = 0; u < num_nodes(); ++u)
+      for (node_id v : neighbours(u))
+        if (u < v) out.emplace_back(u, v);
+    return out;
+  }
+
+  friend bool operator==(const graph&, const graph&) = default;
+
+private:
+  friend graph unit_disk_graph(std::span<const point>, double);
+
+  void sort_and_dedupe() {
+    std::vector<std::uint32_t> out_offsets(offsets_.size(), 0);
+    std::size_t w = 0;
+    for (std::size_t v = 0; v + 1 < offsets_.size(); ++v) {
+      auto b = adjacency_.begin() + offsets_[v], e = adjacency_.begin() + offsets_[v + 1];
+      std::sort(b, e);
+      auto last = std::unique(b, e);
+      for (auto it = b; it != last; ++it) adjacency_[w++] = *it;
+      out_offsets[v + 1] = static_cast<std::uint32_t>(w);
+    }
+    adjacency_.resize(w);
+    offsets_ = std::move(out_offsets);
+  }
+
+  std::vector<std::uint32_t> offsets_;
+  std::vector<node_id> adjacency_;
+};
+
+namespace detail {
+
+/// Uniform grid over the bounding box of `pts` with square cells of side >= cell; nodes bucketed by
+/// cell with a counting sort. The cell side is enlarged when the box is so sparse that there would be
+/// more than 2n+16 cells, which keeps memory O(n) without changing any query result.
+struct cell_grid {
+  double x0 = 0, y0 = 0, side = 1;
+  std::int64_t nx = 1, ny = 1;
+  std::vector<std::uint32_t> start;  // size nx*ny+1
+  std::vector<node_id> order;        // nodes sorted by cell
+
+  cell_grid(std::span<const point> pts, double cell) {
+    const std::size_t n = pts.size();
+    if (n == 0) { start.assign(2, 0); return; }
+    double x1 = pts[0].x(), y1 = pts[0].y();
+    x0 = x1; y0 = y1;
+    for (const auto& p : pts) {
+      x0 = std::min(x0, p.x()); y0 = std::min(y0, p.y());
+      x1 = std::max(x1, p.x()); y1 = std::max(y1, p.y());
+    }
+    side = cell;
+    const double max_cells = 2.0 * double(n) + 16.0;
+    auto count = [&](double s) { return (std::floor((x1 - x0) / s) + 1) * (std::floor((y1 - y0) / s) + 1); };
+    while (count(side) > max_cells) side *= 1.5;
+    nx = static_cast<std::int64_t>(std::floor((x1 - x0) / side)) + 1;
+    ny = static_cast<std::int64_t>(std::floor((y1 - y0) / side)) + 1;
+    start.assign(static_cast<std::size_t>(nx * ny) + 1, 0);
+    std::vector<std::uint32_t> cell_of(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      cell_of[i] = static_cast<std::uint32_t>(cell_index(pts[i]));
+      ++start[cell_of[i] + 1];
+    }
+    for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+    order.resize(n);
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<node_id>(i);
+  }
+
+  std::int64_t cx(double x) const { return std::min<std::int64_t>(nx - 1, static_cast<std::int64_t>((x - x0) / side)); }
+  std::int64_t cy(double y) const { return std::min<std::int64_t>(ny - 1, static_cast<std::int64_t>((y - y0) / side)); }
+  std::int64_t cell_index(const point& p) const { return cy(p.y()) * nx + cx(p.x()); }
+
+  /// Calls f(j) for every node j in the 3×3 block of cells around p's cell (candidates only).
+  template <class F>
+  void for_each_candidate(const point& p, F&& f) const {
+    const std::int64_t ix = cx(p.x()), iy = cy(p.y());
+    for (std::int64_t y = std::max<std::int64_t>(0, iy - 1); y <= std::min(ny - 1, iy + 1); ++y) {
+      const std::int64_t row = y * nx;
+      const auto b = start[static_cast<std::size_t>(row + std::max<std::int64_t>(0, ix - 1))];
+      const auto e = start[static_cast<std::size_t>(row + std::min(nx - 1, ix + 1)) + 1];
+      for (auto k = b; k < e; ++k) f(order[k]);
+    }
+  }
+};
+
+}  // namespace detail
+
+/// Unit-disk graph of `pts` with radius rc (> 0, finite): edge iff distance <= rc.
+/// Expected O(n) time for a bounded density (spatial hashing with cell rc; never all pairs).
+/// Neighbour lists come out sorted. Throws std::invalid_argument on a bad radius or coordinate.
+inline graph unit_disk_graph(std::span<const point> pts, double rc) {
+  if (!(rc > 0) || !std::isfinite(rc)) throw std::invalid_argument("unit_disk_graph: rc must be finite and > 0");
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (!is_finite(pts[i])) throw std::invalid_argument("unit_disk_graph: node " + std::to_string(i) + " has a non-finite coordinate");
+  const std::size_t n = pts.size();
+  graph g;
+  g.offsets_.assign(n + 1, 0);
+  if (n == 0) return g;
+  const detail::cell_grid grid(pts, rc);
+  const double r2 = rc * rc;
+  // Pass 1: degrees. Pass 2: fill. Both walk nodes in cell order for locality.
+  for (node_id i : grid.order) {
+    std::uint32_t d = 0;
+    const point p = pts[i];
+    grid.for_each_candidate(p, [&](node_id j) { d += (j != i) & (distance_squared(p, pts[j]) <= r2); });
+    g.offsets_[i + 1] = d;
+  }
+  for (std::size_t i = 0; i < n; ++i) g.offsets_[i + 1] += g.offsets_[i];
+  g.adjacency_.resize(g.offsets_[n]);
+  for (node_id i : grid.order) {
+    node_id* out = g.adjacency_.data() + g.offsets_[i];
+    const point p = pts[i];
+    grid.for_each_candidate(p, [&](node_id j) {
+      if (j != i && distance_squared(p, pts[j]) <= r2) *out++ = j;
+    });
+    std::sort(g.adjacency_.data() + g.offsets_[i], out);
+  }
+  return g;
+}
+
+/// Reference O(n²) unit-disk graph, for tests only.
+inline graph unit_disk_graph_all_pairs(std::span<const point> pts, double rc) {
+  std::vector<std::pair<node_id, node_id>> e;
+  for (node_id i = 0; i < pts.size(); ++i)
+    for (node_id j = i + 1; j < pts.size(); ++j)
+      if (distance_squared(pts[i], pts[j]) <= rc * rc) e.emplace_back(i, j);
+  return graph::from_edges(pts.size(), e);
+}
+
+/// A permutation `perm` (perm[new] = old) that numbers nodes in spatial order: cells of side `cell`
+/// visited row by row, snake-wise, so that neighbours mostly get nearby numbers (cache locality).
+inline std::vector<node_id> spatial_order(std::span<const point> pts, double cell) {
+  const detail::cell_grid grid(pts, cell);
+  std::vector<node_id> perm;
+  perm.reserve(pts.size());
+  for (std::int64_t y = 0; y < grid.ny; ++y)
+    for (std::int64_t k = 0; k < grid.nx; ++k) {
+      const std::int64_t x = (y % 2 == 0) ? k : grid.nx - 1 - k;
+      const auto c = static_cast<std::size_t>(y * grid.nx + x);
+      for (auto i = grid.start[c]; i < grid.start[c + 1]; ++i) perm.push_back(grid.order[i]);
+    }
+  return perm;
+}
+
+/// Connected components: comp[v] in 0..k-1, numbered by smallest member. Returns k.
+inline std::size_t connected_components(const graph& g, std::vector<std::uint32_t>& comp) {
+  const std::size_t n = g.num_nodes();
+  comp.assign(n, std::numeric_limits<std::uint32_t>::max());
+  std::vector<node_id> stack;
+  std::uint32_t k = 0;
+  for (node_id s = 0; s < n; ++s) {
+    if (comp[s] != std::numeric_limits<std::uint32_t>::max()) continue;
+    comp[s] = k;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      node_id u = stack.back();
+      stack.pop_back();
+      for (node_id v : g.neighbours(u))
+        if (comp[v] == std::numeric_limits<std::uint32_t>::max()) { comp[v] = k; stack.push_back(v); }
+    }
+    ++k;
+  }
+  return k;
+}
+
+}  // namespace wsan
