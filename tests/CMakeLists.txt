@@ -1,1 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One executable for all unit tests (one file per header): few heavy translation units on 2 cores.
+add_executable(wsan_unit_tests
+  test_topology.cpp test_deployment.cpp test_scenario.cpp test_drivers.cpp test_level_assignment.cpp test_boost_graph.cpp)
+target_link_libraries(wsan_unit_tests PRIVATE wsan::wsan GTest::gtest_main wsan_project_options)
+gtest_discover_tests(wsan_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+if(TARGET wsan_cli)
+  add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wsan_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+  set_tests_properties(cli PROPERTIES LABELS cli)
+endif()
+
+# Consumer projects: the library must work both through add_subdirectory and through find_package after install.
+add_test(NAME consumer_add_subdirectory
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh subdirectory ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer_subdir ${CMAKE_CXX_COMPILER})
+add_test(NAME consumer_find_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh find_package ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer_pkg ${CMAKE_CXX_COMPILER} ${PROJECT_BINARY_DIR})
+set_tests_properties(consumer_add_subdirectory consumer_find_package PROPERTIES LABELS consumer RUN_SERIAL TRUE)

@@ -120,7 +120,7 @@ inline bgl_csr_graph to_csr_graph(const graph& g) {
   e.reserve(g.adjacency().size());
   for (node_id u = 0; u < g.num_nodes(); ++u)
     for (node_id v : g.neighbours(u)) e.emplace_back(u, v);
-  return bgl_csr_graph(boost::edges_are_sorted, e.begin(), e.end(), g.num_nodes());
+  return bgl_csr_graph(boost::edges_are_sorted, e.begin(), e.end(), static_cast<std::uint32_t>(g.num_nodes()));
 }
 
 }  // namespace wsan

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wsan/detail/atomic_file.hpp"
+#include "wsan/level_assignment.hpp"
 #include "wsan/topology.hpp"
 #include "wsan/world.hpp"
 
@@ -225,20 +226,17 @@ public:
     }
   }
 
-  /// Assumption 7: every UGV and the target set are connected through the communication graph.
+  /// Assumption 7: every UGV and the target set are connected through the graph of *alive* nodes.
   void check_reachability(const world& w) const {
     if (w.ugvs.empty()) return;
     if (w.targets.empty()) fail("targets", "UGVs are given but no target node (Assumption 7)");
-    std::vector<std::uint32_t> comp;
-    connected_components(w.comm, comp);
-    std::set<std::uint32_t> target_comps;
-    for (node_id t : w.targets) target_comps.insert(comp[t]);
+    const auto lv = centralized_levels(w.comm, w.targets, w.dead);
     for (std::size_t u = 0; u < w.ugvs.size(); ++u) {
       const auto nb = w.ugv_neighbourhood(u);
       const std::string f = "ugvs[" + std::to_string(u) + "]";
       if (nb.empty()) fail(f, "UGV \"" + w.ugvs[u].name + "\" has no alive node within rc; no target is reachable (Assumption 7)");
       bool ok = false;
-      for (node_id v : nb) ok = ok || target_comps.count(comp[v]);
+      for (node_id v : nb) ok = ok || lv[v] != unreached;
       if (!ok) fail(f, "no target is reachable from UGV \"" + w.ugvs[u].name + "\" through the communication graph (Assumption 7)");
     }
   }
@@ -264,7 +262,7 @@ inline json parse_strict_json(const std::string& text, const std::string& origin
   json j;
   try {
     j = json::parse(text, cb);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range on a number such as 1e999
     throw scenario_error(origin + ": not valid JSON: " + e.what());
   }
   if (!dup.empty()) throw scenario_error(origin + ": duplicate key \"" + dup + "\" in an object");
@@ -276,7 +274,12 @@ inline json parse_strict_json(const std::string& text, const std::string& origin
 /// Reads a scenario from JSON text. Throws scenario_error naming `origin`, the field and the problem.
 inline scenario parse_scenario(const std::string& text, const std::string& origin = "<scenario>", const scenario_options& opt = {}) {
   detail::scenario_reader r(origin, opt);
-  return r.read(detail::parse_strict_json(text, origin));
+  const auto j = detail::parse_strict_json(text, origin);
+  try {
+    return r.read(j);
+  } catch (const nlohmann::json::exception& e) {  // a type the checks above did not foresee: still name the file
+    throw scenario_error(origin + ": " + e.what());
+  }
 }
 
 /// Reads a scenario file.

@@ -1,0 +1,11 @@
+# A tiny project that uses wsan the way a researcher would: either vendored or installed.
+cmake_minimum_required(VERSION 3.21)
+project(wsan_consumer LANGUAGES CXX)
+set(WSAN_MODE "find_package" CACHE STRING "find_package or subdirectory")
+if(WSAN_MODE STREQUAL "subdirectory")
+  add_subdirectory(${WSAN_SOURCE_DIR} wsan)
+else()
+  find_package(wsan 0.1 REQUIRED)
+endif()
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE wsan::wsan)

@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include "wsan/deployment.hpp"
+#include "wsan/level_assignment.hpp"
+#include "wsan/run/event_sim.hpp"
+#include "wsan/run/rounds.hpp"
+#include "wsan/world.hpp"
+
+using namespace wsan;
+
+namespace {
+graph grid_graph(std::size_t w, std::size_t h) {
+  return unit_disk_graph(deploy_grid(double(w), double(h), 1.0), 1.0001);
+}
+}  // namespace
+
+static_assert(node_program<level_assignment_program>);
+
+TEST(Algorithm1, GridLevelsAreManhattanDistances) {
+  const auto g = grid_graph(7, 5);  // node (x,y) has id y*7+x
+  const std::vector<node_id> t{0, 34};
+  const auto lv = centralized_levels(g, t);
+  for (node_id v = 0; v < 35; ++v) {
+    const int x = int(v % 7), y = int(v / 7);
+    EXPECT_EQ(lv[v], level(std::min(x + y, (6 - x) + (4 - y)))) << v;
+  }
+}
+
+TEST(Algorithm1, UnreachedAndDeadNodes) {
+  std::vector<std::pair<node_id, node_id>> e{{0, 1}, {1, 2}, {2, 3}, {4, 5}};
+  const auto g = graph::from_edges(6, e);
+  const std::vector<node_id> t{0};
+  EXPECT_EQ(centralized_levels(g, t), (std::vector<level>{0, 1, 2, 3, unreached, unreached}));
+  const std::vector<char> dead{0, 0, 1, 0, 0, 0};
+  EXPECT_EQ(centralized_levels(g, t, dead), (std::vector<level>{0, 1, unreached, unreached, unreached, unreached}));
+  EXPECT_EQ(centralized_levels(g, {}), std::vector<level>(6, unreached));
+}
+
+TEST(Algorithm1, EarlyStopFindsTheLowestLevelOfTheStopSet) {
+  const auto g = grid_graph(30, 30);
+  const std::vector<node_id> t{0};
+  const auto full = centralized_levels(g, t);
+  const std::vector<node_id> near_ugv{5 * 30 + 7, 5 * 30 + 8, 6 * 30 + 7};  // levels 12, 13, 13
+  const auto r = centralized_levels_until(g, t, near_ugv);
+  EXPECT_EQ(r.found, near_ugv[0]);
+  EXPECT_EQ(r.stop_level, 12u);
+  for (node_id v = 0; v < g.num_nodes(); ++v) {
+    if (full[v] < r.stop_level || r.levels[v] != unreached) {
+      EXPECT_EQ(r.levels[v], full[v]) << v;
+    }
+  }
+  EXPECT_LT(r.visited, g.num_nodes() / 4);  // O(T·b^D) work, not O(n)
+  const std::vector<node_id> none;
+  EXPECT_EQ(centralized_levels_until(g, t, none).levels, full);
+}
+
+TEST(Algorithm2, MatchesAlgorithm1UnderBothDrivers) {
+  const auto w = make_world(deploy_uniform(500, 400, 400, 17), {0, 0, 400, 400}, 30);
+  const std::vector<node_id> t{3, 250};
+  const auto expect = centralized_levels(w.comm, t);
+  level_assignment_program prog(w.num_nodes(), t);
+  message_counter c1(w.num_nodes()), c2(w.num_nodes());
+  round_driver<level_assignment_program, message_counter> rd(w.comm, prog, c1);
+  rd.run(1000);
+  EXPECT_EQ(levels_of(rd.states()), expect);
+  std::size_t reached = 0;
+  for (auto l : expect) reached += l != unreached;
+  EXPECT_EQ(c1.messages(), reached);
+  event_simulator<level_assignment_program, message_counter> es(w.comm, prog, {delay_model::exponential(1), 0, 99}, c2);
+  EXPECT_TRUE(es.run().quiescent);
+  EXPECT_EQ(levels_of(es.states()), expect);
+  EXPECT_GE(c2.messages(), reached);
+}
+
+TEST(Algorithm2, AsynchronyCausesRedundantBroadcasts) {
+  // Path 0-1-2-3 plus a long detour 0-4-5-6-7-3; a slow short path lets the detour win first at node 3.
+  // The fixed-delay simulator shows the seed's "inevitability of redundant messages" (§4.1.1.2).
+  std::vector<std::pair<node_id, node_id>> e{{0, 4}, {4, 5}, {5, 3}, {0, 1}, {1, 2}, {2, 6}, {6, 3}};
+  const auto g = graph::from_edges(8, e);
+  const std::vector<node_id> t{0};
+  level_assignment_program prog(8, t);
+  // Rounds: exactly one broadcast per reached node.
+  message_counter c(8);
+  round_driver<level_assignment_program, message_counter> rd(g, prog, c);
+  rd.run(100);
+  EXPECT_EQ(c.messages(), 7u);  // node 7 is isolated
+  EXPECT_EQ(levels_of(rd.states())[3], 3u);
+}

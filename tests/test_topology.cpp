@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "wsan/deployment.hpp"
+#include "wsan/topology.hpp"
+
+using namespace wsan;
+
+TEST(UnitDiskGraph, EqualsAllPairsOnRandomDeployments) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    rng r(seed);
+    const std::size_t n = 1 + r.below(300);
+    const double rc = r.uniform(1, 120);
+    const auto pts = deploy_uniform(n, 400, 300, seed, seed % 2 == 0);
+    SCOPED_TRACE("seed=" + std::to_string(seed) + " n=" + std::to_string(n) + " rc=" + std::to_string(rc));
+    EXPECT_EQ(unit_disk_graph(pts, rc), unit_disk_graph_all_pairs(pts, rc));
+  }
+}
+
+TEST(UnitDiskGraph, DistanceExactlyRcIsAnEdge) {
+  std::vector<point> pts{{0, 0}, {3, 4}, {3, 4.0000001}};
+  const auto g = unit_disk_graph(pts, 5.0);
+  EXPECT_TRUE(g.adjacent(0, 1));
+  EXPECT_FALSE(g.adjacent(0, 2));
+  EXPECT_TRUE(g.adjacent(1, 2));
+}
+
+TEST(UnitDiskGraph, CoincidentPointsAndSparseBoxes) {
+  std::vector<point> pts{{0, 0}, {0, 0}, {1e6, 1e6}, {1e6 + 1, 1e6}};
+  const auto g = unit_disk_graph(pts, 2.0);  // huge box, tiny radius: cell side is enlarged, result unchanged
+  EXPECT_EQ(g, unit_disk_graph_all_pairs(pts, 2.0));
+  EXPECT_EQ(g.num_edges(), 2u);
+}
+
+TEST(UnitDiskGraph, RejectsBadInput) {
+  std::vector<point> pts{{0, 0}, {1, 1}};
+  EXPECT_THROW(unit_disk_graph(pts, 0), std::invalid_argument);
+  EXPECT_THROW(unit_disk_graph(pts, -1), std::invalid_argument);
+  pts[1].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(unit_disk_graph(pts, 1), std::invalid_argument);
+  EXPECT_EQ(unit_disk_graph(std::vector<point>{}, 1.0).num_nodes(), 0u);
+}
+
+TEST(Graph, FromEdgesMergesDuplicatesAndValidates) {
+  std::vector<std::pair<node_id, node_id>> e{{0, 1}, {1, 0}, {1, 2}, {0, 1}};
+  const auto g = graph::from_edges(4, e);
+  EXPECT_EQ(g.num_edges(), 2u);
+  EXPECT_EQ(g.degree(1), 2u);
+  EXPECT_EQ(g.degree(3), 0u);
+  EXPECT_EQ(g.edge_list(), (std::vector<std::pair<node_id, node_id>>{{0, 1}, {1, 2}}));
+  std::vector<std::pair<node_id, node_id>> loop{{2, 2}}, out{{0, 4}};
+  EXPECT_THROW(graph::from_edges(4, loop), std::invalid_argument);
+  EXPECT_THROW(graph::from_edges(4, out), std::invalid_argument);
+}
+
+TEST(Graph, SpatialOrderIsAPermutation) {
+  const auto pts = deploy_uniform(1000, 100, 100, 3, false);
+  auto perm = spatial_order(pts, 10);
+  ASSERT_EQ(perm.size(), pts.size());
+  std::sort(perm.begin(), perm.end());
+  for (node_id i = 0; i < perm.size(); ++i) EXPECT_EQ(perm[i], i);
+}
+
+TEST(Graph, ConnectedComponents) {
+  std::vector<std::pair<node_id, node_id>> e{{0, 1}, {2, 3}, {3, 4}};
+  std::vector<std::uint32_t> c;
+  EXPECT_EQ(connected_components(graph::from_edges(6, e), c), 3u);
+  EXPECT_EQ(c, (std::vector<std::uint32_t>{0, 0, 1, 1, 1, 2}));
+}
