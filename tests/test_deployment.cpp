@@ -24,7 +24,7 @@ TEST(Deployment, UniformKnownValueIsPortable) {
 TEST(Deployment, TriangularLatticeFacesAreEquilateral) {
   const double s = 35;
   const auto pts = deploy_triangular(800, 600, s);
-  const auto g = unit_disk_graph(pts, s * 1.0001);
+  const auto g = unit_disk_graph(pts, s);  // exactly r_c = s: the seed's network (see unit_disk_slack)
   std::size_t interior = 0;
   for (node_id v = 0; v < pts.size(); ++v) {
     const auto& p = pts[v];
@@ -40,7 +40,7 @@ TEST(Deployment, TriangularLatticeFacesAreEquilateral) {
 TEST(Deployment, GridHasDegreeFourInside) {
   const auto pts = deploy_grid(100, 100, 10);
   EXPECT_EQ(pts.size(), 100u);
-  const auto g = unit_disk_graph(pts, 10.0001);
+  const auto g = unit_disk_graph(pts, 10.0);
   for (node_id v = 0; v < pts.size(); ++v)
     if (pts[v].x() > 10 && pts[v].x() < 90 && pts[v].y() > 10 && pts[v].y() < 90) {
       EXPECT_EQ(g.degree(v), 4u);

@@ -65,9 +65,9 @@ inline std::vector<point> deploy_uniform(std::size_t n, double w, double h, std:
 inline std::vector<point> deploy_grid(double w, double h, double s) {
   detail::check_field(w, h);
   if (!(s > 0)) throw std::invalid_argument("grid spacing must be > 0");
-  std::vector<point> pts;
-  for (double y = s / 2; y <= h; y += s)
-    for (double x = s / 2; x <= w; x += s) pts.emplace_back(x, y);
+  std::vector<point> pts;  // coordinates by multiplication, not accumulation, to keep spacings exact
+  for (std::size_t r = 0; s / 2 + double(r) * s <= h; ++r)
+    for (std::size_t c = 0; s / 2 + double(c) * s <= w; ++c) pts.emplace_back(s / 2 + double(c) * s, s / 2 + double(r) * s);
   return pts;
 }
 
@@ -78,9 +78,10 @@ inline std::vector<point> deploy_triangular(double w, double h, double s) {
   if (!(s > 0)) throw std::invalid_argument("lattice side must be > 0");
   std::vector<point> pts;
   const double dy = s * std::sqrt(3.0) / 2;
-  int row = 0;
-  for (double y = s / 2; y <= h; y += dy, ++row)
-    for (double x = (row % 2 ? s : s / 2); x <= w; x += s) pts.emplace_back(x, y);
+  for (std::size_t r = 0; s / 2 + double(r) * dy <= h; ++r) {
+    const double y = s / 2 + double(r) * dy, x0 = (r % 2 ? s : s / 2);
+    for (std::size_t c = 0; x0 + double(c) * s <= w; ++c) pts.emplace_back(x0 + double(c) * s, y);
+  }
   return pts;
 }
 

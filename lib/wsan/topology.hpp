@@ -158,7 +158,12 @@ struct cell_grid {
 
 }  // namespace detail
 
-/// Unit-disk graph of `pts` with radius rc (> 0, finite): edge iff distance <= rc.
+/// Relative slack on the radius test: |p - q|² <= rc² (1 + 1e-9). Decision: lattice deployments put
+/// neighbours at exactly r_c (the seed's equilateral-triangle network, Ch. 7), where rounding of the
+/// coordinates would otherwise drop about half of the edges; 1e-9 is far below any physical precision.
+inline constexpr double unit_disk_slack = 1e-9;
+
+/// Unit-disk graph of `pts` with radius rc (> 0, finite): edge iff distance <= rc (see unit_disk_slack).
 /// Expected O(n) time for a bounded density (spatial hashing with cell rc; never all pairs).
 /// Neighbour lists come out sorted. Throws std::invalid_argument on a bad radius or coordinate.
 inline graph unit_disk_graph(std::span<const point> pts, double rc) {
@@ -170,7 +175,7 @@ inline graph unit_disk_graph(std::span<const point> pts, double rc) {
   g.offsets_.assign(n + 1, 0);
   if (n == 0) return g;
   const detail::cell_grid grid(pts, rc);
-  const double r2 = rc * rc;
+  const double r2 = rc * rc * (1 + unit_disk_slack);
   // Pass 1: degrees. Pass 2: fill. Both walk nodes in cell order for locality.
   for (node_id i : grid.order) {
     std::uint32_t d = 0;
@@ -196,7 +201,7 @@ inline graph unit_disk_graph_all_pairs(std::span<const point> pts, double rc) {
   std::vector<std::pair<node_id, node_id>> e;
   for (node_id i = 0; i < pts.size(); ++i)
     for (node_id j = i + 1; j < pts.size(); ++j)
-      if (distance_squared(pts[i], pts[j]) <= rc * rc) e.emplace_back(i, j);
+      if (distance_squared(pts[i], pts[j]) <= rc * rc * (1 + unit_disk_slack)) e.emplace_back(i, j);
   return graph::from_edges(pts.size(), e);
 }
 

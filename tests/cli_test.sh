@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# cli_test.sh WSAN WORKDIR — the command line as a user meets it: summaries, files, errors, exit codes.
+set -uo pipefail
+wsan=$(realpath "$1") work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fails=0
+check() {  # check NAME CONDITION...
+  local name=$1; shift
+  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fails=$((fails + 1)); fi
+}
+expect_exit() {  # expect_exit CODE PATTERN CMD... : exit code and a stderr pattern
+  local code=$1 pat=$2; shift 2
+  "$@" >out.txt 2>err.txt
+  local got=$?
+  [[ $got == "$code" ]] && grep -q -- "$pat" err.txt || { echo "  exit=$got stderr: $(cat err.txt)"; return 1; }
+}
+
+for c in "" deploy levels; do check "help $c" "$wsan" $c --help >/dev/null; done
+check "no command is a usage error" expect_exit 106 "A subcommand is required" "$wsan"
+
+check "deploy uniform" bash -c "'$wsan' deploy --nodes 300 --rc 60 --targets 2 --ugvs 2 --seed 5 --out s.json >deploy.txt"
+check "deploy is seeded" bash -c "'$wsan' deploy --nodes 300 --rc 60 --targets 2 --ugvs 2 --seed 5 --out s2.json >/dev/null && cmp -s s.json s2.json"
+check "deploy triangular" bash -c "'$wsan' deploy --layout triangular --width 800 --height 600 --rc 35 --spacing 35 --out tri.json | grep -q ^components=1"
+check "deploy grid" bash -c "'$wsan' deploy --layout grid --nodes 100 --rc 100 --out grid.json >/dev/null"
+
+"$wsan" levels --scenario s.json --out levels.csv >rounds.txt
+check "levels summary keys" bash -c "for k in nodes edges targets max_level unreached messages messages_per_node driver seed; do grep -q \"^\$k=\" rounds.txt || exit 1; done"
+check "levels rounds matches centralized" grep -q "^matches_centralized=true" rounds.txt
+check "levels csv has a header and one row per node" bash -c "head -1 levels.csv | grep -qx 'id,level' && [[ \$(wc -l < levels.csv) == 301 ]]"
+"$wsan" levels --scenario s.json --driver async --seed 9 --delay exponential:1 >async.txt
+check "levels async matches centralized" grep -q "^matches_centralized=true" async.txt
+check "levels async is seeded" bash -c "[[ -s async.txt ]] && '$wsan' levels --scenario s.json --driver async --seed 9 --delay exponential:1 | cmp -s - async.txt"
+check "levels centralized" bash -c "'$wsan' levels --scenario s.json --driver centralized | grep -q '^messages=0'"
+check "triangular lattice levels" bash -c "'$wsan' levels --scenario tri.json | grep -q '^unreached=0'"
+
+# Bad input: a clear error naming the problem, a non-zero exit, and no half-written output.
+echo '{"width":10,"height":10,"rc":3,"ra":4,"nodes":[{"id":0,"x":1,"y":1}],"targets":[0]}' >bad_ra.json
+check "ra < 2rc rejected" expect_exit 1 "ra: .*Assumption 4" "$wsan" levels --scenario bad_ra.json --out never.csv
+check "no output file on error" test ! -e never.csv
+echo '{"width":10,"height":10,"rc":3,"nodes":[{"id":0,"x":1,"y":1}],"targets":[0],"tragets":[0]}' >typo.json
+check "unknown key warns" expect_exit 0 "unknown key \"tragets\"" "$wsan" levels --scenario typo.json
+check "unknown key fails with --strict" expect_exit 1 "unknown key \"tragets\"" "$wsan" levels --scenario typo.json --strict
+printf '{"nodes":[{"id":0,' >trunc.json
+check "truncated JSON" expect_exit 1 "not valid JSON" "$wsan" levels --scenario trunc.json
+head -c 3000 /dev/urandom >garbage.json
+check "garbage file" expect_exit 1 "not valid JSON" "$wsan" levels --scenario garbage.json
+check "missing file" expect_exit 1 "cannot open" "$wsan" levels --scenario nope.json
+echo '{"nodes":2,"edges":[[0,1]]}' >notarget.json
+check "levels needs a target" expect_exit 1 "at least one target" "$wsan" levels --scenario notarget.json
+check "bad delay" expect_exit 2 "delay" "$wsan" levels --scenario s.json --driver async --delay uniform:3,1
+check "bad loss" expect_exit 2 "loss" "$wsan" levels --scenario s.json --driver async --loss 1.5
+check "bad driver" expect_exit 105 "driver" "$wsan" levels --scenario s.json --driver quantum
+check "bad layout" expect_exit 105 "layout" "$wsan" deploy --layout hex --out x.json
+check "too many targets" expect_exit 2 "exceeds" "$wsan" deploy --nodes 5 --targets 6 --out x.json
+check "deploy ra < 2rc" expect_exit 2 "Assumption 4" "$wsan" deploy --rc 10 --ra 15 --out x.json
+check "no stray files" bash -c "! ls | grep -q '\.tmp\.'"
+
+echo "failures=$fails"
+[[ $fails == 0 ]]
