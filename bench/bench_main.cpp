@@ -1,0 +1,188 @@
+// wsan_bench — speed of the foundation, as ratios against baselines measured in the same run.
+//   graph/N            unit-disk graph construction (spatial hashing), uniform nodes, mean degree ~10
+//   alg1/N             Algorithm 1 (multi-source BFS over wsan::graph, spatially numbered)
+//   alg1_random_ids/N  the same graph with ids shuffled: what spatial numbering buys
+//   bgl_adjlist/N      boost::breadth_first_search on boost::adjacency_list (same graph, same targets)
+//   bgl_csr/N          boost::breadth_first_search on boost::compressed_sparse_row_graph
+//   alg2_rounds/N      Algorithm 2 under the synchronous rounds driver (items = deliveries)
+//   alg2_async/N       Algorithm 2 under the event simulator, uniform(0.5,1.5) delays (items = deliveries)
+// Before the benchmarks, a child process forked at start-up deploys 10^6 nodes, builds the graph and runs
+// Algorithm 1; its peak resident set (getrusage of the child) is printed as peak_memory_mib.
+#include <benchmark/benchmark.h>
+
+#include <boost/graph/breadth_first_search.hpp>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "wsan/boost_graph.hpp"
+#include "wsan/deployment.hpp"
+#include "wsan/level_assignment.hpp"
+#include "wsan/run/event_sim.hpp"
+#include "wsan/run/rounds.hpp"
+
+namespace {
+
+using namespace wsan;
+
+constexpr double mean_degree = 10.0;
+
+/// n uniform nodes on an area of n (unit density): r_c = sqrt(mean_degree / π).
+struct instance {
+  std::vector<point> pts;
+  double rc = 0;
+  graph g;
+  std::vector<node_id> targets;
+};
+
+instance make_instance(std::size_t n, bool spatial) {
+  instance in;
+  const double side = std::sqrt(double(n));
+  in.rc = std::sqrt(mean_degree / 3.14159265358979323846);
+  in.pts = deploy_uniform(n, side, side, 2024, spatial);
+  in.g = unit_disk_graph(in.pts, in.rc);
+  in.targets = choose_nodes(n, 4, 7);
+  return in;
+}
+
+const instance& cached(std::size_t n, bool spatial = true) {
+  static std::map<std::pair<std::size_t, bool>, std::unique_ptr<instance>> cache;
+  auto& slot = cache[{n, spatial}];
+  if (!slot) slot = std::make_unique<instance>(make_instance(n, spatial));
+  return *slot;
+}
+
+void graph_build(benchmark::State& st) {
+  const std::size_t n = std::size_t(st.range(0));
+  const auto& in = cached(n);
+  for (auto _ : st) benchmark::DoNotOptimize(unit_disk_graph(in.pts, in.rc));
+  st.counters["mean_degree"] = in.g.mean_degree();
+  st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
+}
+
+void alg1(benchmark::State& st, bool spatial) {
+  const auto& in = cached(std::size_t(st.range(0)), spatial);
+  for (auto _ : st) benchmark::DoNotOptimize(centralized_levels(in.g, in.targets));
+  st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(in.g.num_nodes()));
+}
+
+template <class G>
+void bgl_bfs(benchmark::State& st, const G& g, const std::vector<node_id>& targets) {
+  using V = typename boost::graph_traits<G>::vertex_descriptor;
+  const std::size_t n = num_vertices(g);
+  for (auto _ : st) {
+    std::vector<level> d(n, unreached);
+    for (auto t : targets) d[t] = 0;
+    std::vector<boost::default_color_type> color(n, boost::white_color);
+    boost::queue<V> q;
+    boost::breadth_first_search(g, targets.begin(), targets.end(), q,
+                                boost::make_bfs_visitor(boost::record_distances(d.data(), boost::on_tree_edge())),
+                                boost::make_iterator_property_map(color.begin(), get(boost::vertex_index, g)));
+    benchmark::DoNotOptimize(d.data());
+  }
+  st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
+}
+
+void bgl_adjlist(benchmark::State& st) {
+  const auto& in = cached(std::size_t(st.range(0)));
+  const auto g = to_adjacency_list(in.g);
+  bgl_bfs(st, g, in.targets);
+}
+
+void bgl_csr(benchmark::State& st) {
+  const auto& in = cached(std::size_t(st.range(0)));
+  const auto g = to_csr_graph(in.g);
+  bgl_bfs(st, g, in.targets);
+}
+
+void alg2_rounds(benchmark::State& st) {
+  const auto& in = cached(std::size_t(st.range(0)));
+  const level_assignment_program prog(in.g.num_nodes(), in.targets);
+  std::uint64_t deliveries = 0;
+  for (auto _ : st) {
+    null_observer obs;
+    round_driver<level_assignment_program> d(in.g, prog, obs);
+    deliveries += d.run(~std::uint64_t{0}).deliveries;
+    benchmark::DoNotOptimize(d.states().data());
+  }
+  st.SetItemsProcessed(std::int64_t(deliveries));
+}
+
+void alg2_async(benchmark::State& st) {
+  const auto& in = cached(std::size_t(st.range(0)));
+  const level_assignment_program prog(in.g.num_nodes(), in.targets);
+  std::uint64_t deliveries = 0;
+  for (auto _ : st) {
+    null_observer obs;
+    event_simulator<level_assignment_program> d(in.g, prog, {delay_model::uniform(0.5, 1.5), 0, 1}, obs);
+    deliveries += d.run().deliveries;
+    benchmark::DoNotOptimize(d.states().data());
+  }
+  st.SetItemsProcessed(std::int64_t(deliveries));
+}
+
+/// Records each run's time per iteration and items/s so that ratios can be printed at the end.
+class ratio_reporter : public benchmark::ConsoleReporter {
+public:
+  std::map<std::string, double> seconds, rate;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const auto& r : runs) {
+      if (r.run_type != Run::RT_Iteration) continue;
+      seconds[r.benchmark_name()] = r.real_accumulated_time / double(r.iterations);
+      if (auto it = r.counters.find("items_per_second"); it != r.counters.end()) rate[r.benchmark_name()] = it->second;
+    }
+  }
+};
+
+/// Peak RSS of a fresh child that holds 10^6 positions, the graph and the levels.
+double peak_memory_mib(std::size_t n) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const auto in = make_instance(n, true);
+    const auto lv = centralized_levels(in.g, in.targets);
+    _exit(lv.size() == n ? 0 : 1);
+  }
+  int status = 0;
+  rusage ru{};
+  if (pid < 0 || wait4(pid, &status, 0, &ru) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+  return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+}  // namespace
+
+BENCHMARK(graph_build)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(alg1, spatial_ids, true)->Name("alg1")->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(alg1, random_ids, false)->Name("alg1_random_ids")->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(bgl_adjlist)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(bgl_csr)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(alg2_rounds)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(alg2_async)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv) {
+  const double peak = peak_memory_mib(1'000'000);  // first, while this process is still small
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  ratio_reporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+  auto ratio = [&](const std::string& a, const std::string& b) {
+    if (!rep.seconds.count(a) || !rep.seconds.count(b)) return;
+    std::printf("ratio %-28s / %-26s = %.3f\n", a.c_str(), b.c_str(), rep.seconds[a] / rep.seconds[b]);
+  };
+  std::printf("\n--- summary (same run, same machine) ---\n");
+  std::printf("peak_memory_mib=%.1f  (child process: 10^6 nodes, positions + graph + levels)\n", peak);
+  for (const char* n : {"10000", "100000", "1000000"}) {
+    ratio(std::string("alg1/") + n, std::string("bgl_csr/") + n);
+    ratio(std::string("alg1/") + n, std::string("bgl_adjlist/") + n);
+  }
+  ratio("alg1_random_ids/1000000", "alg1/1000000");
+  for (const auto& [name, r] : rep.rate)
+    if (name.rfind("alg2", 0) == 0) std::printf("deliveries_per_second %-22s = %.3g\n", name.c_str(), r);
+  if (rep.seconds.count("graph_build/1000000")) std::printf("graph_build_1e6_seconds=%.3f\n", rep.seconds["graph_build/1000000"]);
+  return 0;
+}
