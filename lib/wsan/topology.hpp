@@ -7,6 +7,8 @@
 #include <cmath>      // std::floor, std::ceil, std::sqrt
 #include <cstdint>    // std::uint32_t
 #include <limits>     // std::numeric_limits
+#include <memory>     // std::allocator
+#include <type_traits>  // std::is_nothrow_default_constructible_v
 #include <span>       // std::span
 #include <stdexcept>  // std::invalid_argument
 #include <string>     // std::to_string
@@ -16,6 +18,21 @@
 #include "wsan/geometry.hpp"
 
 namespace wsan {
+
+namespace detail {
+/// Allocator whose value-less construct() default-initialises: resize() of a large vector<uint32_t> then
+/// neither zero-fills nor touches the pages before the real data is written (half the memory traffic).
+template <class T>
+struct default_init_allocator : std::allocator<T> {
+  template <class U>
+  struct rebind { using other = default_init_allocator<U>; };
+  using std::allocator<T>::allocator;
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) { ::new (static_cast<void*>(p)) U; }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) { ::new (static_cast<void*>(p)) U(std::forward<A>(a)...); }
+};
+}  // namespace detail
 
 /// Node identifier: a dense index 0..n-1. It is also the node's ordinal id (leader election).
 using node_id = std::uint32_t;
@@ -66,7 +83,8 @@ public:
   double mean_degree() const { return num_nodes() ? double(adjacency_.size()) / double(num_nodes()) : 0.0; }
 
   const std::vector<std::uint32_t>& offsets() const { return offsets_; }
-  const std::vector<node_id>& adjacency() const { return adjacency_; }
+  using adjacency_array = std::vector<node_id, detail::default_init_allocator<node_id>>;
+  const adjacency_array& adjacency() const { return adjacency_; }
 
   /// Each undirected edge once, as (u, v) with u < v, in ascending order.
   std::vector<std::pair<node_id, node_id>> edge_list() const {
@@ -98,7 +116,7 @@ private:
   }
 
   std::vector<std::uint32_t> offsets_;
-  std::vector<node_id> adjacency_;
+  adjacency_array adjacency_;
 };
 
 namespace detail {
@@ -164,8 +182,10 @@ struct cell_grid {
 inline constexpr double unit_disk_slack = 1e-9;
 
 /// Unit-disk graph of `pts` with radius rc (> 0, finite): edge iff distance <= rc (see unit_disk_slack).
-/// Expected O(n) time for a bounded density (spatial hashing with cell rc; never all pairs).
-/// Neighbour lists come out sorted. Throws std::invalid_argument on a bad radius or coordinate.
+/// Expected O(n) time for a bounded density (spatial hashing with cell rc; never all pairs): points are
+/// bucketed by cell with a counting sort and copied in cell order (structure of arrays), so every candidate
+/// scan of the 3×3 block is three contiguous runs. Neighbour lists come out sorted.
+/// Throws std::invalid_argument on a bad radius or coordinate.
 inline graph unit_disk_graph(std::span<const point> pts, double rc) {
   if (!(rc > 0) || !std::isfinite(rc)) throw std::invalid_argument("unit_disk_graph: rc must be finite and > 0");
   for (std::size_t i = 0; i < pts.size(); ++i)
@@ -176,23 +196,49 @@ inline graph unit_disk_graph(std::span<const point> pts, double rc) {
   if (n == 0) return g;
   const detail::cell_grid grid(pts, rc);
   const double r2 = rc * rc * (1 + unit_disk_slack);
-  // Pass 1: degrees. Pass 2: fill. Both walk nodes in cell order for locality.
-  for (node_id i : grid.order) {
+  std::vector<double> xs(n), ys(n);
+  for (std::size_t k = 0; k < n; ++k) { xs[k] = pts[grid.order[k]].x(); ys[k] = pts[grid.order[k]].y(); }
+  // Calls f(k, b, e) for every point slot k (cell order) and each of the <= 3 contiguous candidate runs.
+  const auto sweep = [&](auto&& per_point) {
+    for (std::int64_t cy = 0; cy < grid.ny; ++cy) {
+      const std::int64_t y0 = std::max<std::int64_t>(0, cy - 1), y1 = std::min(grid.ny - 1, cy + 1);
+      for (std::int64_t cx = 0; cx < grid.nx; ++cx) {
+        const std::int64_t x0 = std::max<std::int64_t>(0, cx - 1), x1 = std::min(grid.nx - 1, cx + 1);
+        std::uint32_t runs[6];
+        int nr = 0;
+        for (std::int64_t y = y0; y <= y1; ++y) {
+          runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x0)];
+          runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x1) + 1];
+        }
+        const std::size_t c = static_cast<std::size_t>(cy * grid.nx + cx);
+        for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) per_point(k, runs, nr);
+      }
+    }
+  };
+  // Pass 1: degrees (branch-free count). Pass 2: neighbours written straight into place, then sorted.
+  sweep([&](std::uint32_t k, const std::uint32_t* runs, int nr) {
+    const double px = xs[k], py = ys[k];
     std::uint32_t d = 0;
-    const point p = pts[i];
-    grid.for_each_candidate(p, [&](node_id j) { d += (j != i) & (distance_squared(p, pts[j]) <= r2); });
-    g.offsets_[i + 1] = d;
-  }
+    for (int r = 0; r < nr; r += 2)
+      for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
+        const double dx = xs[j] - px, dy = ys[j] - py;
+        d += (dx * dx + dy * dy <= r2);
+      }
+    g.offsets_[grid.order[k] + 1] = d - 1;  // the point itself is always counted
+  });
   for (std::size_t i = 0; i < n; ++i) g.offsets_[i + 1] += g.offsets_[i];
   g.adjacency_.resize(g.offsets_[n]);
-  for (node_id i : grid.order) {
-    node_id* out = g.adjacency_.data() + g.offsets_[i];
-    const point p = pts[i];
-    grid.for_each_candidate(p, [&](node_id j) {
-      if (j != i && distance_squared(p, pts[j]) <= r2) *out++ = j;
-    });
-    std::sort(g.adjacency_.data() + g.offsets_[i], out);
-  }
+  sweep([&](std::uint32_t k, const std::uint32_t* runs, int nr) {
+    const double px = xs[k], py = ys[k];
+    node_id* const first = g.adjacency_.data() + g.offsets_[grid.order[k]];
+    node_id* out = first;
+    for (int r = 0; r < nr; r += 2)
+      for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
+        const double dx = xs[j] - px, dy = ys[j] - py;
+        if (dx * dx + dy * dy <= r2 && j != k) *out++ = grid.order[j];
+      }
+    std::sort(first, out);
+  });
   return g;
 }
 
