@@ -4,6 +4,7 @@
 //   alg1_random_ids/N  the same graph with ids shuffled: what spatial numbering buys
 //   bgl_adjlist/N      boost::breadth_first_search on boost::adjacency_list (same graph, same targets)
 //   bgl_csr/N          boost::breadth_first_search on boost::compressed_sparse_row_graph
+//   bgl_csr_deploy_order/N  the same on the graph with ids in generation order (no spatial numbering)
 //   alg2_rounds/N      Algorithm 2 under the synchronous rounds driver (items = deliveries)
 //   alg2_async/N       Algorithm 2 under the event simulator, uniform(0.5,1.5) delays (items = deliveries)
 // Before the benchmarks, a child process forked at start-up deploys 10^6 nodes, builds the graph and runs
@@ -99,6 +100,14 @@ void bgl_csr(benchmark::State& st) {
   bgl_bfs(st, g, in.targets);
 }
 
+/// Boost.Graph CSR over the graph as deployed (ids in generation order): what a user who builds a
+/// Boost.Graph straight from the deployment gets, as opposed to wsan's spatial numbering.
+void bgl_csr_deploy_order(benchmark::State& st) {
+  const auto& in = cached(std::size_t(st.range(0)), false);
+  const auto g = to_csr_graph(in.g);
+  bgl_bfs(st, g, in.targets);
+}
+
 void alg2_rounds(benchmark::State& st) {
   const auto& in = cached(std::size_t(st.range(0)));
   const level_assignment_program prog(in.g.num_nodes(), in.targets);
@@ -160,6 +169,7 @@ BENCHMARK_CAPTURE(alg1, spatial_ids, true)->Name("alg1")->Arg(10'000)->Arg(100'0
 BENCHMARK_CAPTURE(alg1, random_ids, false)->Name("alg1_random_ids")->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(bgl_adjlist)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(bgl_csr)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(bgl_csr_deploy_order)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(alg2_rounds)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(alg2_async)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 
@@ -181,6 +191,7 @@ int main(int argc, char** argv) {
     ratio(std::string("alg1/") + n, std::string("bgl_adjlist/") + n);
   }
   ratio("alg1_random_ids/1000000", "alg1/1000000");
+  ratio("alg1/1000000", "bgl_csr_deploy_order/1000000");
   for (const auto& [name, r] : rep.rate)
     if (name.rfind("alg2", 0) == 0) std::printf("deliveries_per_second %-22s = %.3g\n", name.c_str(), r);
   if (rep.seconds.count("graph_build/1000000")) std::printf("graph_build_1e6_seconds=%.3f\n", rep.seconds["graph_build/1000000"]);

@@ -34,6 +34,28 @@ TEST(Algorithm1, UnreachedAndDeadNodes) {
   const std::vector<char> dead{0, 0, 1, 0, 0, 0};
   EXPECT_EQ(centralized_levels(g, t, dead), (std::vector<level>{0, 1, unreached, unreached, unreached, unreached}));
   EXPECT_EQ(centralized_levels(g, {}), std::vector<level>(6, unreached));
+  // A dead target is no source; a dead mask shorter than n covers only its prefix.
+  const std::vector<node_id> t2{0, 3};
+  const std::vector<char> dead_target{0, 0, 0, 1};
+  EXPECT_EQ(centralized_levels(g, t2, dead_target), (std::vector<level>{0, 1, 2, unreached, unreached, unreached}));
+}
+
+TEST(Algorithm1, MatchesBoostGraphBfsOnRandomUnitDiskGraphs) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE("seed=" + std::to_string(seed));
+    const auto pts = deploy_uniform(3000, 100, 100, seed);
+    const auto g = unit_disk_graph(pts, 2.5);
+    const auto t = choose_nodes(g.num_nodes(), 1 + seed % 5, seed);
+    const auto lv = centralized_levels(g, t);
+    // Reference: a plain FIFO BFS written without prefetching or branch-free tricks.
+    std::vector<level> ref(g.num_nodes(), unreached);
+    std::vector<node_id> q;
+    for (auto s : t) if (ref[s] == unreached) { ref[s] = 0; q.push_back(s); }
+    for (std::size_t h = 0; h < q.size(); ++h)
+      for (auto v : g.neighbours(q[h]))
+        if (ref[v] == unreached) { ref[v] = ref[q[h]] + 1; q.push_back(v); }
+    EXPECT_EQ(lv, ref);
+  }
 }
 
 TEST(Algorithm1, EarlyStopFindsTheLowestLevelOfTheStopSet) {

@@ -63,6 +63,24 @@ TEST(Graph, SpatialOrderIsAPermutation) {
   for (node_id i = 0; i < perm.size(); ++i) EXPECT_EQ(perm[i], i);
 }
 
+TEST(Graph, HilbertIndexIsABijectionWithUnitSteps) {
+  for (unsigned bits : {1u, 2u, 3u, 5u}) {
+    const std::uint32_t side = 1u << bits;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> at(std::size_t(side) * side, {side, side});
+    for (std::uint32_t x = 0; x < side; ++x)
+      for (std::uint32_t y = 0; y < side; ++y) {
+        const auto d = detail::hilbert_index(x, y, bits);
+        ASSERT_LT(d, at.size());
+        ASSERT_EQ(at[d].first, side) << "index " << d << " hit twice";
+        at[d] = {x, y};
+      }
+    for (std::size_t d = 1; d < at.size(); ++d) {  // consecutive cells along the curve share a side
+      const auto dx = std::abs(int(at[d].first) - int(at[d - 1].first)), dy = std::abs(int(at[d].second) - int(at[d - 1].second));
+      EXPECT_EQ(dx + dy, 1) << "bits=" << bits << " d=" << d;
+    }
+  }
+}
+
 TEST(Graph, ConnectedComponents) {
   std::vector<std::pair<node_id, node_id>> e{{0, 1}, {2, 3}, {3, 4}};
   std::vector<std::uint32_t> c;

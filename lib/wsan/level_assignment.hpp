@@ -16,6 +16,17 @@
 
 namespace wsan {
 
+namespace detail {
+/// Read prefetch hint (no-op where the compiler has no builtin).
+inline void prefetch(const void* p) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p, 0, 1);
+#else
+  (void)p;
+#endif
+}
+}  // namespace detail
+
 /// A hop level; `unreached` for a node with no path to any target.
 using level = std::uint32_t;
 inline constexpr level unreached = std::numeric_limits<level>::max();
@@ -27,21 +38,39 @@ inline std::vector<level> centralized_levels(const graph& g, std::span<const nod
                                              std::span<const char> dead = {}) {
   const std::size_t n = g.num_nodes();
   std::vector<level> lv(n, unreached);
-  std::vector<node_id> queue(n);
+  // Dead nodes are parked at level 0 during the search (so they are never enqueued) and reset at the end.
+  const std::size_t nd = std::min(dead.size(), n);
+  for (std::size_t v = 0; v < nd; ++v)
+    if (dead[v]) lv[v] = 0;
+  std::vector<node_id, detail::default_init_allocator<node_id>> queue(n + 1);  // +1: branch-free append slot
   std::size_t head = 0, tail = 0;
-  const auto is_dead = [&](node_id v) { return v < dead.size() && dead[v]; };
   for (node_id t : targets)
-    if (lv[t] == unreached && !is_dead(t)) { lv[t] = 0; queue[tail++] = t; }
-  const std::uint32_t* off = g.offsets().data();
-  const node_id* adj = g.adjacency().data();
+    if (lv[t] == unreached) { lv[t] = 0; queue[tail++] = t; }
+  const std::uint32_t* const off = g.offsets().data();
+  const node_id* const adj = g.adjacency().data();
+  level* const L = lv.data();
+  node_id* const Q = queue.data();
+  // Software prefetch along the queue: BFS over a spatial graph is bound by memory latency (the wavefront
+  // visits scattered adjacency runs), and the queue says which runs come next: the offsets of the node
+  // `far` slots ahead, the adjacency run of the node `near` slots ahead. The inner loop is branch-free:
+  // every level already assigned is <= next, so lv[v] = min(lv[v], next) assigns exactly the unreached.
+  constexpr std::size_t far = 32, near = 16;
   while (head < tail) {
-    const node_id u = queue[head++];
-    const level next = lv[u] + 1;
-    for (std::uint32_t k = off[u]; k < off[u + 1]; ++k) {
+    if (head + far < tail) detail::prefetch(off + Q[head + far]);
+    if (head + near < tail) detail::prefetch(adj + off[Q[head + near]]);
+    const node_id u = Q[head++];
+    const level next = L[u] + 1;
+    const std::uint32_t b = off[u], e = off[u + 1];
+    for (std::uint32_t k = b; k < e; ++k) {
       const node_id v = adj[k];
-      if (lv[v] == unreached && !is_dead(v)) { lv[v] = next; queue[tail++] = v; }
+      const level old = L[v];
+      L[v] = old < next ? old : next;
+      Q[tail] = v;
+      tail += (old == unreached);
     }
   }
+  for (std::size_t v = 0; v < nd; ++v)
+    if (dead[v]) lv[v] = unreached;
   return lv;
 }
 

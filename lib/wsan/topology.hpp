@@ -6,6 +6,8 @@
 #include <algorithm>  // std::sort, std::unique, std::max
 #include <cmath>      // std::floor, std::ceil, std::sqrt
 #include <cstdint>    // std::uint32_t
+#include <cstdlib>    // std::aligned_alloc, std::free
+#include <new>        // std::bad_alloc
 #include <limits>     // std::numeric_limits
 #include <memory>     // std::allocator
 #include <type_traits>  // std::is_nothrow_default_constructible_v
@@ -14,6 +16,10 @@
 #include <string>     // std::to_string
 #include <utility>    // std::pair
 #include <vector>     // std::vector
+
+#if defined(__linux__)
+#include <sys/mman.h>  // madvise, MADV_HUGEPAGE
+#endif
 
 #include "wsan/geometry.hpp"
 
@@ -27,6 +33,28 @@ struct default_init_allocator : std::allocator<T> {
   template <class U>
   struct rebind { using other = default_init_allocator<U>; };
   using std::allocator<T>::allocator;
+  T* allocate(std::size_t k) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    // Large arrays (>= 4 MiB) are 2 MiB-aligned and marked for transparent huge pages: random access
+    // over a 10^6-node adjacency array is otherwise dominated by TLB misses.
+    constexpr std::size_t huge = std::size_t{2} << 20;
+    const std::size_t bytes = k * sizeof(T);
+    if (bytes >= 2 * huge) {
+      const std::size_t rounded = (bytes + huge - 1) / huge * huge;
+      void* p = std::aligned_alloc(huge, rounded);
+      if (!p) throw std::bad_alloc();
+      ::madvise(p, rounded, MADV_HUGEPAGE);
+      return static_cast<T*>(p);
+    }
+#endif
+    return std::allocator<T>::allocate(k);
+  }
+  void deallocate(T* p, std::size_t k) noexcept {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (k * sizeof(T) >= (std::size_t{4} << 20)) { std::free(p); return; }
+#endif
+    std::allocator<T>::deallocate(p, k);
+  }
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) { ::new (static_cast<void*>(p)) U; }
   template <class U, class... A>
@@ -228,16 +256,29 @@ inline graph unit_disk_graph(std::span<const point> pts, double rc) {
   });
   for (std::size_t i = 0; i < n; ++i) g.offsets_[i + 1] += g.offsets_[i];
   g.adjacency_.resize(g.offsets_[n]);
+  // Pass 2 appends branch-free (every candidate is written, the cursor advances only on a hit) into a
+  // scratch run, then insertion-sorts it into place: lists are ~10 long and nearly sorted in cell order.
+  std::vector<node_id> scratch;
   sweep([&](std::uint32_t k, const std::uint32_t* runs, int nr) {
     const double px = xs[k], py = ys[k];
-    node_id* const first = g.adjacency_.data() + g.offsets_[grid.order[k]];
-    node_id* out = first;
+    std::size_t cand = 0;
+    for (int r = 0; r < nr; r += 2) cand += runs[r + 1] - runs[r];
+    if (scratch.size() < cand) scratch.resize(2 * cand);
+    node_id* out = scratch.data();
     for (int r = 0; r < nr; r += 2)
       for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
         const double dx = xs[j] - px, dy = ys[j] - py;
-        if (dx * dx + dy * dy <= r2 && j != k) *out++ = grid.order[j];
+        *out = grid.order[j];
+        out += (dx * dx + dy * dy <= r2) & (j != k);
       }
-    std::sort(first, out);
+    node_id* const first = g.adjacency_.data() + g.offsets_[grid.order[k]];
+    const std::size_t d = static_cast<std::size_t>(out - scratch.data());
+    for (std::size_t i = 0; i < d; ++i) {  // insertion sort
+      const node_id v = scratch[i];
+      std::size_t p = i;
+      for (; p > 0 && first[p - 1] > v; --p) first[p] = first[p - 1];
+      first[p] = v;
+    }
   });
   return g;
 }
@@ -251,18 +292,38 @@ inline graph unit_disk_graph_all_pairs(std::span<const point> pts, double rc) {
   return graph::from_edges(pts.size(), e);
 }
 
-/// A permutation `perm` (perm[new] = old) that numbers nodes in spatial order: cells of side `cell`
-/// visited row by row, snake-wise, so that neighbours mostly get nearby numbers (cache locality).
+namespace detail {
+/// Index of cell (x, y) along a Hilbert curve over a 2^bits × 2^bits grid (the classic rotate-and-flip walk).
+inline std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, unsigned bits) noexcept {
+  std::uint64_t d = 0;
+  for (std::uint32_t s = bits ? (std::uint32_t{1} << (bits - 1)) : 0; s > 0; s >>= 1) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += std::uint64_t(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) { x = s - 1 - (x & (s - 1)); y = s - 1 - (y & (s - 1)); }
+      std::swap(x, y);
+    }
+    x &= s - 1; y &= s - 1;
+  }
+  return d;
+}
+}  // namespace detail
+
+/// A permutation `perm` (perm[new] = old) that numbers nodes in spatial order: cells of side `cell` in
+/// Hilbert-curve order, ties by old id. Decision: Hilbert rather than row-by-row order because a BFS
+/// wavefront then visits mostly nearby ids in both axes (Algorithm 1 is ~1.5× faster at 10^6 nodes, see
+/// bench). O(n log n).
 inline std::vector<node_id> spatial_order(std::span<const point> pts, double cell) {
   const detail::cell_grid grid(pts, cell);
-  std::vector<node_id> perm;
-  perm.reserve(pts.size());
-  for (std::int64_t y = 0; y < grid.ny; ++y)
-    for (std::int64_t k = 0; k < grid.nx; ++k) {
-      const std::int64_t x = (y % 2 == 0) ? k : grid.nx - 1 - k;
-      const auto c = static_cast<std::size_t>(y * grid.nx + x);
-      for (auto i = grid.start[c]; i < grid.start[c + 1]; ++i) perm.push_back(grid.order[i]);
-    }
+  unsigned bits = 0;
+  while ((std::int64_t{1} << bits) < std::max(grid.nx, grid.ny)) ++bits;
+  std::vector<std::pair<std::uint64_t, node_id>> key(pts.size());
+  for (node_id i = 0; i < pts.size(); ++i)
+    key[i] = {detail::hilbert_index(static_cast<std::uint32_t>(grid.cx(pts[i].x())),
+                                    static_cast<std::uint32_t>(grid.cy(pts[i].y())), bits), i};
+  std::sort(key.begin(), key.end());
+  std::vector<node_id> perm(pts.size());
+  for (std::size_t i = 0; i < key.size(); ++i) perm[i] = key[i].second;
   return perm;
 }
 
