@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <queue>
 #include <tuple>
 
 #include "wsan/run/event_sim.hpp"
@@ -216,4 +219,101 @@ TEST(EventSimulator, RejectsImpossibleParameters) {
   EXPECT_THROW(sim(g, p, {delay_model::exponential(0), 0, 1}, obs), std::invalid_argument);
   EXPECT_THROW(sim(g, p, {delay_model::fixed(1), 1.0, 1}, obs), std::invalid_argument);
   EXPECT_THROW(sim(g, p, {delay_model::fixed(-1), 0, 1}, obs), std::invalid_argument);
+}
+
+TEST(EventSimulator, RejectsBadTimes) {
+  const auto g = path(2);
+  flood_program p;
+  null_observer obs;
+  event_simulator<flood_program> d(g, p, {delay_model::fixed(1), 0, 1}, obs);
+  EXPECT_THROW(d.crash_at(0, -1), std::invalid_argument);
+  EXPECT_THROW(d.crash_at(0, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(d.crash_at(7, 1), std::out_of_range);
+  EXPECT_THROW(d.set_start_time(0, std::numeric_limits<double>::infinity()), std::invalid_argument);
+  d.step();
+  EXPECT_THROW(d.set_start_time(0, 1), std::logic_error);
+}
+
+TEST(EventQueue, PopsInTimeThenPushOrder) {
+  rng r(42);
+  detail::event_queue<std::uint64_t> q;
+  std::vector<std::pair<double, std::uint64_t>> ref;  // (time, seq) still pending
+  double now = 0;
+  for (int round = 0; round < 2000; ++round) {
+    const int pushes = int(r.below(4));
+    for (int k = 0; k < pushes; ++k) {
+      const double t = now + double(r.below(3)) * 0.5;  // many exact ties, including zero delay
+      if (r.below(2) == 0) {
+        ref.emplace_back(t, q.pushed());
+        q.push(t, q.pushed());
+      } else {  // a reserved block, pushed in reverse
+        const auto s0 = q.reserve(3);
+        for (int j = 2; j >= 0; --j) { ref.emplace_back(t + j, s0 + j); q.push_at(t + j, s0 + j, s0 + j); }
+      }
+    }
+    if (!q.empty()) {
+      const auto it = std::min_element(ref.begin(), ref.end());
+      double t = -1;
+      ASSERT_EQ(q.top_time(), it->first);
+      ASSERT_EQ(q.pop(t), it->second) << "round " << round;
+      EXPECT_EQ(t, it->first);
+      now = t;
+      ref.erase(it);
+    }
+  }
+  EXPECT_EQ(q.size(), ref.size());
+}
+
+namespace {
+/// Reference semantics for broadcast-only programs: one heap entry per message copy, sequence numbers
+/// in neighbour order, RNG drawn copy by copy (loss first, then delay). The simulator's broadcast
+/// streams must reproduce exactly this order.
+std::vector<std::tuple<double, node_id, node_id, std::uint32_t>> reference_trace(const graph& g, const flood_program& p,
+                                                                                 const async_options& o) {
+  struct ev { double t; std::uint64_t seq; bool start; node_id from, to; flood_program::message m; };
+  auto later = [](const ev& a, const ev& b) { return a.t != b.t ? a.t > b.t : a.seq > b.seq; };
+  std::priority_queue<ev, std::vector<ev>, decltype(later)> q(later);
+  std::uint64_t seq = 0;
+  rng r(o.seed);
+  std::vector<flood_program::state> st(g.num_nodes());
+  for (node_id v = 0; v < g.num_nodes(); ++v) q.push({0, seq++, true, v, v, {}});
+  std::vector<std::tuple<double, node_id, node_id, std::uint32_t>> out;
+  std::vector<effect<flood_program::message>> box;
+  while (!q.empty()) {
+    const ev e = q.top();
+    q.pop();
+    box.clear();
+    context<flood_program::message> ctx(e.to, box);
+    if (e.start) p.on_start(st[e.to], ctx);
+    else { out.emplace_back(e.t, e.from, e.to, e.m.hops); p.on_message(st[e.to], e.from, e.m, ctx); }
+    for (const auto& f : box) {
+      if (f.kind != effect_kind::broadcast && f.kind != effect_kind::send) continue;
+      auto copy_to = [&](node_id u) {
+        if (o.loss > 0 && r.bernoulli(o.loss)) return;
+        q.push({e.t + o.delay.sample(r), seq++, false, e.to, u, f.msg});
+      };
+      if (f.kind == effect_kind::broadcast) for (node_id u : g.neighbours(e.to)) copy_to(u);
+      else if (g.adjacent(e.to, f.to)) copy_to(f.to);
+    }
+  }
+  return out;
+}
+}  // namespace
+
+TEST(EventSimulator, BroadcastStreamsKeepThePerCopyOrder) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    SCOPED_TRACE("seed=" + std::to_string(seed));
+    rng r(seed);
+    std::vector<point> pts;
+    for (int i = 0; i < 60; ++i) pts.emplace_back(r.uniform(0, 6), r.uniform(0, 6));
+    const auto g = unit_disk_graph(pts, 1.6);
+    flood_program p;
+    for (const async_options o : {async_options{delay_model::exponential(1), 0, seed}, async_options{delay_model::fixed(1), 0.2, seed},
+                                  async_options{delay_model::uniform(0, 2), 0.05, seed}}) {
+      trace_observer obs(g.num_nodes());
+      event_simulator<flood_program, trace_observer> d(g, p, o, obs);
+      d.run();
+      EXPECT_EQ(obs.deliveries_seen, reference_trace(g, p, o)) << o.delay.describe();
+    }
+  }
 }

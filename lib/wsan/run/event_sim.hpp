@@ -9,13 +9,14 @@
 
 #include <algorithm>  // std::max
 #include <cmath>      // std::isfinite
-#include <queue>      // std::priority_queue
 #include <stdexcept>  // std::invalid_argument
 #include <string>     // std::string
 #include <vector>     // std::vector
 
+#include "wsan/level_assignment.hpp"  // detail::prefetch
 #include "wsan/random.hpp"
 #include "wsan/run/driver_common.hpp"
+#include "wsan/run/event_queue.hpp"
 
 namespace wsan {
 
@@ -72,20 +73,34 @@ public:
   }
 
   /// Node v runs on_start at time t (>= 0) instead of 0. Call before the first step.
-  void set_start_time(node_id v, double t) { start_.at(v) = t; }
-  /// Node v crashes at time t.
-  void crash_at(node_id v, double t) { push({t, 0, event_kind::crash, v, v, 0, 0, {}}); }
+  void set_start_time(node_id v, double t) {
+    check_time(t, "set_start_time");
+    if (started_) throw std::logic_error("set_start_time: the simulation has already started");
+    start_.at(v) = t;
+  }
+  /// Node v crashes at time t (>= 0).
+  void crash_at(node_id v, double t) {
+    check_time(t, "crash_at");
+    if (v >= this->g_->num_nodes()) throw std::out_of_range("crash_at: no node " + std::to_string(v));
+    queue_.push(t, {event_kind::crash, v, v, 0, 0, {}});
+  }
 
   double now() const { return now_; }
   bool quiescent() const { return started_ && queue_.empty(); }
+  /// Entries in the event heap (one per pending broadcast stream, send, timer or crash).
+  std::size_t pending() const { return queue_.size(); }
 
   /// Processes one event; false when there is none left.
   bool step() {
     start_once();
     if (queue_.empty()) return false;
-    event e = queue_.top();
-    queue_.pop();
-    now_ = e.time;
+    double t = 0;
+    const event e = queue_.pop(t);
+    if (e.stream != no_stream) {  // advanced after the handler, so these misses overlap it
+      detail::prefetch(&streams_[e.stream]);
+      detail::prefetch(e.hint);
+    }
+    now_ = t;
     this->obs_->on_time(now_);
     ++steps_;
     switch (e.kind) {
@@ -123,6 +138,7 @@ public:
         break;
       case event_kind::crash: this->kill(e.to); break;
     }
+    if (e.stream != no_stream) advance_stream(e.stream);
     return true;
   }
 
@@ -136,7 +152,7 @@ public:
   /// Runs every event with time <= t.
   run_result run_until(double t) {
     start_once();
-    while (!queue_.empty() && queue_.top().time <= t) step();
+    while (!queue_.empty() && queue_.top_time() <= t) step();
     return result();
   }
 
@@ -150,34 +166,106 @@ public:
   }
 
 private:
+  static void check_time(double t, const char* what) {
+    if (!(t >= 0) || !std::isfinite(t)) throw std::invalid_argument(std::string(what) + ": time must be finite and >= 0, got " + std::to_string(t));
+  }
+
   enum class event_kind : std::uint8_t { start, deliver, timer, crash };
-  struct event {
-    double time;
-    std::uint64_t seq;
+  static constexpr std::uint32_t no_stream = ~std::uint32_t{0};
+  struct event {  // the time and the (time, seq) order are kept by the queue
     event_kind kind;
     node_id from, to;
     timer_id timer;
     std::uint64_t gen;
     message msg;
-  };
-  struct later {
-    bool operator()(const event& x, const event& y) const { return x.time != y.time ? x.time > y.time : x.seq > y.seq; }
+    std::uint32_t stream = no_stream;  ///< the stream this event is the head of, if any
+    const void* hint = nullptr;        ///< the stream's next copy (prefetched when this event is popped)
   };
 
-  void push(event e) {
-    e.seq = seq_++;
-    queue_.push(e);
+  // A stream holds the events of one broadcast (one copy per neighbour) or the n start events, sorted by
+  // (time, seq); only its earliest pending event sits in the heap. Every copy keeps the sequence number
+  // it would have had as a separate event, so the order of events is exactly that of one heap entry per
+  // copy, with a heap 1/degree the size (which is what bounds the simulator's speed).
+  struct copy {
+    double time;
+    std::uint64_t seq;
+    node_id to;
+  };
+  struct stream {
+    event_kind kind = event_kind::deliver;  ///< what each copy is: deliver or start
+    node_id from = 0;
+    message msg{};
+    std::vector<copy> copies;
+    std::size_t next = 0;
+  };
+
+  /// Sorts the stream's copies, assigns them the next sequence numbers in their given order, and
+  /// queues the first.
+  void open_stream(std::uint32_t id) {
+    stream& s = streams_[id];
+    const std::uint64_t s0 = queue_.reserve(s.copies.size());
+    for (std::size_t i = 0; i < s.copies.size(); ++i) s.copies[i].seq = s0 + i;
+    std::sort(s.copies.begin(), s.copies.end(),
+              [](const copy& x, const copy& y) { return x.time != y.time ? x.time < y.time : x.seq < y.seq; });
+    s.next = 0;
+    if (s.copies.empty()) { free_streams_.push_back(id); return; }
+    push_head(id);
+  }
+  void push_head(std::uint32_t id) {
+    const stream& s = streams_[id];
+    const copy& c = s.copies[s.next];
+    const void* hint = s.next + 1 < s.copies.size() ? &s.copies[s.next + 1] : nullptr;
+    queue_.push_at(c.time, c.seq, {s.kind, s.kind == event_kind::start ? c.to : s.from, c.to, 0, 0, s.msg, id, hint});
+  }
+  std::uint32_t new_stream() {
+    if (!free_streams_.empty()) {
+      const std::uint32_t id = free_streams_.back();
+      free_streams_.pop_back();
+      streams_[id].copies.clear();
+      return id;
+    }
+    streams_.emplace_back();
+    return static_cast<std::uint32_t>(streams_.size() - 1);
+  }
+  /// The stream's head was processed: queue its next copy (its record was prefetched when the head was
+  /// popped, so the miss overlaps the handler), or free the stream.
+  void advance_stream(std::uint32_t id) {
+    stream& s = streams_[id];
+    if (++s.next < s.copies.size()) push_head(id);
+    else free_streams_.push_back(id);
   }
 
   void start_once() {
     if (started_) return;
     started_ = true;
-    for (node_id v = 0; v < this->g_->num_nodes(); ++v) push({start_[v], 0, event_kind::start, v, v, 0, 0, {}});
+    const std::uint32_t id = new_stream();
+    stream& s = streams_[id];
+    s.kind = event_kind::start;
+    for (node_id v = 0; v < this->g_->num_nodes(); ++v) s.copies.push_back({start_[v], 0, v});
+    open_stream(id);
   }
 
+  /// One copy: lost with probability `loss`, else delayed by a sample of the delay model (RNG draws in
+  /// this order, copy by copy in neighbour order).
+  bool sample_copy(node_id from, node_id to, const message& m, double& when) {
+    if (opt_.loss > 0 && rng_.bernoulli(opt_.loss)) { this->obs_->on_drop(from, to, m); return false; }
+    when = now_ + opt_.delay.sample(rng_);
+    return true;
+  }
   void transmit(node_id from, node_id to, const message& m) {
-    if (opt_.loss > 0 && rng_.bernoulli(opt_.loss)) { this->obs_->on_drop(from, to, m); return; }
-    push({now_ + opt_.delay.sample(rng_), 0, event_kind::deliver, from, to, 0, 0, m});
+    double when = 0;
+    if (sample_copy(from, to, m, when)) queue_.push(when, {event_kind::deliver, from, to, 0, 0, m});
+  }
+  void broadcast(node_id from, const message& m) {
+    const std::uint32_t id = new_stream();
+    stream& s = streams_[id];
+    s.kind = event_kind::deliver;
+    s.from = from;
+    s.msg = m;
+    double when = 0;
+    for (node_id u : this->g_->neighbours(from))
+      if (sample_copy(from, u, m, when)) streams_[id].copies.push_back({when, 0, u});
+    open_stream(id);
   }
 
   void flush(node_id v) {
@@ -185,7 +273,7 @@ private:
       this->note_effect(v, e);
       switch (e.kind) {
         case effect_kind::broadcast:
-          for (node_id u : this->g_->neighbours(v)) transmit(v, u, e.msg);
+          broadcast(v, e.msg);
           break;
         case effect_kind::send:
           if (this->g_->adjacent(v, e.to)) transmit(v, e.to, e.msg);
@@ -193,7 +281,7 @@ private:
           break;
         case effect_kind::set_timer: {
           const auto gen = this->arm_timer(v, e.timer);
-          push({now_ + std::max(0.0, e.value), 0, event_kind::timer, v, v, e.timer, gen, {}});
+          queue_.push(now_ + std::max(0.0, e.value), {event_kind::timer, v, v, e.timer, gen, {}});
           break;
         }
         case effect_kind::cancel_timer: this->disarm_timer(v, e.timer); break;
@@ -205,8 +293,10 @@ private:
   async_options opt_;
   rng rng_;
   std::vector<double> start_;
-  std::priority_queue<event, std::vector<event>, later> queue_;
-  std::uint64_t seq_ = 0, steps_ = 0, deliveries_ = 0;
+  detail::event_queue<event> queue_;
+  std::vector<stream> streams_;
+  std::vector<std::uint32_t> free_streams_;
+  std::uint64_t steps_ = 0, deliveries_ = 0;
   double now_ = 0, last_ = 0;
   bool started_ = false;
 };
