@@ -8,6 +8,7 @@
 #include <string>
 
 #include "wsan/deployment.hpp"
+#include "wsan/version.hpp"
 #include "wsan/level_assignment.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/observer.hpp"
@@ -64,11 +65,15 @@ int run_deploy(const deploy_args& a) {
   if (a.rc <= 0) throw usage_error("--rc must be > 0");
   if (a.ra != 0 && a.ra < 2 * a.rc) throw usage_error("--ra must be >= 2*rc (Assumption 4)");
   std::vector<point> pts;
+  std::size_t attempts = 1;
   double spacing = a.spacing;
   switch (l) {
     case layout::uniform:
-      pts = a.connected ? deploy_connected(a.nodes, a.width, a.height, a.rc, rng::derive(a.seed, 0))
+      pts = a.connected ? deploy_uniform_connected(a.nodes, a.width, a.height, a.rc, rng::derive(a.seed, 0), 1000, &attempts)
                         : deploy_uniform(a.nodes, a.width, a.height, rng::derive(a.seed, 0));
+      break;
+    case layout::grown:
+      pts = deploy_connected(a.nodes, a.width, a.height, a.rc, rng::derive(a.seed, 0));
       break;
     case layout::grid:
       if (spacing <= 0) spacing = spacing_for(l, a.nodes, a.width, a.height);
@@ -102,13 +107,15 @@ int run_deploy(const deploy_args& a) {
       w.ugvs.push_back({"u" + std::to_string(u + 1), p, 0, no_node});
     }
   }
-  nlohmann::json meta{{"generator", "wsan deploy"}, {"layout", a.layout}, {"seed", a.seed}};
+  nlohmann::json meta{{"generator", "wsan deploy"}, {"layout", a.layout}, {"seed", a.seed},
+                      {"meta", {{"wsan_version", WSAN_VERSION}, {"nodes_requested", a.nodes}, {"connected", a.connected},
+                                {"attempts", attempts}, {"spacing", spacing}}}};
   save_scenario(a.out, w, meta);
   std::vector<std::uint32_t> comp;
   std::cout << "nodes=" << w.num_nodes() << "\nedges=" << w.comm.num_edges() << "\nmean_degree=" << w.comm.mean_degree()
             << "\ndensity=" << w.density() << "\ncomponents=" << connected_components(w.comm, comp)
-            << "\ntargets=" << w.targets.size() << "\nugvs=" << w.ugvs.size() << "\nlayout=" << a.layout;
-  if (l != layout::uniform) std::cout << "\nspacing=" << spacing;
+            << "\ntargets=" << w.targets.size() << "\nugvs=" << w.ugvs.size() << "\nlayout=" << a.layout << "\nattempts=" << attempts;
+  if (l == layout::grid || l == layout::triangular) std::cout << "\nspacing=" << spacing;
   std::cout << "\nseed=" << a.seed << "\nout=" << a.out << "\n";
   return 0;
 }
@@ -200,9 +207,9 @@ int main(int argc, char** argv) {
   deploy->add_option("--rc", da.rc, "Communication radius r_c")->capture_default_str()->check(CLI::PositiveNumber);
   deploy->add_option("--ra", da.ra, "Actuation range r_a (default 2 r_c; must be >= 2 r_c)");
   deploy->add_option("--rs", da.rs, "Sensing radius r_s (default r_c/sqrt(3))");
-  deploy->add_option("--layout", da.layout, "uniform | grid | triangular")->capture_default_str()->check(CLI::IsMember({"uniform", "grid", "triangular"}));
+  deploy->add_option("--layout", da.layout, "uniform | grid | triangular | grown (each node within r_c of an earlier one)")->capture_default_str()->check(CLI::IsMember({"uniform", "grid", "triangular", "grown"}));
   deploy->add_option("--spacing", da.spacing, "Grid/lattice spacing (default: from --nodes)");
-  deploy->add_flag("--connected", da.connected, "Uniform layout grown so that the unit-disk graph is connected");
+  deploy->add_flag("--connected", da.connected, "Uniform layout: redraw (up to 1000 times) until the unit-disk graph is connected");
   deploy->add_option("--targets", da.targets, "Number of random target (level-0) nodes")->capture_default_str();
   deploy->add_option("--ugvs", da.ugvs, "Number of UGVs, each placed near a node connected to a target")->capture_default_str();
   deploy->add_option("--seed", da.seed, "Random seed")->capture_default_str();

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(wsan_unit_tests
   test_topology.cpp test_deployment.cpp test_scenario.cpp test_drivers.cpp test_level_assignment.cpp test_boost_graph.cpp)
 target_link_libraries(wsan_unit_tests PRIVATE wsan::wsan GTest::gtest_main wsan_project_options)
+target_compile_definitions(wsan_unit_tests PRIVATE WSAN_CMAKE_VERSION="${PROJECT_VERSION}")
 gtest_discover_tests(wsan_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 if(TARGET wsan_cli)

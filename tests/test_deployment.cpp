@@ -3,6 +3,7 @@
 #include <set>
 
 #include "wsan/deployment.hpp"
+#include "wsan/version.hpp"
 
 using namespace wsan;
 
@@ -63,6 +64,25 @@ TEST(Deployment, ConnectedGrowthIsConnected) {
   }
 }
 
+TEST(Deployment, UniformConditionedOnConnectivity) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    std::size_t attempts = 0;
+    const auto pts = deploy_uniform_connected(400, 800, 600, 60, seed, 1000, &attempts);
+    std::vector<std::uint32_t> c;
+    EXPECT_EQ(connected_components(unit_disk_graph(pts, 60), c), 1u) << "seed=" << seed;
+    EXPECT_GE(attempts, 1u);
+    // The accepted deployment is exactly the attempt-th uniform draw: the distribution stays uniform.
+    EXPECT_EQ(pts, deploy_uniform(400, 800, 600, rng::derive(seed, attempts - 1)));
+    EXPECT_EQ(pts, deploy_uniform_connected(400, 800, 600, 60, seed));
+  }
+  try {
+    deploy_uniform_connected(400, 800, 600, 5, 1, 3);
+    FAIL() << "a hopelessly sparse field must be reported";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("3 attempts"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Deployment, ChooseNodesIsDistinctAndValidated) {
   const auto ids = choose_nodes(50, 20, 9);
   EXPECT_EQ(std::set<node_id>(ids.begin(), ids.end()).size(), 20u);
@@ -70,3 +90,5 @@ TEST(Deployment, ChooseNodesIsDistinctAndValidated) {
   EXPECT_THROW(deploy_uniform(3, 0, 1, 1), std::invalid_argument);
   EXPECT_THROW(parse_layout("hexagonal"), std::invalid_argument);
 }
+
+TEST(Version, HeaderMatchesTheCMakeProject) { EXPECT_STREQ(WSAN_VERSION, WSAN_CMAKE_VERSION); }

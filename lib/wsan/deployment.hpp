@@ -16,13 +16,16 @@
 
 namespace wsan {
 
-enum class layout { uniform, grid, triangular };
+/// uniform: i.i.d. uniform in the field; grid; triangular (the equilateral-triangle network of Ch. 7);
+/// grown: each node uniform within the growth step of an earlier one (connected by construction, clumped).
+enum class layout { uniform, grid, triangular, grown };
 
 inline const char* to_string(layout l) {
   switch (l) {
     case layout::uniform: return "uniform";
     case layout::grid: return "grid";
     case layout::triangular: return "triangular";
+    case layout::grown: return "grown";
   }
   return "?";
 }
@@ -31,7 +34,8 @@ inline layout parse_layout(const std::string& s) {
   if (s == "uniform") return layout::uniform;
   if (s == "grid") return layout::grid;
   if (s == "triangular") return layout::triangular;
-  throw std::invalid_argument("unknown layout \"" + s + "\" (expected uniform, grid or triangular)");
+  if (s == "grown") return layout::grown;
+  throw std::invalid_argument("unknown layout \"" + s + "\" (expected uniform, grid, triangular or grown)");
 }
 
 namespace detail {
@@ -109,6 +113,29 @@ inline std::vector<point> deploy_connected(std::size_t n, double w, double h, do
     pts.push_back(p);
   }
   return pts;
+}
+
+/// A uniform deployment conditioned on a connected unit-disk graph (radius rc), by rejection: attempt k
+/// uses seed rng::derive(seed, k). Decision: rejection rather than growth, because the seed's random
+/// networks are uniform deployments and conditioning keeps that distribution (growth clumps the nodes).
+/// Throws std::runtime_error naming the parameters when no attempt out of `max_attempts` is connected.
+/// `attempts` (optional) receives the number of deployments drawn.
+inline std::vector<point> deploy_uniform_connected(std::size_t n, double w, double h, double rc, std::uint64_t seed,
+                                                   std::size_t max_attempts = 1000, std::size_t* attempts = nullptr) {
+  if (!(rc > 0) || !std::isfinite(rc)) throw std::invalid_argument("rc must be finite and > 0");
+  if (max_attempts == 0) throw std::invalid_argument("max_attempts must be >= 1");
+  std::vector<std::uint32_t> comp;
+  for (std::size_t k = 0; k < max_attempts; ++k) {
+    auto pts = deploy_uniform(n, w, h, rng::derive(seed, k));
+    if (n <= 1 || connected_components(unit_disk_graph(pts, rc), comp) == 1) {
+      if (attempts) *attempts = k + 1;
+      return pts;
+    }
+  }
+  throw std::runtime_error("no connected uniform deployment of " + std::to_string(n) + " nodes in " + std::to_string(w) + "x" +
+                           std::to_string(h) + " with rc=" + std::to_string(rc) + " in " + std::to_string(max_attempts) +
+                           " attempts: raise rc or the number of nodes (density n*pi*rc^2/area = " +
+                           std::to_string(double(n) * 3.14159265358979323846 * rc * rc / (w * h)) + ")");
 }
 
 /// `k` distinct node ids chosen uniformly from 0..n-1 (partial Fisher–Yates), in ascending order.
