@@ -32,6 +32,10 @@ check "levels async matches centralized" grep -q "^matches_centralized=true" asy
 check "levels async is seeded" bash -c "[[ -s async.txt ]] && '$wsan' levels --scenario s.json --driver async --seed 9 --delay exponential:1 | cmp -s - async.txt"
 check "levels centralized" bash -c "'$wsan' levels --scenario s.json --driver centralized | grep -q '^messages=0'"
 check "triangular lattice levels" bash -c "'$wsan' levels --scenario tri.json | grep -q '^unreached=0'"
+check "rounds: one broadcast per node on a connected network (Claim 4)" bash -c "'$wsan' levels --scenario tri.json | grep -qx 'messages_per_node=1'"
+check "deploy --connected is connected and records its attempts" bash -c "'$wsan' deploy --nodes 400 --rc 50 --connected --seed 3 --out conn.json | grep -qx components=1 && grep -q '\"attempts\"' conn.json"
+check "deploy --connected reports a hopeless density" expect_exit 1 "no connected uniform deployment" "$wsan" deploy --nodes 50 --rc 5 --connected --out never.json
+check "deploy grown layout" bash -c "'$wsan' deploy --layout grown --nodes 200 --rc 40 --out grown.json | grep -qx components=1"
 
 # Bad input: a clear error naming the problem, a non-zero exit, and no half-written output.
 echo '{"width":10,"height":10,"rc":3,"ra":4,"nodes":[{"id":0,"x":1,"y":1}],"targets":[0]}' >bad_ra.json

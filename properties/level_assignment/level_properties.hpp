@@ -75,7 +75,7 @@ void rounds_one_broadcast_per_node(const network_case& c) {
 }
 
 /// Claim 4 (§4.1.1.2): in any asynchronous run, at most k + (n-k)² broadcasts in all; more precisely a
-/// target broadcasts once and a non-target at most n-k times.
+/// target broadcasts once, a non-target at distance d at most n-k-d+1 times, an unreached node never.
 template <class Program>
 void async_broadcasts_within_bound(const network_case& c, const delay_model& delay, std::uint64_t seed) {
   const world w = c.build();
@@ -83,9 +83,11 @@ void async_broadcasts_within_bound(const network_case& c, const delay_model& del
   RC_ASSERT(r.quiescent);
   const std::uint64_t n = w.num_nodes(), k = w.targets.size();
   RC_ASSERT(r.count.messages() <= level_assignment_broadcast_bound(n, k));
-  for (node_id v = 0; v < n; ++v) {
+  for (node_id v = 0; v < n; ++v) {  // the sharper per-node bound of the proof: n - k - d(v) + 1
     const bool target = std::binary_search(w.targets.begin(), w.targets.end(), v);
-    RC_ASSERT(r.count.sent[v] <= (target ? 1u : n - k));
+    const level d = r.reference[v];
+    const std::uint64_t per_node = target ? 1u : d == unreached ? 0u : n - k - d + 1;
+    RC_ASSERT(r.count.sent[v] <= per_node);
   }
 }
 

@@ -1,6 +1,8 @@
 // Every property of proofs/level_assignment.md is shown to catch a deliberately broken Algorithm 2.
 // Each mutant differs from level_assignment_program in one line; each test expects RapidCheck to find a
-// counterexample (rc::check returns false), and for contrast that the real program passes the same check.
+// counterexample (the check returns false), and for contrast that the real program passes the same check.
+#include <rapidcheck/detail/TestListenerAdapter.h>
+
 #include "level_assignment/level_properties.hpp"
 
 using namespace wsan;
@@ -58,19 +60,33 @@ struct stutters {
   }
 };
 
+/// rc::check without the global failure record: a mutant's expected counterexample is printed here,
+/// and RapidCheck's "Some of your RapidCheck properties had failures" footer is not triggered by it.
+template <class Testable>
+bool quiet_check(const std::string& name, Testable&& t) {
+  struct silent : rc::detail::TestListenerAdapter {} listener;
+  rc::detail::TestMetadata meta;
+  meta.id = meta.description = name;
+  const auto result = rc::detail::checkTestable(std::forward<Testable>(t), meta, rc::detail::configuration().testParams, listener);
+  std::cerr << "- " << name << ": ";
+  rc::detail::printResultMessage(result, std::cerr);
+  std::cerr << "\n";
+  return result.template is<rc::detail::SuccessResult>();
+}
+
 template <class P>
-bool check_rounds_levels() { return rc::check("rounds levels", [](const network_case& c) { rounds_levels_equal_bfs<P>(c); }); }
+bool check_rounds_levels() { return quiet_check("rounds levels", [](const network_case& c) { rounds_levels_equal_bfs<P>(c); }); }
 template <class P>
 bool check_async_levels() {
-  return rc::check("async levels", [](const network_case& c, std::uint64_t seed) {
+  return quiet_check("async levels", [](const network_case& c, std::uint64_t seed) {
     async_levels_equal_bfs<P>(c, delay_model::uniform(0.1, 2.0), seed);
   });
 }
 template <class P>
-bool check_rounds_count() { return rc::check("rounds count", [](const network_case& c) { rounds_one_broadcast_per_node<P>(c); }); }
+bool check_rounds_count() { return quiet_check("rounds count", [](const network_case& c) { rounds_one_broadcast_per_node<P>(c); }); }
 template <class P>
 bool check_async_bound() {
-  return rc::check("async bound", [](const network_case& c, std::uint64_t seed) {
+  return quiet_check("async bound", [](const network_case& c, std::uint64_t seed) {
     async_broadcasts_within_bound<P>(c, delay_model::exponential(1.0), seed);
   });
 }
