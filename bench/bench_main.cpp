@@ -1,7 +1,8 @@
 // wsan_bench — speed of the foundation, as ratios against baselines measured in the same run.
 //   graph/N            unit-disk graph construction (spatial hashing), uniform nodes, mean degree ~10
 //   alg1/N             Algorithm 1 (multi-source BFS over wsan::graph, spatially numbered)
-//   alg1_random_ids/N  the same graph with ids shuffled: what spatial numbering buys
+//   alg1_scalar/N      the same with the portable kernel (alg1 uses AVX-512 where the CPU has it)
+//   alg1_random_ids/N  the same graph with ids in generation order: what spatial numbering buys
 //   bgl_adjlist/N      boost::breadth_first_search on boost::adjacency_list (same graph, same targets)
 //   bgl_csr/N          boost::breadth_first_search on boost::compressed_sparse_row_graph
 //   bgl_csr_deploy_order/N  the same on the graph with ids in generation order (no spatial numbering)
@@ -12,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include <boost/graph/breadth_first_search.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -65,9 +67,9 @@ void graph_build(benchmark::State& st) {
   st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
 }
 
-void alg1(benchmark::State& st, bool spatial) {
+void alg1(benchmark::State& st, bool spatial, detail::bfs_kernel kernel = detail::bfs_kernel::automatic) {
   const auto& in = cached(std::size_t(st.range(0)), spatial);
-  for (auto _ : st) benchmark::DoNotOptimize(centralized_levels(in.g, in.targets));
+  for (auto _ : st) benchmark::DoNotOptimize(centralized_levels(in.g, in.targets, {}, kernel));
   st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(in.g.num_nodes()));
 }
 
@@ -134,17 +136,28 @@ void alg2_async(benchmark::State& st) {
   st.SetItemsProcessed(std::int64_t(deliveries));
 }
 
-/// Records each run's time per iteration and items/s so that ratios can be printed at the end.
+/// Records each run's time per iteration and items/s so that ratios can be printed at the end; with
+/// --benchmark_repetitions=R the summary uses the median of the R repetitions.
 class ratio_reporter : public benchmark::ConsoleReporter {
 public:
+  std::map<std::string, std::vector<double>> seconds_runs, rate_runs;
   std::map<std::string, double> seconds, rate;
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& r : runs) {
       if (r.run_type != Run::RT_Iteration) continue;
-      seconds[r.benchmark_name()] = r.real_accumulated_time / double(r.iterations);
-      if (auto it = r.counters.find("items_per_second"); it != r.counters.end()) rate[r.benchmark_name()] = it->second;
+      const std::string name = r.run_name.str();  // without the repetition suffix
+      seconds[name] = median(seconds_runs[name], r.real_accumulated_time / double(r.iterations));
+      if (auto it = r.counters.find("items_per_second"); it != r.counters.end()) rate[name] = median(rate_runs[name], it->second);
     }
+  }
+
+private:
+  static double median(std::vector<double>& xs, double x) {
+    xs.push_back(x);
+    std::vector<double> s = xs;
+    std::sort(s.begin(), s.end());
+    return s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
   }
 };
 
@@ -166,6 +179,7 @@ double peak_memory_mib(std::size_t n) {
 
 BENCHMARK(graph_build)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(alg1, spatial_ids, true)->Name("alg1")->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(alg1, scalar_kernel, true, detail::bfs_kernel::scalar)->Name("alg1_scalar")->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(alg1, random_ids, false)->Name("alg1_random_ids")->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(bgl_adjlist)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(bgl_csr)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
@@ -191,6 +205,7 @@ int main(int argc, char** argv) {
     ratio(std::string("alg1/") + n, std::string("bgl_adjlist/") + n);
   }
   ratio("alg1_random_ids/1000000", "alg1/1000000");
+  ratio("alg1_scalar/1000000", "alg1/1000000");
   ratio("alg1/1000000", "bgl_csr_deploy_order/1000000");
   for (const auto& [name, r] : rep.rate)
     if (name.rfind("alg2", 0) == 0) std::printf("deliveries_per_second %-22s = %.3g\n", name.c_str(), r);

@@ -40,6 +40,26 @@ TEST(Algorithm1, UnreachedAndDeadNodes) {
   EXPECT_EQ(centralized_levels(g, t2, dead_target), (std::vector<level>{0, 1, 2, unreached, unreached, unreached}));
 }
 
+TEST(Algorithm1, ScalarAndSimdKernelsAgree) {
+#ifdef WSAN_HAVE_BFS_AVX512
+  if (!detail::cpu_has_avx512f()) GTEST_SKIP() << "this CPU has no AVX-512F: only the scalar kernel runs here";
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE("seed=" + std::to_string(seed));
+    // Mean degree from ~3 to ~40, so neighbour lists straddle the 16-lane width.
+    const double rc = 1.0 + 0.2 * double(seed);
+    const auto pts = deploy_uniform(4000, 100, 100, seed);
+    const auto g = unit_disk_graph(pts, rc);
+    const auto t = choose_nodes(g.num_nodes(), 1 + seed % 4, seed);
+    std::vector<char> dead(g.num_nodes(), 0);
+    for (node_id v = 0; v < dead.size(); v += 7 + node_id(seed)) dead[v] = 1;
+    for (const auto& d : {std::vector<char>{}, dead})
+      EXPECT_EQ(centralized_levels(g, t, d, detail::bfs_kernel::scalar), centralized_levels(g, t, d, detail::bfs_kernel::avx512));
+  }
+#else
+  GTEST_SKIP() << "built without the AVX-512 kernel";
+#endif
+}
+
 TEST(Algorithm1, MatchesBoostGraphBfsOnRandomUnitDiskGraphs) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     SCOPED_TRACE("seed=" + std::to_string(seed));

@@ -6,10 +6,16 @@
 //                (§4.1.1.2); exactly one per reached node under synchronous rounds (proofs/level_assignment.md).
 #pragma once
 
-#include <cstdint>  // std::uint32_t
-#include <limits>   // std::numeric_limits
-#include <span>     // std::span
-#include <vector>   // std::vector
+#include <algorithm>  // std::min
+#include <cstdint>    // std::uint32_t
+#include <limits>     // std::numeric_limits
+#include <span>       // std::span
+#include <stdexcept>  // std::runtime_error
+#include <vector>     // std::vector
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>  // AVX-512 intrinsics for detail::bfs_avx512 (compiled with a target attribute)
+#endif
 
 #include "wsan/program.hpp"
 #include "wsan/topology.hpp"
@@ -31,33 +37,22 @@ inline void prefetch(const void* p) noexcept {
 using level = std::uint32_t;
 inline constexpr level unreached = std::numeric_limits<level>::max();
 
-/// Algorithm 1. Levels of every node: 0 for targets, BFS hop distance to the nearest target otherwise.
-/// Nodes with dead[v] set neither get a level nor relay (pass an empty span when all are alive).
-/// Pre: targets < n. O(n + m).
-inline std::vector<level> centralized_levels(const graph& g, std::span<const node_id> targets,
-                                             std::span<const char> dead = {}) {
-  const std::size_t n = g.num_nodes();
-  std::vector<level> lv(n, unreached);
-  // Dead nodes are parked at level 0 during the search (so they are never enqueued) and reset at the end.
-  const std::size_t nd = std::min(dead.size(), n);
-  for (std::size_t v = 0; v < nd; ++v)
-    if (dead[v]) lv[v] = 0;
-  std::vector<node_id, detail::default_init_allocator<node_id>> queue(n + 1);  // +1: branch-free append slot
-  std::size_t head = 0, tail = 0;
-  for (node_id t : targets)
-    if (lv[t] == unreached) { lv[t] = 0; queue[tail++] = t; }
-  const std::uint32_t* const off = g.offsets().data();
-  const node_id* const adj = g.adjacency().data();
-  level* const L = lv.data();
-  node_id* const Q = queue.data();
-  // Software prefetch along the queue: BFS over a spatial graph is bound by memory latency (the wavefront
-  // visits scattered adjacency runs), and the queue says which runs come next: the offsets of the node
-  // `far` slots ahead, the adjacency run of the node `near` slots ahead. The inner loop is branch-free:
-  // every level already assigned is <= next, so lv[v] = min(lv[v], next) assigns exactly the unreached.
-  constexpr std::size_t far = 32, near = 16;
+namespace detail {
+
+// The BFS kernels of Algorithm 1. Pre: Q[0, tail) holds the sources (level 0 in L), every other node has
+// L = unreached or is parked at level 0 (dead); Q has room for n + 16 entries. Post: L holds the levels.
+// Software prefetch along the queue: BFS over a spatial graph is bound by memory latency (the wavefront
+// visits scattered adjacency runs), and the queue says which runs come next: the offsets of the node
+// `far` slots ahead, the adjacency run of the node `near` slots ahead.
+inline constexpr std::size_t bfs_prefetch_far = 32, bfs_prefetch_near = 16;
+
+/// Portable kernel. The relaxation is branch-free: every level already assigned is <= next (queue
+/// order), so lv[v] = min(lv[v], next) assigns exactly the unreached nodes.
+inline void bfs_scalar(const std::uint32_t* off, const node_id* adj, level* L, node_id* Q, std::size_t tail) {
+  std::size_t head = 0;
   while (head < tail) {
-    if (head + far < tail) detail::prefetch(off + Q[head + far]);
-    if (head + near < tail) detail::prefetch(adj + off[Q[head + near]]);
+    if (head + bfs_prefetch_far < tail) prefetch(off + Q[head + bfs_prefetch_far]);
+    if (head + bfs_prefetch_near < tail) prefetch(adj + off[Q[head + bfs_prefetch_near]]);
     const node_id u = Q[head++];
     const level next = L[u] + 1;
     const std::uint32_t b = off[u], e = off[u + 1];
@@ -69,6 +64,74 @@ inline std::vector<level> centralized_levels(const graph& g, std::span<const nod
       tail += (old == unreached);
     }
   }
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define WSAN_HAVE_BFS_AVX512 1
+/// AVX-512 kernel, 16 neighbours per step: gather their levels, scatter `next` to the unreached ones,
+/// compress-store them onto the queue. Same queue order as bfs_scalar, hence the same levels. Neighbour
+/// lists are duplicate-free (graph invariant), so the scatter has no conflicts. ~1.25× bfs_scalar at 10^6.
+__attribute__((target("avx512f"))) inline void bfs_avx512(const std::uint32_t* off, const node_id* adj, level* L,
+                                                          node_id* Q, std::size_t tail) {
+  std::size_t head = 0;
+  const __m512i unr = _mm512_set1_epi32(-1);
+  while (head < tail) {
+    if (head + bfs_prefetch_far < tail) prefetch(off + Q[head + bfs_prefetch_far]);
+    if (head + bfs_prefetch_near < tail) prefetch(adj + off[Q[head + bfs_prefetch_near]]);
+    const node_id u = Q[head++];
+    const __m512i next = _mm512_set1_epi32(static_cast<int>(L[u] + 1));
+    const std::uint32_t e = off[u + 1];
+    for (std::uint32_t k = off[u]; k < e; k += 16) {
+      const std::uint32_t cnt = e - k < 16 ? e - k : 16;
+      const auto live = static_cast<__mmask16>((1u << cnt) - 1);
+      const __m512i vs = _mm512_maskz_loadu_epi32(live, adj + k);
+      const __m512i old = _mm512_mask_i32gather_epi32(unr, live, vs, L, 4);
+      const __mmask16 fresh = _mm512_mask_cmpeq_epi32_mask(live, old, unr);
+      _mm512_mask_i32scatter_epi32(L, fresh, vs, next, 4);
+      _mm512_mask_compressstoreu_epi32(Q + tail, fresh, vs);
+      tail += static_cast<std::size_t>(__builtin_popcount(fresh));
+    }
+  }
+}
+
+inline bool cpu_has_avx512f() noexcept {
+  static const bool yes = __builtin_cpu_supports("avx512f");
+  return yes;
+}
+#endif
+
+enum class bfs_kernel { automatic, scalar, avx512 };
+
+}  // namespace detail
+
+/// Algorithm 1. Levels of every node: 0 for targets, BFS hop distance to the nearest target otherwise.
+/// Nodes with dead[v] set neither get a level nor relay (pass an empty span when all are alive).
+/// Pre: targets < n. O(n + m). Uses the AVX-512 kernel where the CPU has it (`kernel` forces one; asking
+/// for avx512 on a CPU without it throws std::runtime_error).
+inline std::vector<level> centralized_levels(const graph& g, std::span<const node_id> targets,
+                                             std::span<const char> dead = {},
+                                             detail::bfs_kernel kernel = detail::bfs_kernel::automatic) {
+  const std::size_t n = g.num_nodes();
+  std::vector<level> lv(n, unreached);
+  // Dead nodes are parked at level 0 during the search (so they are never enqueued) and reset at the end.
+  const std::size_t nd = std::min(dead.size(), n);
+  for (std::size_t v = 0; v < nd; ++v)
+    if (dead[v]) lv[v] = 0;
+  std::vector<node_id, detail::default_init_allocator<node_id>> queue(n + 16);  // slack: branch-free appends
+  std::size_t tail = 0;
+  for (node_id t : targets)
+    if (lv[t] == unreached) { lv[t] = 0; queue[tail++] = t; }
+  const std::uint32_t* const off = g.offsets().data();
+  const node_id* const adj = g.adjacency().data();
+#ifdef WSAN_HAVE_BFS_AVX512
+  const bool simd = kernel == detail::bfs_kernel::avx512 || (kernel == detail::bfs_kernel::automatic && detail::cpu_has_avx512f());
+  if (simd && !detail::cpu_has_avx512f()) throw std::runtime_error("centralized_levels: this CPU has no AVX-512F");
+  if (simd) detail::bfs_avx512(off, adj, lv.data(), queue.data(), tail);
+  else detail::bfs_scalar(off, adj, lv.data(), queue.data(), tail);
+#else
+  if (kernel == detail::bfs_kernel::avx512) throw std::runtime_error("centralized_levels: built without the AVX-512 kernel");
+  detail::bfs_scalar(off, adj, lv.data(), queue.data(), tail);
+#endif
   for (std::size_t v = 0; v < nd; ++v)
     if (dead[v]) lv[v] = unreached;
   return lv;
