@@ -6,6 +6,8 @@
 //   bgl_adjlist/N      boost::breadth_first_search on boost::adjacency_list (same graph, same targets)
 //   bgl_csr/N          boost::breadth_first_search on boost::compressed_sparse_row_graph
 //   bgl_csr_deploy_order/N  the same on the graph with ids in generation order (no spatial numbering)
+//   queue_calendar/N   the simulator's pending-event set (hold model, N pending) ...
+//   queue_std_heap/N   ... against std::priority_queue over (time, seq, payload)
 //   alg2_rounds/N      Algorithm 2 under the synchronous rounds driver (items = deliveries)
 //   alg2_async/N       Algorithm 2 under the event simulator, uniform(0.5,1.5) delays (items = deliveries)
 // Before the benchmarks, a child process forked at start-up deploys 10^6 nodes, builds the graph and runs
@@ -17,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <queue>
 #include <memory>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -136,6 +139,30 @@ void alg2_async(benchmark::State& st) {
   st.SetItemsProcessed(std::int64_t(deliveries));
 }
 
+/// Hold model for the pending-event set: N events pending, each op pops the least and pushes it again at
+/// +uniform(0.5, 1.5), a 40-byte payload (the simulator's event size). items = pop+push pairs.
+struct bench_payload { char bytes[40]; };
+void queue_calendar(benchmark::State& st) {
+  const std::size_t n = std::size_t(st.range(0));
+  detail::event_queue<bench_payload> q;
+  rng r(5);
+  for (std::size_t i = 0; i < n; ++i) q.push(r.uniform(0, 1), {});
+  double t = 0;
+  for (auto _ : st) { auto p = q.pop(t); q.push(t + r.uniform(0.5, 1.5), p); }
+  st.SetItemsProcessed(std::int64_t(st.iterations()));
+}
+void queue_std_heap(benchmark::State& st) {
+  struct ev { double t; std::uint64_t seq; bench_payload p; };
+  auto later = [](const ev& a, const ev& b) { return a.t != b.t ? a.t > b.t : a.seq > b.seq; };
+  std::priority_queue<ev, std::vector<ev>, decltype(later)> q(later);
+  const std::size_t n = std::size_t(st.range(0));
+  rng r(5);
+  std::uint64_t seq = 0;
+  for (std::size_t i = 0; i < n; ++i) q.push({r.uniform(0, 1), seq++, {}});
+  for (auto _ : st) { ev e = q.top(); q.pop(); e.t += r.uniform(0.5, 1.5); e.seq = seq++; q.push(e); }
+  st.SetItemsProcessed(std::int64_t(st.iterations()));
+}
+
 /// Records each run's time per iteration and items/s so that ratios can be printed at the end; with
 /// --benchmark_repetitions=R the summary uses the median of the R repetitions.
 class ratio_reporter : public benchmark::ConsoleReporter {
@@ -184,6 +211,8 @@ BENCHMARK_CAPTURE(alg1, random_ids, false)->Name("alg1_random_ids")->Arg(1'000'0
 BENCHMARK(bgl_adjlist)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(bgl_csr)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(bgl_csr_deploy_order)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(queue_calendar)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
+BENCHMARK(queue_std_heap)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
 BENCHMARK(alg2_rounds)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(alg2_async)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 
@@ -206,6 +235,7 @@ int main(int argc, char** argv) {
   }
   ratio("alg1_random_ids/1000000", "alg1/1000000");
   ratio("alg1_scalar/1000000", "alg1/1000000");
+  for (const char* n : {"10000", "100000", "1000000"}) ratio(std::string("queue_calendar/") + n, std::string("queue_std_heap/") + n);
   ratio("alg1/1000000", "bgl_csr_deploy_order/1000000");
   for (const auto& [name, r] : rep.rate)
     if (name.rfind("alg2", 0) == 0) std::printf("deliveries_per_second %-22s = %.3g\n", name.c_str(), r);

@@ -264,6 +264,33 @@ TEST(EventQueue, PopsInTimeThenPushOrder) {
   EXPECT_EQ(q.size(), ref.size());
 }
 
+TEST(EventQueue, MatchesASortedReferenceAcrossTimeScales) {
+  // Bursts at one instant, heavy tails and long quiet gaps force every tier and several rebuilds.
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE("seed=" + std::to_string(seed));
+    rng r(seed);
+    detail::event_queue<std::uint64_t> q;
+    std::vector<std::pair<double, std::uint64_t>> ref;
+    double now = 0;
+    for (int k = 0; k < 300; ++k) { ref.emplace_back(0.0, q.pushed()); q.push(0.0, q.pushed()); }
+    for (int step = 0; step < 6000 && !ref.empty(); ++step) {
+      const auto it = std::min_element(ref.begin(), ref.end());
+      double t = -1;
+      ASSERT_EQ(q.pop(t), it->second) << "step " << step;
+      ASSERT_EQ(t, it->first);
+      now = t;
+      ref.erase(it);
+      for (int c = int(r.below(3)); c > 0; --c) {
+        const auto pick = r.below(10);
+        const double d = pick < 6 ? r.uniform(0.5, 1.5) : pick < 8 ? r.exponential(3.0) : pick < 9 ? 0.0 : r.uniform(1e3, 1e6);
+        ref.emplace_back(now + d, q.pushed());
+        q.push(now + d, q.pushed());
+      }
+    }
+    EXPECT_EQ(q.size(), ref.size());
+  }
+}
+
 namespace {
 /// Reference semantics for broadcast-only programs: one heap entry per message copy, sequence numbers
 /// in neighbour order, RNG drawn copy by copy (loss first, then delay). The simulator's broadcast

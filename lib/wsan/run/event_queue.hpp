@@ -2,24 +2,33 @@
 //
 // A min-queue on (time, sequence number) with FIFO order among equal times: the sequence number is
 // assigned at push (or reserved in blocks, for the simulator's broadcast streams), so equal-time events
-// come out in the order they were pushed. Implementation: a 4-ary implicit heap (half the depth of a
-// binary heap) over 128-bit keys kept apart from the payloads, so the four children of a node are one
-// 64-byte run and the least of them is selected without branches. Times must be >= 0 and finite.
+// come out in the order they were pushed. Times must be >= 0 and finite.
+//
+// Implementation: a calendar queue in three tiers, for the simulator's workload (every push is at or after
+// the last pop, most within a bounded delay). `near_` is a small binary heap of everything before the
+// horizon; `ring_` holds B buckets of width w after it, a window fixed at each rebuild (appends only,
+// no ordering work); `far_` holds everything after the window, unsorted. When `near_` runs dry the next bucket is heapified into it; when the ring is empty too,
+// it is rebuilt from `far_` with B and w fitted to what is there. Each event is moved O(1) times and
+// every heap operation is on one bucket's worth of events. Measured by bench queue_* (hold model: pop,
+// push at +uniform(0.5,1.5)) against std::priority_queue in the same run.
+// Order is exact whatever B and w are: an event's bucket index floor((t - t0) / w) is monotone in t.
 #pragma once
 
-#include <bit>      // std::bit_cast
-#include <cstdint>  // std::uint64_t
-#include <utility>  // std::move
-#include <vector>   // std::vector
+#include <algorithm>  // std::push_heap, std::pop_heap, std::make_heap, std::min_element, std::minmax_element
+#include <bit>        // std::bit_cast
+#include <cmath>      // std::floor
+#include <cstdint>    // std::uint64_t
+#include <utility>    // std::move
+#include <vector>     // std::vector
 
 namespace wsan::detail {
 
 template <class Payload>
 class event_queue {
 public:
-  bool empty() const noexcept { return keys_.empty(); }
-  std::size_t size() const noexcept { return keys_.size(); }
-  /// Number of pushes so far (the next sequence number).
+  bool empty() const noexcept { return size_ == 0; }
+  std::size_t size() const noexcept { return size_; }
+  /// Number of sequence numbers handed out so far (the next sequence number).
   std::uint64_t pushed() const noexcept { return seq_; }
 
   void push(double time, Payload p) { push_at(time, seq_++, std::move(p)); }
@@ -30,78 +39,106 @@ public:
     seq_ += k;
     return s;
   }
-  /// Pushes with a sequence number obtained from reserve(). Pre: time >= 0 and finite (checked by callers).
+  /// Pushes with a sequence number obtained from reserve(). Pre: time >= 0 and finite (callers check).
   void push_at(double time, std::uint64_t seq, Payload p) {
-    keys_.push_back(make_key(time, seq));
-    payloads_.push_back(std::move(p));
-    sift_up(keys_.size() - 1);
+    place(entry{make_key(time, seq), std::move(p)});
+    ++size_;
   }
 
   /// Pre: !empty().
-  double top_time() const noexcept { return time_of(keys_.front()); }
+  double top_time() {
+    refill();
+    return time_of(near_.front().key);
+  }
 
   /// Removes the least (time, seq) event; returns its payload and sets `time`. Pre: !empty().
   Payload pop(double& time) {
-    time = time_of(keys_.front());
-    Payload p = std::move(payloads_.front());
-    const order_key last = keys_.back();
-    Payload last_p = std::move(payloads_.back());
-    keys_.pop_back();
-    payloads_.pop_back();
-    if (!keys_.empty()) sift_down_from_root(last, std::move(last_p));
-    return p;
+    refill();
+    std::pop_heap(near_.begin(), near_.end(), later{});
+    entry e = std::move(near_.back());
+    near_.pop_back();
+    --size_;
+    time = time_of(e.key);
+    return std::move(e.p);
   }
 
 private:
   // (time, seq) as one 128-bit unsigned key: the bit pattern of a non-negative double orders like the
-  // double, so one integer comparison (branch-free, cmov) replaces a two-field unpredictable branch.
+  // double, so one integer comparison replaces a two-field branch.
   __extension__ typedef unsigned __int128 order_key;  // GCC/Clang extension; __extension__ keeps -Wpedantic quiet
   static order_key make_key(double time, std::uint64_t seq) noexcept {
     return (order_key(std::bit_cast<std::uint64_t>(time + 0.0)) << 64) | seq;  // + 0.0 folds -0 into +0
   }
   static double time_of(order_key k) noexcept { return std::bit_cast<double>(static_cast<std::uint64_t>(k >> 64)); }
 
-  void sift_up(std::size_t i) {
-    const order_key k = keys_[i];
-    Payload p = std::move(payloads_[i]);
-    while (i > 0) {
-      const std::size_t parent = (i - 1) / 4;
-      if (!(k < keys_[parent])) break;
-      keys_[i] = keys_[parent];
-      payloads_[i] = std::move(payloads_[parent]);
-      i = parent;
+  struct entry {
+    order_key key;
+    Payload p;
+  };
+  struct later {
+    bool operator()(const entry& a, const entry& b) const noexcept { return a.key > b.key; }
+  };
+
+  /// Bucket index of time t relative to the calendar origin (monotone in t); huge values mean "far".
+  double bucket_of(double t) const noexcept { return std::floor((t - t0_) / width_); }
+
+  void place(entry e) {
+    if (!calendar_) { far_.push_back(std::move(e)); return; }
+    const double j = bucket_of(time_of(e.key));
+    if (j < double(cur_)) {
+      near_.push_back(std::move(e));
+      std::push_heap(near_.begin(), near_.end(), later{});
+    } else if (j < double(ring_.size())) {  // the ring's window is fixed at rebuild: buckets 0..B-1
+      ring_[static_cast<std::size_t>(j)].push_back(std::move(e));
+      ++in_ring_;
+    } else {
+      far_.push_back(std::move(e));
     }
-    keys_[i] = k;
-    payloads_[i] = std::move(p);
   }
 
-  /// Places `k` (the former last key) starting from the root, moving the least child up each level.
-  void sift_down_from_root(order_key k, Payload p) {
-    const std::size_t n = keys_.size();
-    const order_key* K = keys_.data();
-    std::size_t i = 0;
-    for (;;) {
-      const std::size_t c = 4 * i + 1;
-      if (c >= n) break;
-      std::size_t m = c;
-      if (c + 4 <= n) {  // full family: branch-free selection of the least of four
-        const std::size_t m01 = K[c + 1] < K[c] ? c + 1 : c;
-        const std::size_t m23 = K[c + 3] < K[c + 2] ? c + 3 : c + 2;
-        m = K[m23] < K[m01] ? m23 : m01;
-      } else {
-        for (std::size_t j = c + 1; j < n; ++j) m = K[j] < K[m] ? j : m;
-      }
-      if (!(K[m] < k)) break;
-      keys_[i] = K[m];
-      payloads_[i] = std::move(payloads_[m]);
-      i = m;
+  /// Makes near_ non-empty. Pre: size_ > 0.
+  void refill() {
+    while (near_.empty()) {
+      if (in_ring_ == 0) { rebuild(); continue; }
+      auto& b = ring_[cur_];  // cur_ < B: the ring still holds events
+      ++cur_;  // the horizon moves past this bucket: everything in it is now "near"
+      if (b.empty()) continue;
+      in_ring_ -= b.size();
+      near_.swap(b);  // b takes near_'s (empty) storage, keeping both capacities in use
+      std::make_heap(near_.begin(), near_.end(), later{});
     }
-    keys_[i] = k;
-    payloads_[i] = std::move(p);
   }
 
-  std::vector<order_key> keys_;
-  std::vector<Payload> payloads_;
+  /// Empty ring and near heap: fits the calendar to the events in far_ and redistributes them.
+  void rebuild() {
+    const auto [lo, hi] = std::minmax_element(far_.begin(), far_.end(), [](const entry& a, const entry& b) { return a.key < b.key; });
+    const double tmin = time_of(lo->key), tmax = time_of(hi->key);
+    std::size_t buckets = 64;
+    while (buckets < far_.size() / 2 && buckets < (std::size_t{1} << 20)) buckets *= 2;
+    t0_ = tmin;
+    // The ring spans twice the current spread (new events land after the current ones); a zero spread
+    // (e.g. all start events at t = 0) gets a unit-wide ring, refitted at the next rebuild.
+    const double span = tmax > tmin ? 2 * (tmax - tmin) : 1.0;
+    width_ = span / double(buckets);
+    if (!(width_ > 0)) width_ = 1.0;  // degenerate spreads below the double resolution
+    cur_ = 0;
+    if (ring_.size() != buckets) ring_.assign(buckets, {});
+    calendar_ = true;
+    std::vector<entry> pending;
+    pending.swap(far_);
+    for (auto& e : pending) {
+      const double j = bucket_of(time_of(e.key));
+      if (j < double(buckets)) { ring_[static_cast<std::size_t>(j)].push_back(std::move(e)); ++in_ring_; }
+      else far_.push_back(std::move(e));
+    }
+  }
+
+  std::vector<entry> near_, far_;
+  std::vector<std::vector<entry>> ring_;
+  std::size_t in_ring_ = 0, size_ = 0;
+  std::size_t cur_ = 0;  ///< the first bucket still in the ring (the horizon is t0_ + cur_·width_)
+  double t0_ = 0, width_ = 1;
+  bool calendar_ = false;  ///< false until the first rebuild: everything waits in far_
   std::uint64_t seq_ = 0;
 };
 

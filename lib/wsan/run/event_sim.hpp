@@ -81,6 +81,7 @@ public:
   /// Node v crashes at time t (>= 0).
   void crash_at(node_id v, double t) {
     check_time(t, "crash_at");
+    if (t < now_) throw std::invalid_argument("crash_at: time " + std::to_string(t) + " is before the current time " + std::to_string(now_));
     if (v >= this->g_->num_nodes()) throw std::out_of_range("crash_at: no node " + std::to_string(v));
     queue_.push(t, {event_kind::crash, v, v, 0, 0, {}});
   }
