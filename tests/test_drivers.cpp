@@ -243,13 +243,8 @@ TEST(EventQueue, PopsInTimeThenPushOrder) {
     const int pushes = int(r.below(4));
     for (int k = 0; k < pushes; ++k) {
       const double t = now + double(r.below(3)) * 0.5;  // many exact ties, including zero delay
-      if (r.below(2) == 0) {
-        ref.emplace_back(t, q.pushed());
-        q.push(t, q.pushed());
-      } else {  // a reserved block, pushed in reverse
-        const auto s0 = q.reserve(3);
-        for (int j = 2; j >= 0; --j) { ref.emplace_back(t + j, s0 + j); q.push_at(t + j, s0 + j, s0 + j); }
-      }
+      ref.emplace_back(t, q.pushed());
+      q.push(t, q.pushed());
     }
     if (!q.empty()) {
       const auto it = std::min_element(ref.begin(), ref.end());
@@ -292,9 +287,9 @@ TEST(EventQueue, MatchesASortedReferenceAcrossTimeScales) {
 }
 
 namespace {
-/// Reference semantics for broadcast-only programs: one heap entry per message copy, sequence numbers
-/// in neighbour order, RNG drawn copy by copy (loss first, then delay). The simulator's broadcast
-/// streams must reproduce exactly this order.
+/// Reference semantics for broadcast-only programs, written independently of the simulator: one
+/// std::priority_queue entry per message copy, sequence numbers in neighbour order, RNG drawn copy by
+/// copy (loss first, then delay). The simulator (calendar queue) must reproduce exactly this order.
 std::vector<std::tuple<double, node_id, node_id, std::uint32_t>> reference_trace(const graph& g, const flood_program& p,
                                                                                  const async_options& o) {
   struct ev { double t; std::uint64_t seq; bool start; node_id from, to; flood_program::message m; };
@@ -327,7 +322,7 @@ std::vector<std::tuple<double, node_id, node_id, std::uint32_t>> reference_trace
 }
 }  // namespace
 
-TEST(EventSimulator, BroadcastStreamsKeepThePerCopyOrder) {
+TEST(EventSimulator, MatchesAnIndependentReferenceOfItsSemantics) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     SCOPED_TRACE("seed=" + std::to_string(seed));
     rng r(seed);

@@ -1,8 +1,8 @@
 // wsan/run/event_queue.hpp — the pending-event set of the discrete-event simulator.
 //
 // A min-queue on (time, sequence number) with FIFO order among equal times: the sequence number is
-// assigned at push (or reserved in blocks, for the simulator's broadcast streams), so equal-time events
-// come out in the order they were pushed. Times must be >= 0 and finite.
+// assigned at push, so equal-time events come out in the order they were pushed. Times must be >= 0 and
+// finite.
 //
 // Implementation: a calendar queue in three tiers, for the simulator's workload (every push is at or after
 // the last pop, most within a bounded delay). `near_` is a small binary heap of everything before the
@@ -28,20 +28,12 @@ class event_queue {
 public:
   bool empty() const noexcept { return size_ == 0; }
   std::size_t size() const noexcept { return size_; }
-  /// Number of sequence numbers handed out so far (the next sequence number).
+  /// Number of pushes so far (the next sequence number).
   std::uint64_t pushed() const noexcept { return seq_; }
 
-  void push(double time, Payload p) { push_at(time, seq_++, std::move(p)); }
-
-  /// Reserves k consecutive sequence numbers and returns the first, for events pushed later by push_at.
-  std::uint64_t reserve(std::size_t k) noexcept {
-    const std::uint64_t s = seq_;
-    seq_ += k;
-    return s;
-  }
-  /// Pushes with a sequence number obtained from reserve(). Pre: time >= 0 and finite (callers check).
-  void push_at(double time, std::uint64_t seq, Payload p) {
-    place(entry{make_key(time, seq), std::move(p)});
+  /// Pre: time >= 0 and finite (callers check).
+  void push(double time, Payload p) {
+    place(entry{make_key(time, seq_++), std::move(p)});
     ++size_;
   }
 

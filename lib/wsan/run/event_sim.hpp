@@ -13,7 +13,6 @@
 #include <string>     // std::string
 #include <vector>     // std::vector
 
-#include "wsan/level_assignment.hpp"  // detail::prefetch
 #include "wsan/random.hpp"
 #include "wsan/run/driver_common.hpp"
 #include "wsan/run/event_queue.hpp"
@@ -88,7 +87,7 @@ public:
 
   double now() const { return now_; }
   bool quiescent() const { return started_ && queue_.empty(); }
-  /// Entries in the event heap (one per pending broadcast stream, send, timer or crash).
+  /// Pending events (message copies in flight, timers, crashes, starts not yet run).
   std::size_t pending() const { return queue_.size(); }
 
   /// Processes one event; false when there is none left.
@@ -97,10 +96,6 @@ public:
     if (queue_.empty()) return false;
     double t = 0;
     const event e = queue_.pop(t);
-    if (e.stream != no_stream) {  // advanced after the handler, so these misses overlap it
-      detail::prefetch(&streams_[e.stream]);
-      detail::prefetch(e.hint);
-    }
     now_ = t;
     this->obs_->on_time(now_);
     ++steps_;
@@ -139,7 +134,6 @@ public:
         break;
       case event_kind::crash: this->kill(e.to); break;
     }
-    if (e.stream != no_stream) advance_stream(e.stream);
     return true;
   }
 
@@ -172,109 +166,32 @@ private:
   }
 
   enum class event_kind : std::uint8_t { start, deliver, timer, crash };
-  static constexpr std::uint32_t no_stream = ~std::uint32_t{0};
   struct event {  // the time and the (time, seq) order are kept by the queue
     event_kind kind;
     node_id from, to;
     timer_id timer;
     std::uint64_t gen;
     message msg;
-    std::uint32_t stream = no_stream;  ///< the stream this event is the head of, if any
-    const void* hint = nullptr;        ///< the stream's next copy (prefetched when this event is popped)
   };
-
-  // A stream holds the events of one broadcast (one copy per neighbour) or the n start events, sorted by
-  // (time, seq); only its earliest pending event sits in the heap. Every copy keeps the sequence number
-  // it would have had as a separate event, so the order of events is exactly that of one heap entry per
-  // copy, with a heap 1/degree the size (which is what bounds the simulator's speed).
-  struct copy {
-    double time;
-    std::uint64_t seq;
-    node_id to;
-  };
-  struct stream {
-    event_kind kind = event_kind::deliver;  ///< what each copy is: deliver or start
-    node_id from = 0;
-    message msg{};
-    std::vector<copy> copies;
-    std::size_t next = 0;
-  };
-
-  /// Sorts the stream's copies, assigns them the next sequence numbers in their given order, and
-  /// queues the first.
-  void open_stream(std::uint32_t id) {
-    stream& s = streams_[id];
-    const std::uint64_t s0 = queue_.reserve(s.copies.size());
-    for (std::size_t i = 0; i < s.copies.size(); ++i) s.copies[i].seq = s0 + i;
-    std::sort(s.copies.begin(), s.copies.end(),
-              [](const copy& x, const copy& y) { return x.time != y.time ? x.time < y.time : x.seq < y.seq; });
-    s.next = 0;
-    if (s.copies.empty()) { free_streams_.push_back(id); return; }
-    push_head(id);
-  }
-  void push_head(std::uint32_t id) {
-    const stream& s = streams_[id];
-    const copy& c = s.copies[s.next];
-    const void* hint = s.next + 1 < s.copies.size() ? &s.copies[s.next + 1] : nullptr;
-    queue_.push_at(c.time, c.seq, {s.kind, s.kind == event_kind::start ? c.to : s.from, c.to, 0, 0, s.msg, id, hint});
-  }
-  std::uint32_t new_stream() {
-    if (!free_streams_.empty()) {
-      const std::uint32_t id = free_streams_.back();
-      free_streams_.pop_back();
-      streams_[id].copies.clear();
-      return id;
-    }
-    streams_.emplace_back();
-    return static_cast<std::uint32_t>(streams_.size() - 1);
-  }
-  /// The stream's head was processed: queue its next copy (its record was prefetched when the head was
-  /// popped, so the miss overlaps the handler), or free the stream.
-  void advance_stream(std::uint32_t id) {
-    stream& s = streams_[id];
-    if (++s.next < s.copies.size()) push_head(id);
-    else free_streams_.push_back(id);
-  }
 
   void start_once() {
     if (started_) return;
     started_ = true;
-    const std::uint32_t id = new_stream();
-    stream& s = streams_[id];
-    s.kind = event_kind::start;
-    for (node_id v = 0; v < this->g_->num_nodes(); ++v) s.copies.push_back({start_[v], 0, v});
-    open_stream(id);
+    for (node_id v = 0; v < this->g_->num_nodes(); ++v) queue_.push(start_[v], {event_kind::start, v, v, 0, 0, {}});
   }
 
   /// One copy: lost with probability `loss`, else delayed by a sample of the delay model (RNG draws in
-  /// this order, copy by copy in neighbour order).
-  bool sample_copy(node_id from, node_id to, const message& m, double& when) {
-    if (opt_.loss > 0 && rng_.bernoulli(opt_.loss)) { this->obs_->on_drop(from, to, m); return false; }
-    when = now_ + opt_.delay.sample(rng_);
-    return true;
-  }
+  /// this order, copy by copy in neighbour order; a broadcast is one copy per neighbour).
   void transmit(node_id from, node_id to, const message& m) {
-    double when = 0;
-    if (sample_copy(from, to, m, when)) queue_.push(when, {event_kind::deliver, from, to, 0, 0, m});
+    if (opt_.loss > 0 && rng_.bernoulli(opt_.loss)) { this->obs_->on_drop(from, to, m); return; }
+    queue_.push(now_ + opt_.delay.sample(rng_), {event_kind::deliver, from, to, 0, 0, m});
   }
-  void broadcast(node_id from, const message& m) {
-    const std::uint32_t id = new_stream();
-    stream& s = streams_[id];
-    s.kind = event_kind::deliver;
-    s.from = from;
-    s.msg = m;
-    double when = 0;
-    for (node_id u : this->g_->neighbours(from))
-      if (sample_copy(from, u, m, when)) streams_[id].copies.push_back({when, 0, u});
-    open_stream(id);
-  }
-
   void flush(node_id v) {
     for (const auto& e : this->outbox_) {
       this->note_effect(v, e);
       switch (e.kind) {
         case effect_kind::broadcast:
-          broadcast(v, e.msg);
+          for (node_id u : this->g_->neighbours(v)) transmit(v, u, e.msg);
           break;
         case effect_kind::send:
           if (this->g_->adjacent(v, e.to)) transmit(v, e.to, e.msg);
@@ -295,8 +212,6 @@ private:
   rng rng_;
   std::vector<double> start_;
   detail::event_queue<event> queue_;
-  std::vector<stream> streams_;
-  std::vector<std::uint32_t> free_streams_;
   std::uint64_t steps_ = 0, deliveries_ = 0;
   double now_ = 0, last_ = 0;
   bool started_ = false;
