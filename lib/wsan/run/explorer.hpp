@@ -1,0 +1,591 @@
+// wsan/run/explorer.hpp — driver 3: the exhaustive interleaving explorer (explicit-state model checking of
+// node programs, in the manner of Stateright's ActorModel; DESIGN.md).
+//
+// For a small network it runs the very node program the simulators run under *every* order of events the
+// network semantics allows, checks named properties in every reachable state, and returns either a proof
+// for that network (verdict `holds`), the shortest counterexample (BFS), or an honest partial result
+// (`bound`: a state, depth, memory or time limit was hit before the space was exhausted).
+//
+// Model (decisions, each tested):
+// - Start: every alive node runs on_start before any other event. Starts only touch their own node and
+//   add messages, so their order does not matter (as in the drivers: start at t = 0, delays > 0).
+// - Actions: deliver an in-flight message copy to its receiver; fire a pending timer (untimed: a timer
+//   may fire at any point after it is set, i.e. timers race with every message); optionally drop a copy
+//   (`lossy`), duplicate a copy (at most `max_duplicates` in a run) and crash an alive node (at most
+//   `max_crashes`). A broadcast puts one copy per alive neighbour in flight; a send to a non-neighbour and
+//   messages to a crashed node are discarded.
+// - Semantics: `unordered` — any in-flight copy may be delivered next (a multiset; identical copies give
+//   one action); `fifo` — per directed link, copies are delivered in send order (only link heads are
+//   deliverable; loss may drop any copy). Loss is indistinguishable from an unbounded delay for
+//   properties checked at quiescence *only if* the program does not depend on the copy arriving; for
+//   Algorithm 2 it is not (a lost copy can leave a level too high), so `lossy` finds counterexamples.
+// - State: node states, alive flags, the in-flight multiset (fifo: per-link sequences), pending timers,
+//   active actuators, crash and duplicate counters. It is identified by a 128-bit fingerprint that is a
+//   *sum* of per-component hashes, so it does not depend on the order in which the multiset is stored.
+//   Only fingerprints are kept for visited states (like SPIN's hash-compact): the probability that two
+//   distinct states collide among N visited is about N²/2¹²⁹ for ideal hashing — 1.5·10⁻²³ at 10⁸ states.
+// - Quiescent state: nothing in flight and no pending timer (a terminal state of the transition system).
+// - Termination (no infinite run) is checked in DFS: a transition back to a state on the DFS stack is a
+//   cycle, i.e. a run that never ends. BFS reports `termination=unchecked`.
+#pragma once
+
+#include <algorithm>   // std::find, std::sort, std::stable_sort, std::reverse, std::max, std::min
+#include <chrono>      // std::chrono::steady_clock
+#include <cstddef>     // std::ptrdiff_t
+#include <cstdint>     // std::uint64_t, std::uint32_t
+#include <stdexcept>   // std::logic_error
+#include <deque>       // std::deque
+#include <functional>  // std::function
+#include <optional>    // std::optional
+#include <span>        // std::span
+#include <string>      // std::string
+#include <utility>     // std::pair, std::move
+#include <vector>      // std::vector
+
+#include "wsan/program.hpp"
+#include "wsan/topology.hpp"
+
+namespace wsan {
+
+enum class network_semantics { unordered, fifo };
+enum class search_order { bfs, dfs };
+enum class explore_verdict { holds, violated, bound };
+
+inline const char* to_string(network_semantics s) { return s == network_semantics::fifo ? "fifo" : "unordered"; }
+inline const char* to_string(search_order s) { return s == search_order::dfs ? "dfs" : "bfs"; }
+inline const char* to_string(explore_verdict v) {
+  return v == explore_verdict::holds ? "holds" : v == explore_verdict::violated ? "violated" : "bound";
+}
+
+struct explore_options {
+  network_semantics semantics = network_semantics::unordered;
+  search_order search = search_order::bfs;
+  bool lossy = false;                 ///< drop actions
+  unsigned max_crashes = 0;           ///< crash actions, at most this many per run
+  unsigned max_duplicates = 0;        ///< duplicate actions, at most this many per run
+  std::uint64_t max_states = 10'000'000;
+  std::uint64_t max_depth = ~std::uint64_t{0};
+  std::uint64_t max_memory_mib = 4096;  ///< estimate of the explorer's own tables and frontier
+  double max_seconds = 1e300;
+  bool check_termination = true;      ///< DFS only: report cycles (infinite runs) as violations
+};
+
+/// One action, described by content (not by index), so that a path replays on any representative.
+template <class Msg>
+struct explore_action {
+  enum class kind : std::uint8_t { deliver, fire, drop, duplicate, crash } what = kind::deliver;
+  node_id from = no_node, to = no_node;  ///< deliver/drop/duplicate: the link; fire/crash: `to` is the node
+  timer_id timer = 0;
+  std::uint32_t position = 0;  ///< fifo drop/duplicate: the copy's position on its link (0 = head)
+  Msg msg{};
+  friend bool operator==(const explore_action&, const explore_action&) = default;
+
+  const char* name() const {
+    switch (what) {
+      case kind::deliver: return "deliver";
+      case kind::fire: return "fire";
+      case kind::drop: return "drop";
+      case kind::duplicate: return "duplicate";
+      case kind::crash: return "crash";
+    }
+    return "?";
+  }
+};
+
+/// The global state of the explored system.
+template <node_program P>
+struct global_state {
+  using message = typename P::message;
+  struct in_flight {
+    node_id from, to;
+    message msg;
+    friend bool operator==(const in_flight&, const in_flight&) = default;
+  };
+  std::vector<typename P::state> nodes;
+  std::vector<char> alive;
+  std::vector<in_flight> msgs;                              ///< fifo: in send order (per link order matters)
+  std::vector<std::pair<node_id, timer_id>> timers;         ///< pending, sorted
+  std::vector<std::pair<node_id, frequency>> actuators;     ///< active, sorted (amplitude not tracked)
+  std::uint32_t crashes = 0, duplicates = 0;
+
+  bool quiescent() const { return msgs.empty() && timers.empty(); }
+};
+
+/// A named property over global states.
+template <node_program P>
+struct explore_property {
+  enum class kind { always, at_quiescence, sometimes } when = kind::always;
+  std::string name;
+  std::function<bool(const global_state<P>&)> holds;
+
+  static explore_property always(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::always, std::move(n), std::move(f)}; }
+  static explore_property at_quiescence(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::at_quiescence, std::move(n), std::move(f)}; }
+  /// "Some run reaches a state where f holds" (violated when no explored state satisfies it).
+  static explore_property sometimes(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::sometimes, std::move(n), std::move(f)}; }
+};
+
+template <node_program P>
+struct explore_result {
+  explore_verdict verdict = explore_verdict::holds;
+  std::string violated;              ///< the property's name (or "termination")
+  std::string bound_reason;          ///< which limit was hit, when verdict == bound
+  std::uint64_t states = 0, transitions = 0, quiescent_states = 0, max_depth = 0;
+  double seconds = 0;
+  bool termination_checked = false;  ///< true when the search proved there is no cycle (DFS, no bound)
+  /// DFS without bound: the most and fewest messages (broadcasts + sends) over all complete runs.
+  std::optional<std::uint64_t> max_messages, min_messages;
+  std::vector<explore_action<typename P::message>> counterexample;  ///< from the initial state
+  std::vector<std::uint64_t> quiescent_fingerprints;                ///< sorted (first 64 bits)
+};
+
+template <node_program P>
+class explorer {
+public:
+  using message = typename P::message;
+  using gstate = global_state<P>;
+  using action = explore_action<message>;
+  using property = explore_property<P>;
+  using result = explore_result<P>;
+
+  explorer(const graph& g, const P& p, explore_options opt = {}, std::span<const char> dead = {})
+      : g_(&g), p_(&p), opt_(opt) {
+    dead_.assign(dead.begin(), dead.end());
+  }
+
+  /// The state after every alive node has run on_start (in id order; the order does not matter).
+  gstate initial_state() const {
+    gstate s;
+    const std::size_t n = g_->num_nodes();
+    s.alive.assign(n, 1);
+    for (node_id v = 0; v < n && v < dead_.size(); ++v)
+      if (dead_[v]) s.alive[v] = 0;
+    s.nodes.reserve(n);
+    for (node_id v = 0; v < n; ++v) s.nodes.push_back(p_->initial_state(v));
+    for (node_id v = 0; v < n; ++v) {
+      if (!s.alive[v]) continue;
+      outbox_.clear();
+      context<message> ctx(v, outbox_);
+      p_->on_start(s.nodes[v], ctx);
+      apply_effects(s, v);
+    }
+    canonicalise(s);
+    return s;
+  }
+
+  /// Enabled actions of s, in a deterministic order (identical in-flight copies give one action).
+  std::vector<action> actions(const gstate& s) const {
+    std::vector<action> out;
+    using K = typename action::kind;
+    const bool fifo = opt_.semantics == network_semantics::fifo;
+    for (std::size_t i = 0; i < s.msgs.size(); ++i) {
+      const auto& m = s.msgs[i];
+      bool first_copy = true;
+      std::uint32_t pos = 0;  // position on its link
+      for (std::size_t j = 0; j < i; ++j) {
+        if (s.msgs[j] == m) first_copy = false;
+        if (s.msgs[j].from == m.from && s.msgs[j].to == m.to) ++pos;
+      }
+      // unordered: identical copies are interchangeable (one action each); fifo: positions matter.
+      if (!fifo && !first_copy) continue;
+      if (!fifo || pos == 0) out.push_back({K::deliver, m.from, m.to, 0, 0, m.msg});
+      if (opt_.lossy) out.push_back({K::drop, m.from, m.to, 0, fifo ? pos : 0, m.msg});
+      if (s.duplicates < opt_.max_duplicates) out.push_back({K::duplicate, m.from, m.to, 0, fifo ? pos : 0, m.msg});
+    }
+    for (const auto& [v, t] : s.timers) out.push_back({K::fire, no_node, v, t, 0, {}});
+    if (s.crashes < opt_.max_crashes)
+      for (node_id v = 0; v < s.alive.size(); ++v)
+        if (s.alive[v]) out.push_back({K::crash, no_node, v, 0, 0, {}});
+    return out;
+  }
+
+  /// The successor of s under a (which must be enabled); `sent` receives the messages it sends.
+  gstate apply(const gstate& s, const action& a, std::uint64_t* sent = nullptr) const {
+    gstate t = s;
+    using K = typename action::kind;
+    std::uint64_t before = messages_sent_;
+    const bool fifo = opt_.semantics == network_semantics::fifo;
+    // The copy an action refers to: unordered, the first copy equal to a.msg on the link; fifo, the copy
+    // at a.position on the link (the head for delivery), which must carry a.msg.
+    auto find_copy = [&](std::uint32_t position) {
+      std::uint32_t pos = 0;
+      for (std::size_t i = 0; i < t.msgs.size(); ++i) {
+        const auto& m = t.msgs[i];
+        if (m.from != a.from || m.to != a.to) continue;
+        if (fifo ? pos++ == position : m.msg == a.msg) return m.msg == a.msg ? i : t.msgs.size();
+      }
+      return t.msgs.size();
+    };
+    switch (a.what) {
+      case K::deliver: {
+        const std::size_t i = find_copy(0);
+        if (i == t.msgs.size()) throw std::logic_error("explorer: deliver of a message not in flight");
+        const auto m = t.msgs[i];
+        t.msgs.erase(t.msgs.begin() + std::ptrdiff_t(i));
+        if (t.alive[m.to]) {
+          outbox_.clear();
+          context<message> ctx(m.to, outbox_);
+          p_->on_message(t.nodes[m.to], m.from, m.msg, ctx);
+          apply_effects(t, m.to);
+        }
+        break;
+      }
+      case K::drop:
+      case K::duplicate: {
+        const std::size_t i = find_copy(a.position);
+        if (i == t.msgs.size()) throw std::logic_error("explorer: drop/duplicate of a message not in flight");
+        if (a.what == K::drop) t.msgs.erase(t.msgs.begin() + std::ptrdiff_t(i));
+        else { t.msgs.push_back(t.msgs[i]); ++t.duplicates; }
+        break;
+      }
+      case K::fire: {
+        auto it = std::find(t.timers.begin(), t.timers.end(), std::pair<node_id, timer_id>{a.to, a.timer});
+        if (it == t.timers.end()) throw std::logic_error("explorer: fire of a timer not pending");
+        t.timers.erase(it);
+        outbox_.clear();
+        context<message> ctx(a.to, outbox_);
+        p_->on_timer(t.nodes[a.to], a.timer, ctx);
+        apply_effects(t, a.to);
+        break;
+      }
+      case K::crash: {
+        const node_id v = a.to;
+        t.alive[v] = 0;
+        ++t.crashes;
+        std::erase_if(t.msgs, [v](const auto& m) { return m.to == v; });
+        std::erase_if(t.timers, [v](const auto& x) { return x.first == v; });
+        std::erase_if(t.actuators, [v](const auto& x) { return x.first == v; });
+        break;
+      }
+    }
+    canonicalise(t);
+    if (sent) *sent = messages_sent_ - before;
+    return t;
+  }
+
+  /// 128-bit fingerprint: independent of the storage order of the multiset (unordered) and of the
+  /// interleaving of different links (fifo), dependent on per-link order (fifo).
+  std::pair<std::uint64_t, std::uint64_t> fingerprint(const gstate& s) const {
+    std::uint64_t a = 0, b = 0;
+    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
+      a += hash_mix(hash_mix(tag, x), y);
+      b += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
+    };
+    for (node_id v = 0; v < s.nodes.size(); ++v) add(1, v, hash_mix(hash_value(s.nodes[v]), s.alive[v]));
+    const bool fifo = opt_.semantics == network_semantics::fifo;
+    for (std::size_t i = 0; i < s.msgs.size(); ++i) {
+      const auto& m = s.msgs[i];
+      std::uint64_t pos = 0;
+      if (fifo)
+        for (std::size_t j = 0; j < i; ++j) pos += (s.msgs[j].from == m.from && s.msgs[j].to == m.to);
+      add(2, (std::uint64_t(m.from) << 32) | m.to, hash_mix(hash_value(m.msg), pos));
+    }
+    for (const auto& [v, t] : s.timers) add(3, v, t);
+    for (const auto& [v, f] : s.actuators) add(4, v, f);
+    add(5, s.crashes, s.duplicates);
+    return {a, b};
+  }
+
+  /// Explores every reachable state and checks `props`.
+  result run(const std::vector<property>& props) const {
+    return opt_.search == search_order::dfs ? run_dfs(props) : run_bfs(props);
+  }
+
+  /// Re-executes `path` from the initial state; the state it ends in.
+  gstate replay(std::span<const action> path) const {
+    gstate s = initial_state();
+    for (const auto& a : path) s = apply(s, a);
+    return s;
+  }
+
+  const explore_options& options() const { return opt_; }
+
+private:
+  using fp = std::pair<std::uint64_t, std::uint64_t>;
+
+  void apply_effects(gstate& s, node_id v) const {
+    for (const auto& e : outbox_) {
+      switch (e.kind) {
+        case effect_kind::broadcast:
+          ++messages_sent_;
+          for (node_id u : g_->neighbours(v))
+            if (s.alive[u]) s.msgs.push_back({v, u, e.msg});
+          break;
+        case effect_kind::send:
+          ++messages_sent_;
+          if (g_->adjacent(v, e.to) && s.alive[e.to]) s.msgs.push_back({v, e.to, e.msg});
+          break;
+        case effect_kind::set_timer:
+          if (std::find(s.timers.begin(), s.timers.end(), std::pair<node_id, timer_id>{v, e.timer}) == s.timers.end())
+            s.timers.emplace_back(v, e.timer);
+          break;
+        case effect_kind::cancel_timer: std::erase(s.timers, std::pair<node_id, timer_id>{v, e.timer}); break;
+        case effect_kind::actuate_on:
+          if (std::find(s.actuators.begin(), s.actuators.end(), std::pair<node_id, frequency>{v, e.freq}) == s.actuators.end())
+            s.actuators.emplace_back(v, e.freq);
+          break;
+        case effect_kind::actuate_off: std::erase(s.actuators, std::pair<node_id, frequency>{v, e.freq}); break;
+        case effect_kind::report: break;
+      }
+    }
+  }
+
+  /// Sorted timers and actuators; in-flight copies sorted by (to, from) with a stable sort, which keeps the
+  /// per-link send order (fifo) and makes action order deterministic.
+  static void canonicalise(gstate& s) {
+    std::sort(s.timers.begin(), s.timers.end());
+    std::sort(s.actuators.begin(), s.actuators.end());
+    std::stable_sort(s.msgs.begin(), s.msgs.end(), [](const auto& x, const auto& y) {
+      return x.to != y.to ? x.to < y.to : x.from < y.from;
+    });
+  }
+
+  /// Open-addressing set of fingerprints with a parent record per state (for counterexamples).
+  struct visited_table {
+    std::vector<fp> keys;
+    std::vector<std::uint64_t> ids;  // ~0 = empty
+    std::size_t count = 0;
+    visited_table() : keys(1024), ids(1024, ~std::uint64_t{0}) {}
+    /// Inserts; returns {id, inserted}.
+    std::pair<std::uint64_t, bool> insert(const fp& k, std::uint64_t id) {
+      if (2 * (count + 1) > keys.size()) grow();
+      std::size_t i = std::size_t(k.first) & (keys.size() - 1);
+      while (ids[i] != ~std::uint64_t{0}) {
+        if (keys[i] == k) return {ids[i], false};
+        i = (i + 1) & (keys.size() - 1);
+      }
+      keys[i] = k;
+      ids[i] = id;
+      ++count;
+      return {id, true};
+    }
+    std::optional<std::uint64_t> find(const fp& k) const {
+      std::size_t i = std::size_t(k.first) & (keys.size() - 1);
+      while (ids[i] != ~std::uint64_t{0}) {
+        if (keys[i] == k) return ids[i];
+        i = (i + 1) & (keys.size() - 1);
+      }
+      return std::nullopt;
+    }
+    void grow() {
+      visited_table bigger;
+      bigger.keys.assign(keys.size() * 2, {});
+      bigger.ids.assign(keys.size() * 2, ~std::uint64_t{0});
+      for (std::size_t i = 0; i < keys.size(); ++i)
+        if (ids[i] != ~std::uint64_t{0}) bigger.insert(keys[i], ids[i]);
+      *this = std::move(bigger);
+    }
+    std::size_t bytes() const { return keys.size() * (sizeof(fp) + sizeof(std::uint64_t)); }
+  };
+
+  struct checker {
+    const std::vector<property>* props;
+    std::vector<char> sometimes_seen;
+    explicit checker(const std::vector<property>& p) : props(&p), sometimes_seen(p.size(), 0) {}
+    /// The first violated always/at_quiescence property, or nullptr.
+    const property* check(const gstate& s) {
+      for (std::size_t i = 0; i < props->size(); ++i) {
+        const auto& pr = (*props)[i];
+        if (pr.when == property::kind::sometimes) {
+          if (!sometimes_seen[i] && pr.holds(s)) sometimes_seen[i] = 1;
+          continue;
+        }
+        if (pr.when == property::kind::at_quiescence && !s.quiescent()) continue;
+        if (!pr.holds(s)) return &pr;
+      }
+      return nullptr;
+    }
+    const property* unmet_sometimes() const {
+      for (std::size_t i = 0; i < props->size(); ++i)
+        if ((*props)[i].when == property::kind::sometimes && !sometimes_seen[i]) return &(*props)[i];
+      return nullptr;
+    }
+  };
+
+  std::size_t state_bytes(const gstate& s) const {
+    return sizeof(gstate) + s.nodes.size() * sizeof(typename P::state) + s.alive.size() +
+           s.msgs.capacity() * sizeof(typename gstate::in_flight) + s.timers.capacity() * 8 + s.actuators.capacity() * 8;
+  }
+
+  bool out_of_budget(result& r, std::size_t mem_bytes, std::uint64_t depth, const std::chrono::steady_clock::time_point& t0) const {
+    if (r.states >= opt_.max_states) { r.bound_reason = "max_states=" + std::to_string(opt_.max_states); return true; }
+    if (mem_bytes > opt_.max_memory_mib * (std::size_t{1} << 20)) { r.bound_reason = "max_memory_mib=" + std::to_string(opt_.max_memory_mib); return true; }
+    if (depth > opt_.max_depth) { r.bound_reason = "max_depth=" + std::to_string(opt_.max_depth); return true; }
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > opt_.max_seconds) {
+      r.bound_reason = "max_seconds";
+      return true;
+    }
+    return false;
+  }
+
+  static void finish(result& r, const std::chrono::steady_clock::time_point& t0) {
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::sort(r.quiescent_fingerprints.begin(), r.quiescent_fingerprints.end());
+  }
+
+  result run_bfs(const std::vector<property>& props) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    result r;
+    checker chk(props);
+    visited_table seen;
+    struct record { std::uint64_t parent; action via; std::uint64_t depth; };
+    std::vector<record> rec;  // by state id
+    std::deque<std::pair<std::uint64_t, gstate>> frontier;
+    std::size_t frontier_bytes = 0;
+    auto path_to = [&](std::uint64_t id) {
+      std::vector<action> path;
+      for (; rec[id].parent != ~std::uint64_t{0}; id = rec[id].parent) path.push_back(rec[id].via);
+      std::reverse(path.begin(), path.end());
+      return path;
+    };
+    auto visit = [&](gstate&& s, std::uint64_t parent, const action& via, std::uint64_t depth) -> bool {
+      const auto [id, fresh] = seen.insert(fingerprint(s), rec.size());
+      if (!fresh) return true;
+      rec.push_back({parent, via, depth});
+      ++r.states;
+      r.max_depth = std::max(r.max_depth, depth);
+      if (s.quiescent()) { ++r.quiescent_states; r.quiescent_fingerprints.push_back(fingerprint(s).first); }
+      if (const property* bad = chk.check(s)) {
+        r.verdict = explore_verdict::violated;
+        r.violated = bad->name;
+        r.counterexample = path_to(id);
+        return false;
+      }
+      frontier_bytes += state_bytes(s);
+      frontier.emplace_back(id, std::move(s));
+      return true;
+    };
+    if (!visit(initial_state(), ~std::uint64_t{0}, action{}, 0)) { finish(r, t0); return r; }
+    while (!frontier.empty()) {
+      auto [id, s] = std::move(frontier.front());
+      frontier.pop_front();
+      frontier_bytes -= std::min(frontier_bytes, state_bytes(s));
+      const std::uint64_t depth = rec[id].depth + 1;
+      for (const auto& a : actions(s)) {
+        if (out_of_budget(r, seen.bytes() + rec.size() * sizeof(record) + frontier_bytes, depth, t0)) {
+          r.verdict = explore_verdict::bound;
+          finish(r, t0);
+          return r;
+        }
+        ++r.transitions;
+        if (!visit(apply(s, a), id, a, depth)) { finish(r, t0); return r; }
+      }
+    }
+    if (const property* unmet = chk.unmet_sometimes()) { r.verdict = explore_verdict::violated; r.violated = unmet->name; }
+    finish(r, t0);
+    return r;
+  }
+
+  result run_dfs(const std::vector<property>& props) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    result r;
+    checker chk(props);
+    visited_table seen;
+    // Per state id: on the DFS stack?, finished?, most/fewest messages from here to quiescence.
+    std::vector<char> on_stack;
+    std::vector<std::uint64_t> most, fewest;  // fewest = none yet while exploring: ~0
+    constexpr std::uint64_t none = ~std::uint64_t{0};
+    std::uint64_t last_id = 0;
+    auto fold = [&](std::uint64_t parent, std::uint64_t child, std::uint64_t w) {
+      most[parent] = std::max(most[parent], w + most[child]);
+      fewest[parent] = std::min(fewest[parent], w + fewest[child]);
+    };
+    struct frame { std::uint64_t id; gstate s; std::vector<action> acts; std::size_t next = 0; std::uint64_t pending_sent = 0; };
+    std::vector<frame> stack;
+    std::size_t stack_bytes = 0;
+    bool cycle = false, bounded = false;
+    auto path_of_stack = [&]() {
+      std::vector<action> path;
+      for (std::size_t i = 0; i + 1 < stack.size(); ++i) path.push_back(stack[i].acts[stack[i].next - 1]);
+      return path;
+    };
+    auto enter = [&](gstate&& s) -> int {  // 1 pushed, 0 already seen (id in last_id), -1 violation
+      const auto f = fingerprint(s);
+      const auto [id, fresh] = seen.insert(f, on_stack.size());
+      last_id = id;
+      if (!fresh) return 0;
+      on_stack.push_back(1);
+      most.push_back(0);
+      fewest.push_back(none);
+      ++r.states;
+      if (s.quiescent()) { ++r.quiescent_states; r.quiescent_fingerprints.push_back(f.first); }
+      auto acts = actions(s);
+      stack_bytes += state_bytes(s) + acts.capacity() * sizeof(action);
+      stack.push_back({id, std::move(s), std::move(acts), 0, 0});
+      r.max_depth = std::max<std::uint64_t>(r.max_depth, stack.size() - 1);
+      if (const property* bad = chk.check(stack.back().s)) {
+        r.verdict = explore_verdict::violated;
+        r.violated = bad->name;
+        r.counterexample = path_of_stack();
+        return -1;
+      }
+      return 1;
+    };
+    if (enter(initial_state()) < 0) { finish(r, t0); return r; }
+    while (!stack.empty()) {
+      frame& top = stack.back();
+      if (top.next == top.acts.size()) {  // finished: fold the message counts into the parent
+        const std::uint64_t id = top.id;
+        on_stack[id] = 0;
+        if (fewest[id] == none) fewest[id] = 0;  // quiescent (or only back edges): no further messages
+        stack_bytes -= std::min(stack_bytes, state_bytes(top.s) + top.acts.capacity() * sizeof(action));
+        stack.pop_back();
+        if (!stack.empty()) fold(stack.back().id, id, stack.back().pending_sent);
+        continue;
+      }
+      if (out_of_budget(r, seen.bytes() + on_stack.size() * 17 + stack_bytes, stack.size(), t0)) { bounded = true; break; }
+      const action a = top.acts[top.next++];
+      ++r.transitions;
+      std::uint64_t sent = 0;
+      gstate next = apply(top.s, a, &sent);
+      top.pending_sent = sent;
+      const int e = enter(std::move(next));
+      if (e < 0) { finish(r, t0); return r; }
+      if (e == 0) {  // already seen: a back edge to the stack is a cycle; else fold its finished counts
+        const std::uint64_t id = last_id;
+        if (on_stack[id]) {
+          cycle = true;
+          if (opt_.check_termination) {
+            r.verdict = explore_verdict::violated;
+            r.violated = "termination";
+            r.counterexample = path_of_stack();
+            r.counterexample.push_back(a);
+            finish(r, t0);
+            return r;
+          }
+          continue;
+        }
+        fold(stack.back().id, id, sent);
+      }
+    }
+    if (bounded) {
+      r.verdict = explore_verdict::bound;
+      finish(r, t0);
+      return r;
+    }
+    if (const property* unmet = chk.unmet_sometimes()) { r.verdict = explore_verdict::violated; r.violated = unmet->name; }
+    r.termination_checked = !cycle;
+    if (!cycle) {
+      // Messages sent by the starts are not on any edge: count them from the initial state.
+      const std::uint64_t start_sent = initial_messages();
+      r.max_messages = start_sent + most[0];
+      r.min_messages = start_sent + fewest[0];
+    }
+    finish(r, t0);
+    return r;
+  }
+
+  std::uint64_t initial_messages() const {
+    const std::uint64_t before = messages_sent_;
+    (void)initial_state();
+    return messages_sent_ - before;
+  }
+
+  const graph* g_;
+  const P* p_;
+  explore_options opt_;
+  std::vector<char> dead_;
+  mutable std::vector<effect<message>> outbox_;
+  mutable std::uint64_t messages_sent_ = 0;
+};
+
+}  // namespace wsan

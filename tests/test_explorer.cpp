@@ -1,0 +1,319 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <string>
+
+#include "wsan/deployment.hpp"
+#include "wsan/level_assignment.hpp"
+#include "wsan/run/explorer.hpp"
+#include "wsan/run/rounds.hpp"
+
+using namespace wsan;
+
+namespace {
+
+using edges = std::vector<std::pair<node_id, node_id>>;
+
+graph path_graph(std::size_t n) {
+  edges e;
+  for (node_id i = 0; i + 1 < n; ++i) e.emplace_back(i, i + 1);
+  return graph::from_edges(n, e);
+}
+graph cycle_graph(std::size_t n) {
+  edges e;
+  for (node_id i = 0; i < n; ++i) e.emplace_back(i, node_id((i + 1) % n));
+  return graph::from_edges(n, e);
+}
+
+using x_t = explorer<level_assignment_program>;
+
+/// Algorithm 2's claim 2: at quiescence every node holds its BFS level.
+x_t::property levels_are_bfs(const graph& g, const std::vector<node_id>& t) {
+  auto ref = centralized_levels(g, t);
+  return x_t::property::at_quiescence("levels==bfs", [ref](const global_state<level_assignment_program>& s) {
+    for (node_id v = 0; v < s.nodes.size(); ++v)
+      if (s.nodes[v].l != ref[v]) return false;
+    return true;
+  });
+}
+
+}  // namespace
+
+TEST(Explorer, PathOfThreeHasTheHandCountedStateSpace) {
+  // 0-1-2, target 0: init, after 0→1, then {1→0, 1→2} in either order, then 2→1 (see the comment in
+  // proofs/explorer.md): 7 states, 8 transitions, 1 quiescent state, 4 deliveries deep.
+  const auto g = path_graph(3);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(3, t);
+  for (auto search : {search_order::bfs, search_order::dfs}) {
+    x_t x(g, p, {.search = search});
+    const auto r = x.run({levels_are_bfs(g, t)});
+    EXPECT_EQ(r.verdict, explore_verdict::holds);
+    EXPECT_EQ(r.states, 7u);
+    EXPECT_EQ(r.transitions, 8u);
+    EXPECT_EQ(r.quiescent_states, 1u);
+    EXPECT_EQ(r.max_depth, 4u);
+  }
+}
+
+namespace {
+
+/// Algorithm 2 with one line changed, for the mutant tests.
+template <int Variant>
+struct alg2_mutant {
+  using state = level_assignment_program::state;
+  using message = level_message;
+  std::vector<char> is_target;
+  alg2_mutant(std::size_t n, const std::vector<node_id>& t) : is_target(n, 0) {
+    for (auto v : t) is_target[v] = 1;
+  }
+  state initial_state(node_id) const { return {}; }
+  void on_start(state& s, context<message>& ctx) const {
+    if (is_target[ctx.self()]) { s.l = 0; ctx.broadcast({0}); }
+  }
+  void on_message(state& s, node_id, const message& m, context<message>& ctx) const {
+    if (m.l == unreached) return;
+    if constexpr (Variant == 0) {  // forgets to rebroadcast
+      if (s.l > m.l + 1) s.l = m.l + 1;
+    } else if constexpr (Variant == 1) {  // `>=` for `>`, and a ping back: never quiesces on a cycle
+      if (s.l >= m.l + 1) { s.l = m.l + 1; ctx.broadcast({s.l}); }
+    } else {  // keeps the first level it hears (no improvement)
+      if (s.l == unreached) { s.l = m.l + 1; ctx.broadcast({s.l}); }
+    }
+  }
+  void on_timer(state&, timer_id, context<message>&) const {}
+};
+
+template <class P>
+typename explorer<P>::property levels_prop(const graph& g, const std::vector<node_id>& t) {
+  auto ref = centralized_levels(g, t);
+  return explorer<P>::property::at_quiescence("levels==bfs", [ref](const global_state<P>& s) {
+    for (node_id v = 0; v < s.nodes.size(); ++v)
+      if (s.nodes[v].l != ref[v]) return false;
+    return true;
+  });
+}
+
+struct zoo_case {
+  const char* name;
+  graph g;
+  std::vector<node_id> targets;
+};
+
+std::vector<zoo_case> zoo() {
+  std::vector<zoo_case> z;
+  z.push_back({"path4", path_graph(4), {0}});
+  z.push_back({"path4_two_targets", path_graph(4), {0, 3}});
+  z.push_back({"cycle4", cycle_graph(4), {0}});
+  z.push_back({"cycle5", cycle_graph(5), {0}});
+  z.push_back({"star4", graph::from_edges(4, edges{{0, 1}, {0, 2}, {0, 3}}), {1}});
+  z.push_back({"paw", graph::from_edges(4, edges{{0, 1}, {1, 2}, {2, 0}, {2, 3}}), {0}});
+  z.push_back({"paw_tail_target", graph::from_edges(4, edges{{0, 1}, {1, 2}, {2, 0}, {2, 3}}), {3}});
+  z.push_back({"disconnected", graph::from_edges(4, edges{{0, 1}, {2, 3}}), {0}});
+  return z;
+}
+
+}  // namespace
+
+// Pinned state counts: any change in the explorer's semantics (or in Algorithm 2) shows up here.
+// Columns: states, transitions, quiescent states, max depth; unordered then fifo.
+TEST(Explorer, ZooStateCountsArePinnedAndAlgorithm2Holds) {
+  struct pin { std::uint64_t states, transitions, quiescent, depth; };
+  const std::map<std::string, std::pair<pin, pin>> pins = {
+      {"path4", {{15, 24, 1, 6}, {15, 24, 1, 6}}},
+      {"path4_two_targets", {{85, 220, 1, 7}, {57, 126, 1, 6}}},
+      {"cycle4", {{193, 592, 1, 9}, {137, 376, 1, 8}}},
+      {"cycle5", {{913, 3616, 1, 13}, {433, 1408, 1, 12}}},
+      {"star4", {{19, 34, 1, 6}, {19, 34, 1, 6}}},
+      {"paw", {{449, 1630, 1, 11}, {227, 663, 1, 10}}},
+      {"paw_tail_target", {{171, 526, 1, 9}, {115, 310, 1, 8}}},
+      {"disconnected", {{3, 2, 1, 2}, {3, 2, 1, 2}}},
+  };
+  for (const auto& c : zoo()) {
+    SCOPED_TRACE(c.name);
+    const level_assignment_program p(c.g.num_nodes(), c.targets);
+    for (auto sem : {network_semantics::unordered, network_semantics::fifo}) {
+      x_t x(c.g, p, {.semantics = sem});
+      const auto r = x.run({levels_are_bfs(c.g, c.targets)});
+      EXPECT_EQ(r.verdict, explore_verdict::holds) << r.violated;
+      const pin& want = sem == network_semantics::unordered ? pins.at(c.name).first : pins.at(c.name).second;
+      EXPECT_EQ(r.states, want.states) << to_string(sem);
+      EXPECT_EQ(r.transitions, want.transitions) << to_string(sem);
+      EXPECT_EQ(r.quiescent_states, want.quiescent) << to_string(sem);
+      EXPECT_EQ(r.max_depth, want.depth) << to_string(sem);
+      // Every interleaving ends in the same state: Algorithm 2's final state is unique.
+      EXPECT_EQ(r.quiescent_states, 1u);
+    }
+  }
+}
+
+TEST(Explorer, BfsAndDfsAgreeOnEveryZooNetwork) {
+  for (const auto& c : zoo()) {
+    SCOPED_TRACE(c.name);
+    const level_assignment_program p(c.g.num_nodes(), c.targets);
+    for (auto sem : {network_semantics::unordered, network_semantics::fifo}) {
+      const auto b = x_t(c.g, p, {.semantics = sem, .search = search_order::bfs}).run({levels_are_bfs(c.g, c.targets)});
+      const auto d = x_t(c.g, p, {.semantics = sem, .search = search_order::dfs}).run({levels_are_bfs(c.g, c.targets)});
+      EXPECT_EQ(b.states, d.states);
+      EXPECT_EQ(b.transitions, d.transitions);
+      EXPECT_EQ(b.quiescent_fingerprints, d.quiescent_fingerprints);
+      EXPECT_TRUE(d.termination_checked);
+    }
+  }
+}
+
+TEST(Explorer, FifoNeverHasMoreStatesThanUnordered) {
+  for (const auto& c : zoo()) {
+    const level_assignment_program p(c.g.num_nodes(), c.targets);
+    const auto u = x_t(c.g, p, {}).run({});
+    const auto f = x_t(c.g, p, {.semantics = network_semantics::fifo}).run({});
+    EXPECT_LE(f.states, u.states) << c.name;
+  }
+}
+
+TEST(Explorer, WorstCaseBroadcastsAreWithinTheSeedBound) {
+  for (const auto& c : zoo()) {
+    SCOPED_TRACE(c.name);
+    const level_assignment_program p(c.g.num_nodes(), c.targets);
+    const auto r = x_t(c.g, p, {.search = search_order::dfs}).run({});
+    ASSERT_TRUE(r.max_messages && r.min_messages);
+    const std::uint64_t n = c.g.num_nodes(), k = c.targets.size();
+    EXPECT_LE(*r.max_messages, level_assignment_broadcast_bound(n, k));
+    // The fewest is the synchronous count: one broadcast per reached node (Claim 4).
+    const auto lv = centralized_levels(c.g, c.targets);
+    EXPECT_EQ(*r.min_messages, std::uint64_t(std::count_if(lv.begin(), lv.end(), [](level l) { return l != unreached; })));
+  }
+}
+
+TEST(Explorer, MutantsAreCaughtWithAShortestCounterexampleThatReplays) {
+  const auto g = cycle_graph(5);
+  const std::vector<node_id> t{0};
+  {  // forgets to rebroadcast: levels stay unreached beyond the first ring
+    using M = alg2_mutant<0>;
+    const M p(5, t);
+    explorer<M> x(g, p);
+    const auto r = x.run({levels_prop<M>(g, t)});
+    ASSERT_EQ(r.verdict, explore_verdict::violated);
+    EXPECT_EQ(r.violated, "levels==bfs");
+    EXPECT_EQ(r.counterexample.size(), 2u);  // both of node 0's copies delivered, nothing else to do
+    const auto end = x.replay(r.counterexample);
+    EXPECT_TRUE(end.quiescent());
+    EXPECT_EQ(end.nodes[2].l, unreached);
+  }
+  {  // keeps the first level heard: wrong when the long way round arrives first
+    using M = alg2_mutant<2>;
+    const M p(5, t);
+    explorer<M> x(g, p);
+    const auto r = x.run({levels_prop<M>(g, t)});
+    ASSERT_EQ(r.verdict, explore_verdict::violated);
+    const auto end = x.replay(r.counterexample);
+    EXPECT_TRUE(end.quiescent());
+    EXPECT_NE(levels_of(end.nodes), centralized_levels(g, t));
+  }
+  {  // `>=` for `>`: levels stay right, but a node re-broadcasts a level it already sent
+    using M = alg2_mutant<1>;
+    const M p(4, t);
+    const auto g4 = cycle_graph(4);
+    using S = global_state<M>;
+    // Claim 3's proof: a node's broadcasts carry strictly decreasing levels, so no link ever holds two
+    // equal copies. The mutant breaks that invariant (a counterexample), and wastes messages in every run.
+    auto no_equal_copies = explorer<M>::property::always("no link holds two equal copies", [](const S& s) {
+      for (std::size_t i = 0; i < s.msgs.size(); ++i)
+        for (std::size_t j = i + 1; j < s.msgs.size(); ++j)
+          if (s.msgs[i] == s.msgs[j]) return false;
+      return true;
+    });
+    explorer<M> x(g4, p);
+    const auto r = x.run({levels_prop<M>(g4, t), no_equal_copies});
+    ASSERT_EQ(r.verdict, explore_verdict::violated);
+    EXPECT_EQ(r.violated, "no link holds two equal copies");
+    EXPECT_FALSE(no_equal_copies.holds(x.replay(r.counterexample)));
+    const auto d = explorer<M>(g4, p, {.search = search_order::dfs}).run({});
+    ASSERT_TRUE(d.min_messages);
+    EXPECT_GT(*d.min_messages, 4u);  // the real program's fewest is one per node
+    // ... while the real program satisfies the same invariant.
+    const level_assignment_program real(4, t);
+    using R = global_state<level_assignment_program>;
+    EXPECT_EQ(x_t(g4, real).run({x_t::property::always("no equal copies", [](const R& s) {
+                for (std::size_t i = 0; i < s.msgs.size(); ++i)
+                  for (std::size_t j = i + 1; j < s.msgs.size(); ++j)
+                    if (s.msgs[i] == s.msgs[j]) return false;
+                return true;
+              })}).verdict,
+              explore_verdict::holds);
+  }
+}
+
+TEST(Explorer, LossBreaksAlgorithm2AndTheCounterexampleDropsACopy) {
+  const auto g = path_graph(3);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(3, t);
+  x_t x(g, p, {.lossy = true});
+  const auto r = x.run({levels_are_bfs(g, t)});
+  ASSERT_EQ(r.verdict, explore_verdict::violated);
+  ASSERT_EQ(r.counterexample.size(), 1u);  // shortest: drop node 0's only copy
+  EXPECT_EQ(r.counterexample[0].what, x_t::action::kind::drop);
+}
+
+TEST(Explorer, CrashesAndDuplicatesAreBounded) {
+  const auto g = path_graph(3);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(3, t);
+  // A duplicate of a level message changes nothing at quiescence: Algorithm 2 tolerates duplication.
+  const auto d = x_t(g, p, {.max_duplicates = 2}).run({levels_are_bfs(g, t)});
+  EXPECT_EQ(d.verdict, explore_verdict::holds);
+  EXPECT_GT(d.states, 7u);
+  // A crash of node 1 cuts node 2 off: the quiescent levels are no longer the BFS of the full graph.
+  const auto c = x_t(g, p, {.max_crashes = 1}).run({levels_are_bfs(g, t)});
+  EXPECT_EQ(c.verdict, explore_verdict::violated);
+  ASSERT_FALSE(c.counterexample.empty());
+  EXPECT_EQ(c.counterexample.front().what, x_t::action::kind::crash);
+}
+
+TEST(Explorer, LimitsEndWithAnHonestPartialResult) {
+  const auto g = cycle_graph(6);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(6, t);
+  const auto full = x_t(g, p).run({});
+  ASSERT_EQ(full.verdict, explore_verdict::holds);
+  const auto cut = x_t(g, p, {.max_states = full.states / 2}).run({});
+  EXPECT_EQ(cut.verdict, explore_verdict::bound);
+  EXPECT_EQ(cut.bound_reason, "max_states=" + std::to_string(full.states / 2));
+  EXPECT_LE(cut.states, full.states / 2);
+  const auto shallow = x_t(g, p, {.max_depth = 3}).run({});
+  EXPECT_EQ(shallow.verdict, explore_verdict::bound);
+}
+
+TEST(Explorer, SometimesAndAlwaysProperties) {
+  const auto g = path_graph(3);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(3, t);
+  using S = global_state<level_assignment_program>;
+  const auto r = x_t(g, p).run({x_t::property::sometimes("node 2 reached", [](const S& s) { return s.nodes[2].l == 2; }),
+                                x_t::property::always("levels never below bfs", [](const S& s) {
+                                  return s.nodes[1].l >= 1 && s.nodes[2].l >= 2;
+                                })});
+  EXPECT_EQ(r.verdict, explore_verdict::holds);
+  const auto never = x_t(g, p).run({x_t::property::sometimes("node 2 at level 1", [](const S& s) { return s.nodes[2].l == 1; })});
+  EXPECT_EQ(never.verdict, explore_verdict::violated);
+  EXPECT_EQ(never.violated, "node 2 at level 1");
+}
+
+TEST(Explorer, FingerprintIgnoresTheStorageOrderOfTheMultiset) {
+  const auto g = path_graph(3);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(3, t);
+  x_t x(g, p);
+  auto s = x.initial_state();
+  s.msgs.push_back({2, 1, {5}});
+  auto s2 = s;
+  std::reverse(s2.msgs.begin(), s2.msgs.end());
+  EXPECT_EQ(x.fingerprint(s), x.fingerprint(s2));
+  x_t f(g, p, {.semantics = network_semantics::fifo});
+  s.msgs.push_back({2, 1, {6}});
+  auto s3 = s;
+  std::swap(s3.msgs[1], s3.msgs[2]);  // same link, other order: a different fifo state
+  EXPECT_NE(f.fingerprint(s), f.fingerprint(s3));
+  EXPECT_EQ(x.fingerprint(s), x.fingerprint(s3));
+}
