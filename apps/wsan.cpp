@@ -1,5 +1,6 @@
 // wsan — the command-line tool. Every command prints a key=value summary on stdout and writes files for
 // the rest; errors go to stderr as "wsan: error: ..." with exit code 1 (bad input) or 2 (bad usage).
+// `wsan explore` exits 0 when the property holds, 3 when a bound was hit, 4 when it is violated.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "commands.hpp"
 #include "wsan/deployment.hpp"
 #include "wsan/version.hpp"
 #include "wsan/level_assignment.hpp"
@@ -18,10 +20,7 @@
 namespace {
 
 using namespace wsan;
-
-struct usage_error : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using cli::usage_error;
 
 /// "fixed:1", "uniform:0.5,1.5", "exponential:1" (or "exp:1").
 delay_model parse_delay(const std::string& s) {
@@ -225,6 +224,28 @@ int main(int argc, char** argv) {
   levels->add_flag("--strict", la.strict, "Unknown scenario keys are errors, not warnings");
   levels->add_option("--out", la.out, "Write id,level rows (CSV; 'unreached' / 'dead' for nodes without a level)");
 
+  cli::explore_args ea;
+  auto* explore = app.add_subcommand("explore", "Every interleaving of a node program on a small scenario: a proof or the shortest counterexample");
+  explore->add_option("program", ea.program, "The node program: levels (Algorithm 2)")->required();
+  explore->add_option("--scenario", ea.scenario, "Scenario file (JSON)")->required();
+  explore->add_option("--semantics", ea.semantics, "unordered | fifo (per-link order)")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
+  explore->add_option("--search", ea.search, "bfs (shortest counterexamples) | dfs (termination, exact message counts)")->capture_default_str()->check(CLI::IsMember({"bfs", "dfs"}));
+  explore->add_option("--reduction", ea.reduction, "none (sleep sets and DPOR are not implemented yet)")->capture_default_str();
+  explore->add_flag("--lossy", ea.lossy, "Messages may be dropped");
+  explore->add_option("--crashes", ea.crashes, "At most this many node crashes per run")->capture_default_str();
+  explore->add_option("--duplicates", ea.duplicates, "At most this many duplicated messages per run")->capture_default_str();
+  explore->add_option("--max-states", ea.max_states, "Stop with verdict=bound after this many states")->capture_default_str();
+  explore->add_option("--max-depth", ea.max_depth, "Stop with verdict=bound beyond this depth");
+  explore->add_option("--max-memory-mib", ea.max_memory_mib, "Stop with verdict=bound when the explorer's tables exceed this")->capture_default_str();
+  explore->add_option("--max-seconds", ea.max_seconds, "Stop with verdict=bound after this long")->capture_default_str();
+  explore->add_option("--counterexample", ea.counterexample, "Write the counterexample (JSON) here, for wsan replay");
+  explore->add_flag("--strict", ea.strict, "Unknown scenario keys are errors, not warnings");
+
+  cli::replay_args ra;
+  auto* replay = app.add_subcommand("replay", "Replay a counterexample saved by wsan explore and check it reaches the same state");
+  replay->add_option("file", ra.file, "Counterexample file (JSON)")->required();
+  replay->add_option("--scenario", ra.scenario, "Scenario file to use instead of the path saved in the counterexample");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -233,6 +254,8 @@ int main(int argc, char** argv) {
   try {
     if (*deploy) return run_deploy(da);
     if (*levels) return run_levels(la);
+    if (*explore) return cli::run_explore(ea);
+    if (*replay) return cli::run_replay(ra);
   } catch (const usage_error& e) {
     std::cerr << "wsan: error: " << e.what() << "\n";
     return 2;

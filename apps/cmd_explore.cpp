@@ -1,0 +1,223 @@
+// wsan explore / wsan replay — the exhaustive interleaving explorer on a scenario, and the replay of a
+// counterexample it saved.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "wsan/detail/atomic_file.hpp"
+#include "wsan/level_assignment.hpp"
+#include "wsan/run/explorer.hpp"
+#include "wsan/scenario.hpp"
+#include "wsan/version.hpp"
+
+namespace wsan::cli {
+namespace {
+
+using prog = level_assignment_program;
+using x_t = explorer<prog>;
+using action = x_t::action;
+
+explore_options to_options(const explore_args& a) {
+  explore_options o;
+  if (a.semantics == "unordered") o.semantics = network_semantics::unordered;
+  else if (a.semantics == "fifo") o.semantics = network_semantics::fifo;
+  else throw usage_error("--semantics: expected unordered or fifo, got \"" + a.semantics + "\"");
+  if (a.search == "bfs") o.search = search_order::bfs;
+  else if (a.search == "dfs") o.search = search_order::dfs;
+  else throw usage_error("--search: expected bfs or dfs, got \"" + a.search + "\"");
+  if (a.reduction != "none") throw usage_error("--reduction: only \"none\" is implemented so far (sleep sets and DPOR: issue #3)");
+  if (a.max_states == 0) throw usage_error("--max-states must be >= 1");
+  if (!(a.max_seconds > 0)) throw usage_error("--max-seconds must be > 0");
+  o.lossy = a.lossy;
+  o.max_crashes = a.crashes;
+  o.max_duplicates = a.duplicates;
+  o.max_states = a.max_states;
+  o.max_depth = a.max_depth;
+  o.max_memory_mib = a.max_memory_mib;
+  o.max_seconds = a.max_seconds;
+  return o;
+}
+
+nlohmann::json options_json(const explore_args& a) {
+  return {{"semantics", a.semantics}, {"search", a.search}, {"lossy", a.lossy}, {"crashes", a.crashes},
+          {"duplicates", a.duplicates}, {"reduction", a.reduction}};
+}
+
+std::string level_text(level l) { return l == unreached ? std::string("unreached") : std::to_string(l); }
+
+std::string describe(const action& s) {
+  using K = action::kind;
+  switch (s.what) {
+    case K::deliver: return "deliver " + std::to_string(s.from) + "->" + std::to_string(s.to) + " level=" + level_text(s.msg.l);
+    case K::drop:
+    case K::duplicate:
+      return std::string(s.name()) + " " + std::to_string(s.from) + "->" + std::to_string(s.to) + " level=" + level_text(s.msg.l) +
+             (s.position ? " position=" + std::to_string(s.position) : "");
+    case K::fire: return "fire node=" + std::to_string(s.to) + " timer=" + std::to_string(s.timer);
+    case K::crash: return "crash node=" + std::to_string(s.to);
+  }
+  return "?";
+}
+
+nlohmann::json action_json(const action& s) {
+  nlohmann::json j{{"action", s.name()}, {"from", s.from}, {"to", s.to}};
+  if (s.what == action::kind::fire) j["timer"] = s.timer;
+  if (s.position) j["position"] = s.position;
+  if (s.what != action::kind::fire && s.what != action::kind::crash) j["level"] = s.msg.l == unreached ? nlohmann::json("unreached") : nlohmann::json(s.msg.l);
+  return j;
+}
+
+action action_from_json(const nlohmann::json& j, std::size_t k) {
+  const std::string where = "steps[" + std::to_string(k) + "]";
+  if (!j.is_object() || !j.contains("action") || !j["action"].is_string()) throw std::runtime_error(where + ": needs a string \"action\"");
+  action a;
+  const std::string name = j["action"];
+  using K = action::kind;
+  if (name == "deliver") a.what = K::deliver;
+  else if (name == "drop") a.what = K::drop;
+  else if (name == "duplicate") a.what = K::duplicate;
+  else if (name == "fire") a.what = K::fire;
+  else if (name == "crash") a.what = K::crash;
+  else throw std::runtime_error(where + ".action: unknown action \"" + name + "\"");
+  auto id = [&](const char* key, node_id dflt) -> node_id {
+    if (!j.contains(key)) return dflt;
+    if (!j[key].is_number_unsigned()) throw std::runtime_error(where + "." + key + ": must be a non-negative integer");
+    return j[key].get<node_id>();
+  };
+  a.from = id("from", no_node);
+  a.to = id("to", no_node);
+  a.timer = id("timer", 0);
+  a.position = id("position", 0);
+  if (j.contains("level")) {
+    if (j["level"] == "unreached") a.msg.l = unreached;
+    else if (j["level"].is_number_unsigned()) a.msg.l = j["level"].get<level>();
+    else throw std::runtime_error(where + ".level: must be a non-negative integer or \"unreached\"");
+  }
+  return a;
+}
+
+x_t::property levels_property(const world& w) {
+  const auto ref = centralized_levels(w.comm, w.targets, w.dead);
+  return x_t::property::at_quiescence("levels==bfs", [ref](const global_state<prog>& s) {
+    for (node_id v = 0; v < s.nodes.size(); ++v)
+      if (s.alive[v] && s.nodes[v].l != ref[v]) return false;
+    return true;
+  });
+}
+
+scenario load(const std::string& file, bool strict) {
+  scenario_options so;
+  so.strict = strict;
+  so.require_targets = true;
+  scenario sc = load_scenario(file, so);
+  for (const auto& warn : sc.warnings) std::cerr << "wsan: warning: " << warn << "\n";
+  return sc;
+}
+
+std::string hex(std::pair<std::uint64_t, std::uint64_t> f) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%016llx%016llx", (unsigned long long)f.first, (unsigned long long)f.second);
+  return buf;
+}
+
+}  // namespace
+
+int run_explore(const explore_args& a) {
+  if (a.program != "levels") throw usage_error("explore: unknown program \"" + a.program + "\" (available: levels)");
+  const explore_options o = to_options(a);
+  const scenario sc = load(a.scenario, a.strict);
+  const world& w = sc.w;
+  if (w.num_nodes() > 64) std::cerr << "wsan: warning: " << w.num_nodes() << " nodes: exhaustive exploration is meant for small networks\n";
+  const prog p(w.num_nodes(), w.targets);
+  const x_t x(w.comm, p, o, w.dead);
+  const auto r = x.run({levels_property(w)});
+  const std::uint64_t n = w.num_nodes(), k = w.targets.size();
+  std::cout << "program=levels\nnodes=" << n << "\nedges=" << w.comm.num_edges() << "\ntargets=" << k
+            << "\nsemantics=" << a.semantics << "\nsearch=" << a.search << "\nreduction=" << a.reduction << "\nlossy=" << (a.lossy ? "true" : "false")
+            << "\ncrashes=" << a.crashes << "\nduplicates=" << a.duplicates << "\nproperty=levels==bfs"
+            << "\nstates=" << r.states << "\ntransitions=" << r.transitions << "\nquiescent_states=" << r.quiescent_states
+            << "\nmax_depth=" << r.max_depth << "\nverdict=" << to_string(r.verdict);
+  if (r.verdict == explore_verdict::violated) std::cout << "\nviolated=" << r.violated;
+  if (r.verdict == explore_verdict::bound) std::cout << "\nbound=" << r.bound_reason;
+  std::cout << "\ntermination=" << (r.violated == "termination" ? "violated" : r.termination_checked ? "holds" : "unchecked");
+  if (r.max_messages) std::cout << "\nmax_messages=" << *r.max_messages << "\nmin_messages=" << *r.min_messages;
+  std::cout << "\nbroadcast_bound=" << level_assignment_broadcast_bound(n, k) << "\nseconds=" << r.seconds
+            << "\nstates_per_second=" << (r.seconds > 0 ? double(r.states) / r.seconds : 0.0)
+            << "\nfingerprint_bits=128\ncollision_probability_bound=" << double(r.states) * double(r.states) / 6.80564733841877e38;
+  if (!r.counterexample.empty() || r.verdict == explore_verdict::violated) {
+    std::cout << "\ncounterexample_steps=" << r.counterexample.size();
+    for (std::size_t i = 0; i < r.counterexample.size(); ++i) std::cout << "\nstep " << i + 1 << ": " << describe(r.counterexample[i]);
+    const auto end = x.replay(r.counterexample);
+    std::cout << "\nfinal_levels=";
+    for (node_id v = 0; v < n; ++v) std::cout << (v ? "," : "") << level_text(end.nodes[v].l);
+    std::cout << "\nfinal_fingerprint=" << hex(x.fingerprint(end));
+    if (!a.counterexample.empty()) {
+      nlohmann::json j{{"generator", "wsan explore"}, {"wsan_version", WSAN_VERSION}, {"program", "levels"},
+                       {"scenario", std::filesystem::absolute(a.scenario).lexically_normal().string()},
+                       {"options", options_json(a)}, {"violated", r.violated}, {"final_fingerprint", hex(x.fingerprint(end))},
+                       {"steps", nlohmann::json::array()}};
+      for (const auto& s : r.counterexample) j["steps"].push_back(action_json(s));
+      detail::write_file_atomically(a.counterexample, [&](std::ostream& out) { out << j.dump(1) << "\n"; });
+      std::cout << "\ncounterexample=" << a.counterexample;
+    }
+  }
+  std::cout << "\n";
+  return r.verdict == explore_verdict::holds ? 0 : r.verdict == explore_verdict::bound ? 3 : 4;
+}
+
+int run_replay(const replay_args& a) {
+  std::ifstream in(a.file);
+  if (!in) throw std::runtime_error(a.file + ": cannot open");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(a.file + ": not valid JSON: " + e.what());
+  }
+  auto field = [&](const char* key) -> const nlohmann::json& {
+    if (!j.is_object() || !j.contains(key)) throw std::runtime_error(a.file + ": missing \"" + key + "\"");
+    return j[key];
+  };
+  if (field("program") != "levels") throw std::runtime_error(a.file + ": program: only \"levels\" can be replayed");
+  if (!field("scenario").is_string() || !field("steps").is_array() || !field("options").is_object())
+    throw std::runtime_error(a.file + ": scenario must be a string, steps an array and options an object");
+  explore_args ea;
+  const auto& jo = j["options"];
+  try {
+    ea.semantics = jo.value("semantics", "unordered");
+    ea.lossy = jo.value("lossy", false);
+    ea.crashes = jo.value("crashes", 0u);
+    ea.duplicates = jo.value("duplicates", 0u);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(a.file + ": options: " + e.what());
+  }
+  const std::string scen = a.scenario.empty() ? j["scenario"].get<std::string>() : a.scenario;
+  const scenario sc = load(scen, false);
+  const world& w = sc.w;
+  const prog p(w.num_nodes(), w.targets);
+  const x_t x(w.comm, p, to_options(ea), w.dead);
+  auto s = x.initial_state();
+  std::size_t k = 0;
+  for (const auto& js : j["steps"]) {
+    const action step = action_from_json(js, k);
+    const auto enabled = x.actions(s);
+    if (std::find(enabled.begin(), enabled.end(), step) == enabled.end())
+      throw std::runtime_error(a.file + ": steps[" + std::to_string(k) + "] (" + describe(step) + ") is not enabled in the replayed state");
+    s = x.apply(s, step);
+    std::cout << "step " << ++k << ": " << describe(step) << "\n";
+  }
+  const auto prop = levels_property(w);
+  const bool violated = s.quiescent() && !prop.holds(s);
+  const std::string fp = hex(x.fingerprint(s));
+  const bool same = !j.contains("final_fingerprint") || j["final_fingerprint"] == fp;
+  std::cout << "steps=" << k << "\nquiescent=" << (s.quiescent() ? "true" : "false") << "\nlevels==bfs=" << (violated ? "violated" : "holds")
+            << "\nfinal_fingerprint=" << fp << "\nmatches_saved_state=" << (same ? "true" : "false") << "\nfinal_levels=";
+  for (node_id v = 0; v < w.num_nodes(); ++v) std::cout << (v ? "," : "") << level_text(s.nodes[v].l);
+  std::cout << "\n";
+  return same ? 0 : 1;
+}
+
+}  // namespace wsan::cli

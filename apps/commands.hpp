@@ -1,0 +1,30 @@
+// apps/commands.hpp — what the wsan command-line tool's translation units share.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace wsan::cli {
+
+/// A bad command line (exit code 2); any other exception is bad input (exit code 1).
+struct usage_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct explore_args {
+  std::string program = "levels", scenario, semantics = "unordered", search = "bfs", reduction = "none", counterexample;
+  bool lossy = false, strict = false;
+  unsigned crashes = 0, duplicates = 0;
+  std::uint64_t max_states = 10'000'000, max_depth = ~std::uint64_t{0}, max_memory_mib = 4096;
+  double max_seconds = 600;
+};
+/// Exit code: 0 the property holds on every interleaving, 3 a bound was hit, 4 violated.
+int run_explore(const explore_args& a);
+
+struct replay_args {
+  std::string file, scenario;  ///< scenario: overrides the path saved in the file
+};
+int run_replay(const replay_args& a);
+
+}  // namespace wsan::cli
