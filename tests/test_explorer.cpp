@@ -317,3 +317,42 @@ TEST(Explorer, FingerprintIgnoresTheStorageOrderOfTheMultiset) {
   EXPECT_NE(f.fingerprint(s), f.fingerprint(s3));
   EXPECT_EQ(x.fingerprint(s), x.fingerprint(s3));
 }
+
+TEST(Explorer, SynchronousScheduleReachesTheRoundDriversState) {
+  // The explorer's transition function against the ordinary driver: delivering every message of round k
+  // (in any order) before those of round k+1 must end in the round driver's final states and counts.
+  for (const auto& c : zoo()) {
+    SCOPED_TRACE(c.name);
+    const level_assignment_program p(c.g.num_nodes(), c.targets);
+    x_t x(c.g, p);
+    auto s = x.initial_state();
+    std::uint64_t delivered = 0;
+    while (!s.quiescent()) {
+      auto round = s.msgs;  // the messages of this round; deliveries add the next round's
+      for (const auto& m : round) {
+        s = x.apply(s, {x_t::action::kind::deliver, m.from, m.to, 0, 0, m.msg});
+        ++delivered;
+      }
+    }
+    message_counter count(c.g.num_nodes());
+    round_driver<level_assignment_program, message_counter> d(c.g, p, count);
+    d.run(1000);
+    EXPECT_EQ(s.nodes, d.states());
+    EXPECT_EQ(delivered, count.deliveries);
+  }
+}
+
+TEST(Explorer, ExactWorstCaseBroadcastsOnK4) {
+  // K4, target 0: the last node can hear 3 (via 0→1→2), then 2, then 1, broadcasting each — so the worst
+  // run has 1 + 1 + 2 + 3 = 7 broadcasts (below the seed's bound k + (n−k)² = 10, and the per-node
+  // bound n−k−d+1 = 3 of proofs/level_assignment.md is reached by that node); the best has 4.
+  const auto g = graph::from_edges(4, edges{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}});
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(4, t);
+  const auto r = x_t(g, p, {.semantics = network_semantics::fifo, .search = search_order::dfs}).run({levels_are_bfs(g, t)});
+  EXPECT_EQ(r.verdict, explore_verdict::holds);
+  EXPECT_EQ(r.states, 39693u);
+  ASSERT_TRUE(r.max_messages);
+  EXPECT_EQ(*r.max_messages, 7u);
+  EXPECT_EQ(*r.min_messages, 4u);
+}
