@@ -31,6 +31,9 @@ explore_options to_options(const explore_args& a) {
   if (a.reduction != "none") throw usage_error("--reduction: only \"none\" is implemented so far (sleep sets and DPOR: issue #3)");
   if (a.max_states == 0) throw usage_error("--max-states must be >= 1");
   if (!(a.max_seconds > 0)) throw usage_error("--max-seconds must be > 0");
+  if (a.timed && a.delta == 0) throw usage_error("--delta must be >= 1");
+  o.timed = a.timed;
+  o.delta = a.delta;
   o.lossy = a.lossy;
   o.max_crashes = a.crashes;
   o.max_duplicates = a.duplicates;
@@ -43,7 +46,7 @@ explore_options to_options(const explore_args& a) {
 
 nlohmann::json options_json(const explore_args& a) {
   return {{"semantics", a.semantics}, {"search", a.search}, {"lossy", a.lossy}, {"crashes", a.crashes},
-          {"duplicates", a.duplicates}, {"reduction", a.reduction}};
+          {"duplicates", a.duplicates}, {"reduction", a.reduction}, {"timed", a.timed}, {"delta", a.delta}};
 }
 
 std::string level_text(level l) { return l == unreached ? std::string("unreached") : std::to_string(l); }
@@ -51,13 +54,16 @@ std::string level_text(level l) { return l == unreached ? std::string("unreached
 std::string describe(const action& s) {
   using K = action::kind;
   switch (s.what) {
-    case K::deliver: return "deliver " + std::to_string(s.from) + "->" + std::to_string(s.to) + " level=" + level_text(s.msg.l);
+    case K::deliver:
+      return "deliver " + std::to_string(s.from) + "->" + std::to_string(s.to) + " level=" + level_text(s.msg.l) +
+             (s.age ? " age=" + std::to_string(s.age) : "");
     case K::drop:
     case K::duplicate:
       return std::string(s.name()) + " " + std::to_string(s.from) + "->" + std::to_string(s.to) + " level=" + level_text(s.msg.l) +
              (s.position ? " position=" + std::to_string(s.position) : "");
     case K::fire: return "fire node=" + std::to_string(s.to) + " timer=" + std::to_string(s.timer);
     case K::crash: return "crash node=" + std::to_string(s.to);
+    case K::tick: return "tick";
   }
   return "?";
 }
@@ -66,7 +72,8 @@ nlohmann::json action_json(const action& s) {
   nlohmann::json j{{"action", s.name()}, {"from", s.from}, {"to", s.to}};
   if (s.what == action::kind::fire) j["timer"] = s.timer;
   if (s.position) j["position"] = s.position;
-  if (s.what != action::kind::fire && s.what != action::kind::crash) j["level"] = s.msg.l == unreached ? nlohmann::json("unreached") : nlohmann::json(s.msg.l);
+  if (s.age) j["age"] = s.age;
+  if (s.what != action::kind::fire && s.what != action::kind::crash && s.what != action::kind::tick) j["level"] = s.msg.l == unreached ? nlohmann::json("unreached") : nlohmann::json(s.msg.l);
   return j;
 }
 
@@ -81,6 +88,7 @@ action action_from_json(const nlohmann::json& j, std::size_t k) {
   else if (name == "duplicate") a.what = K::duplicate;
   else if (name == "fire") a.what = K::fire;
   else if (name == "crash") a.what = K::crash;
+  else if (name == "tick") a.what = K::tick;
   else throw std::runtime_error(where + ".action: unknown action \"" + name + "\"");
   auto id = [&](const char* key, node_id dflt) -> node_id {
     if (!j.contains(key)) return dflt;
@@ -91,6 +99,7 @@ action action_from_json(const nlohmann::json& j, std::size_t k) {
   a.to = id("to", no_node);
   a.timer = id("timer", 0);
   a.position = id("position", 0);
+  a.age = id("age", 0);
   if (j.contains("level")) {
     if (j["level"] == "unreached") a.msg.l = unreached;
     else if (j["level"].is_number_unsigned()) a.msg.l = j["level"].get<level>();
@@ -137,7 +146,9 @@ int run_explore(const explore_args& a) {
   const std::uint64_t n = w.num_nodes(), k = w.targets.size();
   std::cout << "program=levels\nnodes=" << n << "\nedges=" << w.comm.num_edges() << "\ntargets=" << k
             << "\nsemantics=" << a.semantics << "\nsearch=" << a.search << "\nreduction=" << a.reduction << "\nlossy=" << (a.lossy ? "true" : "false")
-            << "\ncrashes=" << a.crashes << "\nduplicates=" << a.duplicates << "\nproperty=levels==bfs"
+            << "\ncrashes=" << a.crashes << "\nduplicates=" << a.duplicates << "\ntimed=" << (a.timed ? "true" : "false");
+  if (a.timed) std::cout << "\ndelta=" << a.delta;
+  std::cout << "\nproperty=levels==bfs"
             << "\nstates=" << r.states << "\ntransitions=" << r.transitions << "\nquiescent_states=" << r.quiescent_states
             << "\nmax_depth=" << r.max_depth << "\nverdict=" << to_string(r.verdict);
   if (r.verdict == explore_verdict::violated) std::cout << "\nviolated=" << r.violated;
@@ -191,6 +202,8 @@ int run_replay(const replay_args& a) {
     ea.lossy = jo.value("lossy", false);
     ea.crashes = jo.value("crashes", 0u);
     ea.duplicates = jo.value("duplicates", 0u);
+    ea.timed = jo.value("timed", false);
+    ea.delta = jo.value("delta", 1u);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(a.file + ": options: " + e.what());
   }

@@ -232,6 +232,8 @@ int main(int argc, char** argv) {
   explore->add_option("--search", ea.search, "bfs (shortest counterexamples) | dfs (termination, exact message counts)")->capture_default_str()->check(CLI::IsMember({"bfs", "dfs"}));
   explore->add_option("--reduction", ea.reduction, "none (sleep sets and DPOR are not implemented yet)")->capture_default_str();
   explore->add_flag("--lossy", ea.lossy, "Messages may be dropped");
+  explore->add_flag("--timed", ea.timed, "Discrete time: copies delivered 1..delta ticks after their send, timers at their tick");
+  explore->add_option("--delta", ea.delta, "Timed mode: the largest delivery delay in ticks")->capture_default_str();
   explore->add_option("--crashes", ea.crashes, "At most this many node crashes per run")->capture_default_str();
   explore->add_option("--duplicates", ea.duplicates, "At most this many duplicated messages per run")->capture_default_str();
   explore->add_option("--max-states", ea.max_states, "Stop with verdict=bound after this many states")->capture_default_str();

@@ -46,6 +46,7 @@ check "replay reaches the saved violating state" bash -c "'$wsan' replay cx.json
 sed 's/"to": 4/"to": 2/' cx.json >cx_bad.json
 check "replay of a step that is not enabled is a clear error" expect_exit 1 "is not enabled" "$wsan" replay cx_bad.json
 check "explore bound is honest (exit 3)" bash -c "'$wsan' explore levels --scenario c5.json --max-states 50 >xb.txt; [[ \$? == 3 ]] && grep -qx verdict=bound xb.txt && grep -qx bound=max_states=50 xb.txt"
+check "explore timed mode" bash -c "'$wsan' explore levels --scenario c5.json --timed --delta 2 >xt.txt && grep -qx verdict=holds xt.txt && grep -qx delta=2 xt.txt"
 check "explore rejects an unknown program" expect_exit 2 "unknown program" "$wsan" explore leaders --scenario c5.json
 
 # Bad input: a clear error naming the problem, a non-zero exit, and no half-written output.

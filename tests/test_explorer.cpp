@@ -330,7 +330,7 @@ TEST(Explorer, SynchronousScheduleReachesTheRoundDriversState) {
     while (!s.quiescent()) {
       auto round = s.msgs;  // the messages of this round; deliveries add the next round's
       for (const auto& m : round) {
-        s = x.apply(s, {x_t::action::kind::deliver, m.from, m.to, 0, 0, m.msg});
+        s = x.apply(s, {x_t::action::kind::deliver, m.from, m.to, 0, 0, 0, m.msg});
         ++delivered;
       }
     }
@@ -355,4 +355,76 @@ TEST(Explorer, ExactWorstCaseBroadcastsOnK4) {
   ASSERT_TRUE(r.max_messages);
   EXPECT_EQ(*r.max_messages, 7u);
   EXPECT_EQ(*r.min_messages, 4u);
+}
+
+namespace {
+/// Node 0 pings node 1 and arms a timeout of `wait`; node 1 answers. A timeout before the answer is the
+/// failure a timing assumption (here wait > 2·Δ, a round trip) must rule out.
+struct ping_program {
+  struct message {
+    bool pong = false;
+    friend bool operator==(const message&, const message&) = default;
+    friend std::uint64_t hash_value(const message& m) { return m.pong; }
+  };
+  struct state {
+    bool answered = false, timed_out = false;
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state& s) { return hash_mix(s.answered, s.timed_out); }
+  };
+  double wait = 1;
+  state initial_state(node_id) const { return {}; }
+  void on_start(state&, context<message>& ctx) const {
+    if (ctx.self() != 0) return;
+    ctx.send(1, {false});
+    ctx.set_timer(1, wait);
+  }
+  void on_message(state& s, node_id from, const message& m, context<message>& ctx) const {
+    if (!m.pong) ctx.send(from, {true});
+    else { s.answered = true; ctx.cancel_timer(1); }
+  }
+  void on_timer(state& s, timer_id, context<message>&) const {
+    if (!s.answered) s.timed_out = true;
+  }
+};
+}  // namespace
+
+TEST(ExplorerTimed, ATimeoutIsSafeExactlyWhenItExceedsTheRoundTrip) {
+  const auto g = path_graph(2);
+  using X = explorer<ping_program>;
+  using S = global_state<ping_program>;
+  const auto never_times_out = X::property::always("no timeout", [](const S& s) { return !s.nodes[0].timed_out; });
+  for (std::uint32_t delta : {1u, 2u, 3u}) {
+    SCOPED_TRACE("delta=" + std::to_string(delta));
+    for (double wait = 1; wait <= 2 * delta + 2; ++wait) {
+      const ping_program p{wait};
+      const auto r = X(g, p, {.timed = true, .delta = delta}).run({never_times_out});
+      const bool safe = wait > 2.0 * delta;  // the answer arrives by tick 2Δ; a timer at tick 2Δ may fire first
+      EXPECT_EQ(r.verdict, safe ? explore_verdict::holds : explore_verdict::violated) << "wait=" << wait;
+      if (!safe) {  // the counterexample is a real schedule: replay it
+        EXPECT_TRUE(X(g, p, {.timed = true, .delta = delta}).replay(r.counterexample).nodes[0].timed_out);
+      }
+    }
+  }
+  // Untimed, a timer races with every message: even a huge timeout can fire first.
+  const auto r = X(g, ping_program{1000}).run({never_times_out});
+  EXPECT_EQ(r.verdict, explore_verdict::violated);
+}
+
+TEST(ExplorerTimed, Algorithm2HoldsAndCountsArePinned) {
+  const auto g = cycle_graph(4);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(4, t);
+  const auto d1 = x_t(g, p, {.timed = true, .delta = 1}).run({levels_are_bfs(g, t)});
+  EXPECT_EQ(d1.verdict, explore_verdict::holds);
+  const auto d2 = x_t(g, p, {.timed = true, .delta = 2}).run({levels_are_bfs(g, t)});
+  EXPECT_EQ(d2.verdict, explore_verdict::holds);
+  EXPECT_GT(d2.states, d1.states);
+  // Δ = 1 is the synchronous model: every copy is delivered in the tick after its send, so the fewest and
+  // the most broadcasts coincide at one per node (Claim 4 of proofs/level_assignment.md).
+  const auto s1 = x_t(g, p, {.search = search_order::dfs, .timed = true, .delta = 1}).run({});
+  ASSERT_TRUE(s1.max_messages);
+  EXPECT_EQ(*s1.max_messages, 4u);
+  EXPECT_EQ(*s1.min_messages, 4u);
+  EXPECT_EQ(d1.states, 25u);  // pinned
+  EXPECT_EQ(d2.states, 190u);
 }

@@ -31,6 +31,7 @@
 
 #include <algorithm>   // std::find, std::sort, std::stable_sort, std::reverse, std::max, std::min
 #include <chrono>      // std::chrono::steady_clock
+#include <cmath>       // std::ceil
 #include <cstddef>     // std::ptrdiff_t
 #include <cstdint>     // std::uint64_t, std::uint32_t
 #include <stdexcept>   // std::logic_error
@@ -68,15 +69,22 @@ struct explore_options {
   std::uint64_t max_memory_mib = 4096;  ///< estimate of the explorer's own tables and frontier
   double max_seconds = 1e300;
   bool check_termination = true;      ///< DFS only: report cycles (infinite runs) as violations
+  /// Timed mode: discrete ticks; a copy is delivered 1..`delta` ticks after its send, a timer of delay d
+  /// fires exactly max(1, ⌈d⌉) ticks after it is set (as in the rounds driver), and every ordering of the
+  /// events of one tick is explored. Time itself is not part of the state (programs never read a clock):
+  /// copies carry their age and timers their remaining ticks.
+  bool timed = false;
+  std::uint32_t delta = 1;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.
 template <class Msg>
 struct explore_action {
-  enum class kind : std::uint8_t { deliver, fire, drop, duplicate, crash } what = kind::deliver;
+  enum class kind : std::uint8_t { deliver, fire, drop, duplicate, crash, tick } what = kind::deliver;
   node_id from = no_node, to = no_node;  ///< deliver/drop/duplicate: the link; fire/crash: `to` is the node
   timer_id timer = 0;
   std::uint32_t position = 0;  ///< fifo drop/duplicate: the copy's position on its link (0 = head)
+  std::uint32_t age = 0;       ///< timed mode: the copy's age in ticks (copies of different ages differ)
   Msg msg{};
   friend bool operator==(const explore_action&, const explore_action&) = default;
 
@@ -87,6 +95,7 @@ struct explore_action {
       case kind::drop: return "drop";
       case kind::duplicate: return "duplicate";
       case kind::crash: return "crash";
+      case kind::tick: return "tick";
     }
     return "?";
   }
@@ -99,12 +108,20 @@ struct global_state {
   struct in_flight {
     node_id from, to;
     message msg;
+    std::uint32_t age = 0;  ///< timed mode: ticks since the send
     friend bool operator==(const in_flight&, const in_flight&) = default;
+  };
+  struct pending_timer {
+    node_id node;
+    timer_id timer;
+    std::uint32_t remaining = 0;  ///< timed mode: ticks until it fires (0: due now)
+    friend bool operator==(const pending_timer&, const pending_timer&) = default;
+    friend auto operator<=>(const pending_timer&, const pending_timer&) = default;
   };
   std::vector<typename P::state> nodes;
   std::vector<char> alive;
   std::vector<in_flight> msgs;                              ///< fifo: in send order (per link order matters)
-  std::vector<std::pair<node_id, timer_id>> timers;         ///< pending, sorted
+  std::vector<pending_timer> timers;                        ///< pending, sorted
   std::vector<std::pair<node_id, frequency>> actuators;     ///< active, sorted (amplitude not tracked)
   std::uint32_t crashes = 0, duplicates = 0;
 
@@ -187,14 +204,20 @@ public:
       }
       // unordered: identical copies are interchangeable (one action each); fifo: positions matter.
       if (!fifo && !first_copy) continue;
-      if (!fifo || pos == 0) out.push_back({K::deliver, m.from, m.to, 0, 0, m.msg});
-      if (opt_.lossy) out.push_back({K::drop, m.from, m.to, 0, fifo ? pos : 0, m.msg});
-      if (s.duplicates < opt_.max_duplicates) out.push_back({K::duplicate, m.from, m.to, 0, fifo ? pos : 0, m.msg});
+      if ((!fifo || pos == 0) && (!opt_.timed || m.age >= 1)) out.push_back({K::deliver, m.from, m.to, 0, 0, m.age, m.msg});
+      if (opt_.lossy) out.push_back({K::drop, m.from, m.to, 0, fifo ? pos : 0, m.age, m.msg});
+      if (s.duplicates < opt_.max_duplicates) out.push_back({K::duplicate, m.from, m.to, 0, fifo ? pos : 0, m.age, m.msg});
     }
-    for (const auto& [v, t] : s.timers) out.push_back({K::fire, no_node, v, t, 0, {}});
+    for (const auto& tm : s.timers)
+      if (!opt_.timed || tm.remaining == 0) out.push_back({K::fire, no_node, tm.node, tm.timer, 0, 0, {}});
+    if (opt_.timed && !s.quiescent()) {  // time may pass unless a copy is at its deadline or a timer is due
+      const bool urgent = std::any_of(s.msgs.begin(), s.msgs.end(), [&](const auto& m) { return m.age >= opt_.delta; }) ||
+                          std::any_of(s.timers.begin(), s.timers.end(), [](const auto& tm) { return tm.remaining == 0; });
+      if (!urgent) out.push_back({K::tick, no_node, no_node, 0, 0, 0, {}});
+    }
     if (s.crashes < opt_.max_crashes)
       for (node_id v = 0; v < s.alive.size(); ++v)
-        if (s.alive[v]) out.push_back({K::crash, no_node, v, 0, 0, {}});
+        if (s.alive[v]) out.push_back({K::crash, no_node, v, 0, 0, 0, {}});
     return out;
   }
 
@@ -211,6 +234,7 @@ public:
       for (std::size_t i = 0; i < t.msgs.size(); ++i) {
         const auto& m = t.msgs[i];
         if (m.from != a.from || m.to != a.to) continue;
+        if (opt_.timed && m.age != a.age) { if (fifo) ++pos; continue; }
         if (fifo ? pos++ == position : m.msg == a.msg) return m.msg == a.msg ? i : t.msgs.size();
       }
       return t.msgs.size();
@@ -238,8 +262,8 @@ public:
         break;
       }
       case K::fire: {
-        auto it = std::find(t.timers.begin(), t.timers.end(), std::pair<node_id, timer_id>{a.to, a.timer});
-        if (it == t.timers.end()) throw std::logic_error("explorer: fire of a timer not pending");
+        auto it = std::find_if(t.timers.begin(), t.timers.end(), [&](const auto& tm) { return tm.node == a.to && tm.timer == a.timer; });
+        if (it == t.timers.end() || (opt_.timed && it->remaining != 0)) throw std::logic_error("explorer: fire of a timer not due");
         t.timers.erase(it);
         outbox_.clear();
         context<message> ctx(a.to, outbox_);
@@ -252,8 +276,13 @@ public:
         t.alive[v] = 0;
         ++t.crashes;
         std::erase_if(t.msgs, [v](const auto& m) { return m.to == v; });
-        std::erase_if(t.timers, [v](const auto& x) { return x.first == v; });
+        std::erase_if(t.timers, [v](const auto& x) { return x.node == v; });
         std::erase_if(t.actuators, [v](const auto& x) { return x.first == v; });
+        break;
+      }
+      case K::tick: {
+        for (auto& m : t.msgs) ++m.age;
+        for (auto& tm : t.timers) --tm.remaining;
         break;
       }
     }
@@ -277,9 +306,9 @@ public:
       std::uint64_t pos = 0;
       if (fifo)
         for (std::size_t j = 0; j < i; ++j) pos += (s.msgs[j].from == m.from && s.msgs[j].to == m.to);
-      add(2, (std::uint64_t(m.from) << 32) | m.to, hash_mix(hash_value(m.msg), pos));
+      add(2, (std::uint64_t(m.from) << 32) | m.to, hash_mix(hash_mix(hash_value(m.msg), pos), m.age));
     }
-    for (const auto& [v, t] : s.timers) add(3, v, t);
+    for (const auto& tm : s.timers) add(3, (std::uint64_t(tm.node) << 32) | tm.timer, tm.remaining);
     for (const auto& [v, f] : s.actuators) add(4, v, f);
     add(5, s.crashes, s.duplicates);
     return {a, b};
@@ -314,11 +343,16 @@ private:
           ++messages_sent_;
           if (g_->adjacent(v, e.to) && s.alive[e.to]) s.msgs.push_back({v, e.to, e.msg});
           break;
-        case effect_kind::set_timer:
-          if (std::find(s.timers.begin(), s.timers.end(), std::pair<node_id, timer_id>{v, e.timer}) == s.timers.end())
-            s.timers.emplace_back(v, e.timer);
+        case effect_kind::set_timer: {  // re-arming replaces the pending firing
+          const std::uint32_t ticks = opt_.timed ? timer_ticks(e.value) : 0;
+          auto it = std::find_if(s.timers.begin(), s.timers.end(), [&](const auto& tm) { return tm.node == v && tm.timer == e.timer; });
+          if (it == s.timers.end()) s.timers.push_back({v, e.timer, ticks});
+          else it->remaining = ticks;
           break;
-        case effect_kind::cancel_timer: std::erase(s.timers, std::pair<node_id, timer_id>{v, e.timer}); break;
+        }
+        case effect_kind::cancel_timer:
+          std::erase_if(s.timers, [&](const auto& tm) { return tm.node == v && tm.timer == e.timer; });
+          break;
         case effect_kind::actuate_on:
           if (std::find(s.actuators.begin(), s.actuators.end(), std::pair<node_id, frequency>{v, e.freq}) == s.actuators.end())
             s.actuators.emplace_back(v, e.freq);
@@ -327,6 +361,13 @@ private:
         case effect_kind::report: break;
       }
     }
+  }
+
+  /// Timed mode: a delay of d fires after max(1, ⌈d⌉) ticks (the rounds driver's rule).
+  static std::uint32_t timer_ticks(double d) {
+    const double c = std::ceil(d);
+    if (!(c < 4e9)) throw std::invalid_argument("explorer: timer delay too large for timed mode");
+    return c < 1 ? 1u : static_cast<std::uint32_t>(c);
   }
 
   /// Sorted timers and actuators; in-flight copies sorted by (to, from) with a stable sort, which keeps the
