@@ -28,7 +28,9 @@ explore_options to_options(const explore_args& a) {
   if (a.search == "bfs") o.search = search_order::bfs;
   else if (a.search == "dfs") o.search = search_order::dfs;
   else throw usage_error("--search: expected bfs or dfs, got \"" + a.search + "\"");
-  if (a.reduction != "none") throw usage_error("--reduction: only \"none\" is implemented so far (sleep sets and DPOR: issue #3)");
+  if (a.reduction == "none") o.reduction = explore_reduction::none;
+  else if (a.reduction == "noop") o.reduction = explore_reduction::noop;
+  else throw usage_error("--reduction: expected none or noop, got \"" + a.reduction + "\" (sleep sets and DPOR are not implemented yet)");
   if (a.max_states == 0) throw usage_error("--max-states must be >= 1");
   if (!(a.max_seconds > 0)) throw usage_error("--max-seconds must be > 0");
   if (a.timed && a.delta == 0) throw usage_error("--delta must be >= 1");
@@ -203,6 +205,7 @@ int run_replay(const replay_args& a) {
     ea.crashes = jo.value("crashes", 0u);
     ea.duplicates = jo.value("duplicates", 0u);
     ea.timed = jo.value("timed", false);
+    ea.reduction = jo.value("reduction", "none");
     ea.delta = jo.value("delta", 1u);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(a.file + ": options: " + e.what());

@@ -230,7 +230,7 @@ int main(int argc, char** argv) {
   explore->add_option("--scenario", ea.scenario, "Scenario file (JSON)")->required();
   explore->add_option("--semantics", ea.semantics, "unordered | fifo (per-link order)")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
   explore->add_option("--search", ea.search, "bfs (shortest counterexamples) | dfs (termination, exact message counts)")->capture_default_str()->check(CLI::IsMember({"bfs", "dfs"}));
-  explore->add_option("--reduction", ea.reduction, "none (sleep sets and DPOR are not implemented yet)")->capture_default_str();
+  explore->add_option("--reduction", ea.reduction, "none | noop (a delivery that changes nothing is taken alone; needs a program whose ignored messages stay ignored)")->capture_default_str()->check(CLI::IsMember({"none", "noop"}));
   explore->add_flag("--lossy", ea.lossy, "Messages may be dropped");
   explore->add_flag("--timed", ea.timed, "Discrete time: copies delivered 1..delta ticks after their send, timers at their tick");
   explore->add_option("--delta", ea.delta, "Timed mode: the largest delivery delay in ticks")->capture_default_str();

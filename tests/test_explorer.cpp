@@ -224,6 +224,7 @@ TEST(Explorer, MutantsAreCaughtWithAShortestCounterexampleThatReplays) {
           if (s.msgs[i] == s.msgs[j]) return false;
       return true;
     });
+    no_equal_copies.reads_messages = true;
     explorer<M> x(g4, p);
     const auto r = x.run({levels_prop<M>(g4, t), no_equal_copies});
     ASSERT_EQ(r.verdict, explore_verdict::violated);
@@ -427,4 +428,85 @@ TEST(ExplorerTimed, Algorithm2HoldsAndCountsArePinned) {
   EXPECT_EQ(*s1.min_messages, 4u);
   EXPECT_EQ(d1.states, 25u);  // pinned
   EXPECT_EQ(d2.states, 190u);
+}
+
+TEST(ExplorerReduction, NoopKeepsQuiescentStatesVerdictsAndMessageCounts) {
+  auto cases = zoo();
+  cases.push_back({"k4", graph::from_edges(4, edges{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}), {0}});
+  cases.push_back({"cycle6_two_targets", cycle_graph(6), {0, 2}});
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const level_assignment_program p(c.g.num_nodes(), c.targets);
+    for (auto sem : {network_semantics::unordered, network_semantics::fifo})
+      for (bool timed : {false, true}) {
+        explore_options o{.semantics = sem, .search = search_order::dfs, .timed = timed, .delta = 2};
+        const auto full = x_t(c.g, p, o).run({levels_are_bfs(c.g, c.targets)});
+        o.reduction = explore_reduction::noop;
+        const auto red = x_t(c.g, p, o).run({levels_are_bfs(c.g, c.targets)});
+        EXPECT_EQ(full.verdict, red.verdict);
+        EXPECT_EQ(full.quiescent_fingerprints, red.quiescent_fingerprints);
+        EXPECT_EQ(full.max_messages, red.max_messages);
+        EXPECT_EQ(full.min_messages, red.min_messages);
+        EXPECT_LE(red.states, full.states);
+        // With loss the verdict flips (Algorithm 2 needs reliable links) in both searches alike.
+        explore_options l = o;
+        l.lossy = true;
+        l.reduction = explore_reduction::none;
+        const auto lf = x_t(c.g, p, l).run({levels_are_bfs(c.g, c.targets)});
+        l.reduction = explore_reduction::noop;
+        const auto lr = x_t(c.g, p, l).run({levels_are_bfs(c.g, c.targets)});
+        EXPECT_EQ(lf.verdict, lr.verdict);
+      }
+  }
+}
+
+namespace {
+/// These mutants only ever lower a level (or set it once), so their ignored messages stay ignored too.
+template <int V>
+struct declared_mutant : alg2_mutant<V> {
+  using alg2_mutant<V>::alg2_mutant;
+  static constexpr bool ignored_messages_stay_ignored = true;
+};
+}  // namespace
+
+TEST(ExplorerReduction, NoopStillCatchesTheLevelMutantsAndRefusesWhatItCannotPreserve) {
+  const auto g = cycle_graph(5);
+  const std::vector<node_id> t{0};
+  {
+    using N = declared_mutant<0>;
+    const N p(5, t);
+    const auto r = explorer<N>(g, p, {.reduction = explore_reduction::noop}).run({levels_prop<N>(g, t)});
+    EXPECT_EQ(r.verdict, explore_verdict::violated);
+  }
+  {
+    using N = declared_mutant<2>;
+    const N p(5, t);
+    const auto r = explorer<N>(g, p, {.reduction = explore_reduction::noop}).run({levels_prop<N>(g, t)});
+    EXPECT_EQ(r.verdict, explore_verdict::violated);
+  }
+  // A program that does not declare the assumption, duplicates, and message-reading properties are refused.
+  using M = alg2_mutant<0>;
+  const M p(5, t);
+  EXPECT_THROW(explorer<M>(g, p, {.reduction = explore_reduction::noop}), std::invalid_argument);
+  const level_assignment_program real(5, t);
+  EXPECT_THROW(x_t(g, real, {.reduction = explore_reduction::noop, .max_duplicates = 1}), std::invalid_argument);
+  auto reads = levels_are_bfs(g, t);
+  reads.reads_messages = true;
+  EXPECT_THROW(x_t(g, real, {.reduction = explore_reduction::noop}).run({reads}), std::invalid_argument);
+}
+
+TEST(ExplorerReduction, ProvesAlgorithm2OnTheThreeByThreeGrid) {
+  edges e;
+  for (node_id y = 0; y < 3; ++y)
+    for (node_id x = 0; x < 3; ++x) {
+      if (x + 1 < 3) e.emplace_back(y * 3 + x, y * 3 + x + 1);
+      if (y + 1 < 3) e.emplace_back(y * 3 + x, (y + 1) * 3 + x);
+    }
+  const auto g = graph::from_edges(9, e);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(9, t);
+  const auto r = x_t(g, p, {.reduction = explore_reduction::noop}).run({levels_are_bfs(g, t)});
+  EXPECT_EQ(r.verdict, explore_verdict::holds);
+  EXPECT_EQ(r.states, 15222u);  // pinned; without the reduction the space passes 9·10⁶ states
+  EXPECT_EQ(r.quiescent_states, 1u);
 }

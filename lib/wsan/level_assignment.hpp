@@ -194,6 +194,9 @@ public:
     friend std::uint64_t hash_value(const state& s) { return hash_mix(0x5717e, s.l); }
   };
   using message = level_message;
+  /// For the explorer's `noop` reduction: a level message is ignored iff m.l + 1 >= l, and l only
+  /// decreases, so a message ignored once is ignored in every later state.
+  static constexpr bool ignored_messages_stay_ignored = true;
 
   /// `targets`: the level-0 nodes of a graph with n nodes.
   level_assignment_program(std::size_t n, std::span<const node_id> targets) : is_target_(n, 0) {

@@ -51,9 +51,22 @@ namespace wsan {
 enum class network_semantics { unordered, fifo };
 enum class search_order { bfs, dfs };
 enum class explore_verdict { holds, violated, bound };
+/// Reductions. `none`: every enabled action from every state. `noop`: when some delivery leaves its
+/// receiver's state unchanged and has no effect, it is the only action explored from that state (an
+/// ample set of one). Sound — the same quiescent states and the same verdicts for `at_quiescence`
+/// properties and for `always` properties that read node states only — for programs whose ignored
+/// messages stay ignored: a delivery that changes nothing would change nothing in every later state of
+/// the receiver. Programs declare this with `static constexpr bool ignored_messages_stay_ignored = true`;
+/// tests compare both reductions on many networks. Such a delivery removes a copy and adds none, so it
+/// closes no cycle (the cycle proviso holds).
+enum class explore_reduction { none, noop };
+
+template <class P>
+concept declares_ignored_messages_stay_ignored = requires { requires P::ignored_messages_stay_ignored; };
 
 inline const char* to_string(network_semantics s) { return s == network_semantics::fifo ? "fifo" : "unordered"; }
 inline const char* to_string(search_order s) { return s == search_order::dfs ? "dfs" : "bfs"; }
+inline const char* to_string(explore_reduction r) { return r == explore_reduction::noop ? "noop" : "none"; }
 inline const char* to_string(explore_verdict v) {
   return v == explore_verdict::holds ? "holds" : v == explore_verdict::violated ? "violated" : "bound";
 }
@@ -61,6 +74,7 @@ inline const char* to_string(explore_verdict v) {
 struct explore_options {
   network_semantics semantics = network_semantics::unordered;
   search_order search = search_order::bfs;
+  explore_reduction reduction = explore_reduction::none;
   bool lossy = false;                 ///< drop actions
   unsigned max_crashes = 0;           ///< crash actions, at most this many per run
   unsigned max_duplicates = 0;        ///< duplicate actions, at most this many per run
@@ -134,6 +148,8 @@ struct explore_property {
   enum class kind { always, at_quiescence, sometimes } when = kind::always;
   std::string name;
   std::function<bool(const global_state<P>&)> holds;
+  /// Set when `holds` reads the in-flight copies: such properties are not preserved by reductions.
+  bool reads_messages = false;
 
   static explore_property always(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::always, std::move(n), std::move(f)}; }
   static explore_property at_quiescence(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::at_quiescence, std::move(n), std::move(f)}; }
@@ -167,6 +183,24 @@ public:
   explorer(const graph& g, const P& p, explore_options opt = {}, std::span<const char> dead = {})
       : g_(&g), p_(&p), opt_(opt) {
     dead_.assign(dead.begin(), dead.end());
+    if (opt_.reduction == explore_reduction::noop && !declares_ignored_messages_stay_ignored<P>)
+      throw std::invalid_argument("explorer: reduction noop needs a program that declares ignored_messages_stay_ignored");
+    if (opt_.reduction == explore_reduction::noop && opt_.max_duplicates > 0)
+      throw std::invalid_argument("explorer: reduction noop cannot be combined with duplicates (a skipped copy could be duplicated)");
+    if (opt_.timed && opt_.delta == 0) throw std::invalid_argument("explorer: timed mode needs delta >= 1");
+  }
+
+  /// The actions explored from s: all enabled ones, or one no-op delivery under reduction `noop`.
+  std::vector<action> expand(const gstate& s) const {
+    auto all = actions(s);
+    if (opt_.reduction != explore_reduction::noop) return all;
+    for (const auto& a : all) {
+      if (a.what != action::kind::deliver) continue;
+      std::uint64_t sent = 0;
+      const gstate t = apply(s, a, &sent);
+      if (sent == 0 && t.nodes[a.to] == s.nodes[a.to] && t.timers == s.timers && t.actuators == s.actuators) return {a};
+    }
+    return all;
   }
 
   /// The state after every alive node has run on_start (in id order; the order does not matter).
@@ -316,6 +350,10 @@ public:
 
   /// Explores every reachable state and checks `props`.
   result run(const std::vector<property>& props) const {
+    if (opt_.reduction != explore_reduction::none)
+      for (const auto& pr : props)
+        if (pr.reads_messages)
+          throw std::invalid_argument("explorer: property \"" + pr.name + "\" reads in-flight messages, which reductions do not preserve");
     return opt_.search == search_order::dfs ? run_dfs(props) : run_bfs(props);
   }
 
@@ -501,7 +539,7 @@ private:
       frontier.pop_front();
       frontier_bytes -= std::min(frontier_bytes, state_bytes(s));
       const std::uint64_t depth = rec[id].depth + 1;
-      for (const auto& a : actions(s)) {
+      for (const auto& a : expand(s)) {
         if (out_of_budget(r, seen.bytes() + rec.size() * sizeof(record) + frontier_bytes, depth, t0)) {
           r.verdict = explore_verdict::bound;
           finish(r, t0);
@@ -549,7 +587,7 @@ private:
       fewest.push_back(none);
       ++r.states;
       if (s.quiescent()) { ++r.quiescent_states; r.quiescent_fingerprints.push_back(f.first); }
-      auto acts = actions(s);
+      auto acts = expand(s);
       stack_bytes += state_bytes(s) + acts.capacity() * sizeof(action);
       stack.push_back({id, std::move(s), std::move(acts), 0, 0});
       r.max_depth = std::max<std::uint64_t>(r.max_depth, stack.size() - 1);
