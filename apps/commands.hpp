@@ -23,6 +23,14 @@ struct explore_args {
 /// Exit code: 0 the property holds on every interleaving, 3 a bound was hit, 4 violated.
 int run_explore(const explore_args& a);
 
+struct prove_args {
+  std::string program = "levels", semantics = "unordered", reduction = "noop", geng = "nauty-geng", out;
+  std::size_t min_nodes = 1, max_nodes = 5;
+  std::uint64_t max_states_per_case = 2'000'000;
+};
+/// Exit code as for run_explore, over all cases.
+int run_prove(const prove_args& a);
+
 struct replay_args {
   std::string file, scenario;  ///< scenario: overrides the path saved in the file
 };

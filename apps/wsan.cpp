@@ -243,6 +243,17 @@ int main(int argc, char** argv) {
   explore->add_option("--counterexample", ea.counterexample, "Write the counterexample (JSON) here, for wsan replay");
   explore->add_flag("--strict", ea.strict, "Unknown scenario keys are errors, not warnings");
 
+  cli::prove_args pa;
+  auto* prove = app.add_subcommand("prove", "The explorer on every connected graph up to N nodes (nauty geng) and every target set up to symmetry");
+  prove->add_option("program", pa.program, "The node program: levels (Algorithm 2)")->required();
+  prove->add_option("--min-nodes", pa.min_nodes, "Smallest graph size")->capture_default_str();
+  prove->add_option("--max-nodes", pa.max_nodes, "Largest graph size (1..8)")->capture_default_str();
+  prove->add_option("--semantics", pa.semantics, "unordered | fifo")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
+  prove->add_option("--reduction", pa.reduction, "none | noop")->capture_default_str()->check(CLI::IsMember({"none", "noop"}));
+  prove->add_option("--max-states-per-case", pa.max_states_per_case, "State limit of each exploration (verdict=bound beyond)")->capture_default_str();
+  prove->add_option("--geng", pa.geng, "nauty's geng program")->capture_default_str();
+  prove->add_option("--out", pa.out, "Write one CSV row per (graph, target set)");
+
   cli::replay_args ra;
   auto* replay = app.add_subcommand("replay", "Replay a counterexample saved by wsan explore and check it reaches the same state");
   replay->add_option("file", ra.file, "Counterexample file (JSON)")->required();
@@ -258,6 +269,7 @@ int main(int argc, char** argv) {
     if (*levels) return run_levels(la);
     if (*explore) return cli::run_explore(ea);
     if (*replay) return cli::run_replay(ra);
+    if (*prove) return cli::run_prove(pa);
   } catch (const usage_error& e) {
     std::cerr << "wsan: error: " << e.what() << "\n";
     return 2;

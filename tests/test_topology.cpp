@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "wsan/deployment.hpp"
+#include "wsan/graph6.hpp"
 #include "wsan/topology.hpp"
 
 using namespace wsan;
@@ -86,4 +87,27 @@ TEST(Graph, ConnectedComponents) {
   std::vector<std::uint32_t> c;
   EXPECT_EQ(connected_components(graph::from_edges(6, e), c), 3u);
   EXPECT_EQ(c, (std::vector<std::uint32_t>{0, 0, 1, 1, 1, 2}));
+}
+
+TEST(Graph6, ParsesGengOutputAndRejectsGarbage) {
+  // 'B' = 3 nodes; 'w' = 63 + 0b111000: bits x01, x02, x12 all set (K3).
+  const auto k3 = parse_graph6("Bw");
+  EXPECT_EQ(k3.num_edges(), 3u);
+  const auto p3 = parse_graph6("Bg");  // 'g' = 63 + 0b101000: x01 and x12 set, x02 clear: the path 0-1-2
+  EXPECT_EQ(p3.edge_list(), (std::vector<std::pair<node_id, node_id>>{{0, 1}, {1, 2}}));
+  EXPECT_EQ(parse_graph6("C~").num_edges(), 6u);  // K4
+  EXPECT_THROW(parse_graph6(""), std::invalid_argument);
+  EXPECT_THROW(parse_graph6("C~~"), std::invalid_argument);
+  EXPECT_THROW(parse_graph6("C\x01"), std::invalid_argument);
+}
+
+TEST(Graph6, AutomorphismsAndTargetSetsUpToSymmetry) {
+  const auto k4 = parse_graph6("C~");
+  EXPECT_EQ(automorphisms(k4).size(), 24u);
+  // K4: one orbit per subset size.
+  EXPECT_EQ(subsets_up_to_symmetry(4, automorphisms(k4)).size(), 4u);
+  const auto p3 = parse_graph6("Bg");
+  EXPECT_EQ(automorphisms(p3).size(), 2u);
+  // Path 0-1-2: {0}~{2}, {1}, {0,1}~{1,2}, {0,2}, {0,1,2}.
+  EXPECT_EQ(subsets_up_to_symmetry(3, automorphisms(p3)), (std::vector<std::uint32_t>{1, 2, 3, 5, 7}));
 }
