@@ -31,6 +31,11 @@ struct prove_args {
 /// Exit code as for run_explore, over all cases.
 int run_prove(const prove_args& a);
 
+struct promela_args {
+  std::string program = "levels", scenario, semantics = "unordered", out;
+};
+int run_promela(const promela_args& a);
+
 struct replay_args {
   std::string file, scenario;  ///< scenario: overrides the path saved in the file
 };

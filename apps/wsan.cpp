@@ -254,6 +254,13 @@ int main(int argc, char** argv) {
   prove->add_option("--geng", pa.geng, "nauty's geng program")->capture_default_str();
   prove->add_option("--out", pa.out, "Write one CSV row per (graph, target set)");
 
+  cli::promela_args ma;
+  auto* promela = app.add_subcommand("promela", "Write a Promela model of a node program on a scenario, for SPIN (baselines/spin)");
+  promela->add_option("program", ma.program, "The node program: levels (Algorithm 2)")->required();
+  promela->add_option("--scenario", ma.scenario, "Scenario file (JSON)")->required();
+  promela->add_option("--semantics", ma.semantics, "unordered | fifo")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
+  promela->add_option("--out", ma.out, "Model file (default: stdout)");
+
   cli::replay_args ra;
   auto* replay = app.add_subcommand("replay", "Replay a counterexample saved by wsan explore and check it reaches the same state");
   replay->add_option("file", ra.file, "Counterexample file (JSON)")->required();
@@ -270,6 +277,7 @@ int main(int argc, char** argv) {
     if (*explore) return cli::run_explore(ea);
     if (*replay) return cli::run_replay(ra);
     if (*prove) return cli::run_prove(pa);
+    if (*promela) return cli::run_promela(ma);
   } catch (const usage_error& e) {
     std::cerr << "wsan: error: " << e.what() << "\n";
     return 2;

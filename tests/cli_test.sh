@@ -47,6 +47,13 @@ sed 's/"to": 4/"to": 2/' cx.json >cx_bad.json
 check "replay of a step that is not enabled is a clear error" expect_exit 1 "is not enabled" "$wsan" replay cx_bad.json
 check "explore bound is honest (exit 3)" bash -c "'$wsan' explore levels --scenario c5.json --max-states 50 >xb.txt; [[ \$? == 3 ]] && grep -qx verdict=bound xb.txt && grep -qx bound=max_states=50 xb.txt"
 check "explore timed mode" bash -c "'$wsan' explore levels --scenario c5.json --timed --delta 2 >xt.txt && grep -qx verdict=holds xt.txt && grep -qx delta=2 xt.txt"
+check "prove: every connected graph up to 4 nodes, every target set up to symmetry" bash -c "'$wsan' prove levels --max-nodes 4 --out prove.csv >p.txt && grep -qx verdict=holds p.txt && grep -qx cases=55 p.txt && [[ \$(wc -l < prove.csv) == 56 ]]"
+check "prove row for n=4 k=1 (pinned worst case 7 of the seed's 10)" grep -q "^row n=4 k=1 graphs=6 cases=11 holds=11 .* worst_broadcasts=7 seed_bound=10" p.txt
+echo '{"width":10,"height":10,"rc":1,"edges":[[0,1],[1,2],[2,3],[3,0]],"nodes":4,"targets":[0],"ugvs":[{"id":"u1","node":2}]}' >c4.json
+check "promela model" bash -c "'$wsan' promela levels --scenario c4.json --out c4.pml >/dev/null && grep -q 'proctype node_3' c4.pml && grep -q 'assert(lv\[0\] == 0' c4.pml"
+if command -v spin >/dev/null && command -v gcc >/dev/null; then
+  check "SPIN agrees with the explorer on a 4-cycle (193 states + 4 for init)" bash -c "mkdir -p spin && cd spin && spin -a ../c4.pml >/dev/null && gcc -O2 -DSAFETY -o pan pan.c && ./pan >pan.out 2>&1 && grep -q 'errors: 0' pan.out && grep -q '^ *197 states, stored' pan.out"
+fi
 check "explore rejects an unknown program" expect_exit 2 "unknown program" "$wsan" explore leaders --scenario c5.json
 
 # Bad input: a clear error naming the problem, a non-zero exit, and no half-written output.
