@@ -74,6 +74,11 @@ int run_prove(const prove_args& a) {
         if (r.verdict == explore_verdict::holds) ++t.holds;
         else if (r.verdict == explore_verdict::violated) { ++t.violated; ++total_violated; }
         else { ++t.bounded; ++total_bounded; }
+        if (r.max_messages && *r.max_messages > level_assignment_exact_broadcast_bound(n, targets.size())) {
+          ++t.violated;
+          ++total_violated;
+          std::cerr << "wsan: Claim 5 violated on " << g6 << ": " << *r.max_messages << " broadcasts\n";
+        }
         if (r.max_messages && *r.max_messages > t.worst) {
           t.worst = *r.max_messages;
           t.worst_case = g6;
@@ -89,13 +94,17 @@ int run_prove(const prove_args& a) {
   if (!a.out.empty()) detail::write_file_atomically(a.out, [&](std::ostream& out) { out << csv.str(); });
   std::cout << "program=levels\nmin_nodes=" << a.min_nodes << "\nmax_nodes=" << a.max_nodes << "\nsemantics=" << a.semantics << "\nreduction=" << a.reduction
             << "\nmax_states_per_case=" << a.max_states_per_case << "\n";
-  std::cout << "# n k graphs cases holds violated bound states seconds worst_broadcasts seed_bound worst_graph6\n";
+  std::cout << "# per (n, k): graphs, cases, verdicts, states, the exact worst-case broadcasts over all of them, the seed's\n"
+               "# bound k+(n-k)^2 and the bound k+(n-k)(n-k+1)/2 of proofs/level_assignment.md (Claim 5), and whether it is attained\n";
   std::uint64_t cases = 0;
   for (const auto& [key, t] : table) {
     cases += t.cases;
     std::cout << "row n=" << key.first << " k=" << key.second << " graphs=" << t.graphs << " cases=" << t.cases << " holds=" << t.holds
               << " violated=" << t.violated << " bound=" << t.bounded << " states=" << t.states << " seconds=" << t.seconds
-              << " worst_broadcasts=" << t.worst << " seed_bound=" << t.bound << " worst_graph6=" << t.worst_case << "\n";
+              << " worst_broadcasts=" << t.worst << " seed_bound=" << t.bound
+              << " exact_bound=" << level_assignment_exact_broadcast_bound(key.first, key.second)
+              << " attained=" << (t.worst == level_assignment_exact_broadcast_bound(key.first, key.second) ? "true" : "false")
+              << " worst_graph6=" << t.worst_case << "\n";
   }
   std::cout << "cases=" << cases << "\nviolated=" << total_violated << "\nbounded=" << total_bounded
             << "\nverdict=" << (total_violated ? "violated" : total_bounded ? "bound" : "holds") << "\n";

@@ -83,6 +83,7 @@ void async_broadcasts_within_bound(const network_case& c, const delay_model& del
   RC_ASSERT(r.quiescent);
   const std::uint64_t n = w.num_nodes(), k = w.targets.size();
   RC_ASSERT(r.count.messages() <= level_assignment_broadcast_bound(n, k));
+  RC_ASSERT(r.count.messages() <= level_assignment_exact_broadcast_bound(n, k));  // Claim 5, sharper
   for (node_id v = 0; v < n; ++v) {  // the sharper per-node bound of the proof: n - k - d(v) + 1
     const bool target = std::binary_search(w.targets.begin(), w.targets.end(), v);
     const level d = r.reference[v];
