@@ -35,6 +35,7 @@ explore_options to_options(const explore_args& a) {
   if (!(a.max_seconds > 0)) throw usage_error("--max-seconds must be > 0");
   if (a.timed && a.delta == 0) throw usage_error("--delta must be >= 1");
   o.timed = a.timed;
+  o.symmetry = a.symmetry;
   o.delta = a.delta;
   o.lossy = a.lossy;
   o.max_crashes = a.crashes;
@@ -48,7 +49,7 @@ explore_options to_options(const explore_args& a) {
 
 nlohmann::json options_json(const explore_args& a) {
   return {{"semantics", a.semantics}, {"search", a.search}, {"lossy", a.lossy}, {"crashes", a.crashes},
-          {"duplicates", a.duplicates}, {"reduction", a.reduction}, {"timed", a.timed}, {"delta", a.delta}};
+          {"duplicates", a.duplicates}, {"reduction", a.reduction}, {"timed", a.timed}, {"delta", a.delta}, {"symmetry", a.symmetry}};
 }
 
 std::string level_text(level l) { return l == unreached ? std::string("unreached") : std::to_string(l); }
@@ -148,7 +149,8 @@ int run_explore(const explore_args& a) {
   const std::uint64_t n = w.num_nodes(), k = w.targets.size();
   std::cout << "program=levels\nnodes=" << n << "\nedges=" << w.comm.num_edges() << "\ntargets=" << k
             << "\nsemantics=" << a.semantics << "\nsearch=" << a.search << "\nreduction=" << a.reduction << "\nlossy=" << (a.lossy ? "true" : "false")
-            << "\ncrashes=" << a.crashes << "\nduplicates=" << a.duplicates << "\ntimed=" << (a.timed ? "true" : "false");
+            << "\ncrashes=" << a.crashes << "\nduplicates=" << a.duplicates << "\ntimed=" << (a.timed ? "true" : "false")
+            << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nautomorphisms=" << x.symmetries().size() + 1;
   if (a.timed) std::cout << "\ndelta=" << a.delta;
   std::cout << "\nproperty=levels==bfs"
             << "\nstates=" << r.states << "\ntransitions=" << r.transitions << "\nquiescent_states=" << r.quiescent_states
@@ -206,6 +208,7 @@ int run_replay(const replay_args& a) {
     ea.duplicates = jo.value("duplicates", 0u);
     ea.timed = jo.value("timed", false);
     ea.reduction = jo.value("reduction", "none");
+    ea.symmetry = jo.value("symmetry", false);
     ea.delta = jo.value("delta", 1u);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(a.file + ": options: " + e.what());

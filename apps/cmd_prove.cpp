@@ -42,6 +42,7 @@ int run_prove(const prove_args& a) {
   o.reduction = a.reduction == "none" ? explore_reduction::none : explore_reduction::noop;
   if (a.reduction != "none" && a.reduction != "noop") throw usage_error("--reduction: expected none or noop");
   o.max_states = a.max_states_per_case;
+  o.symmetry = a.symmetry;
   std::ostringstream csv;
   csv << "n,graph6,edges,targets,k,verdict,states,transitions,max_broadcasts,min_broadcasts,bound_k_plus_n_minus_k_sq,seconds\n";
   struct row { std::uint64_t graphs = 0, cases = 0, holds = 0, violated = 0, bounded = 0, states = 0, worst = 0, bound = 0; double seconds = 0; std::string worst_case; };
@@ -93,7 +94,7 @@ int run_prove(const prove_args& a) {
   }
   if (!a.out.empty()) detail::write_file_atomically(a.out, [&](std::ostream& out) { out << csv.str(); });
   std::cout << "program=levels\nmin_nodes=" << a.min_nodes << "\nmax_nodes=" << a.max_nodes << "\nsemantics=" << a.semantics << "\nreduction=" << a.reduction
-            << "\nmax_states_per_case=" << a.max_states_per_case << "\n";
+            << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nmax_states_per_case=" << a.max_states_per_case << "\n";
   std::cout << "# per (n, k): graphs, cases, verdicts, states, the exact worst-case broadcasts over all of them, the seed's\n"
                "# bound k+(n-k)^2 and the bound k+(n-k)(n-k+1)/2 of proofs/level_assignment.md (Claim 5), and whether it is attained\n";
   std::uint64_t cases = 0;

@@ -14,7 +14,7 @@ struct usage_error : std::runtime_error {
 
 struct explore_args {
   std::string program = "levels", scenario, semantics = "unordered", search = "bfs", reduction = "none", counterexample;
-  bool lossy = false, strict = false, timed = false;
+  bool lossy = false, strict = false, timed = false, symmetry = false;
   std::uint32_t delta = 1;
   unsigned crashes = 0, duplicates = 0;
   std::uint64_t max_states = 10'000'000, max_depth = ~std::uint64_t{0}, max_memory_mib = 4096;
@@ -25,6 +25,7 @@ int run_explore(const explore_args& a);
 
 struct prove_args {
   std::string program = "levels", semantics = "unordered", reduction = "noop", geng = "nauty-geng", out;
+  bool symmetry = true;
   std::size_t min_nodes = 1, max_nodes = 5;
   std::uint64_t max_states_per_case = 2'000'000;
 };

@@ -232,6 +232,7 @@ int main(int argc, char** argv) {
   explore->add_option("--search", ea.search, "bfs (shortest counterexamples) | dfs (termination, exact message counts)")->capture_default_str()->check(CLI::IsMember({"bfs", "dfs"}));
   explore->add_option("--reduction", ea.reduction, "none | noop (a delivery that changes nothing is taken alone; needs a program whose ignored messages stay ignored)")->capture_default_str()->check(CLI::IsMember({"none", "noop"}));
   explore->add_flag("--lossy", ea.lossy, "Messages may be dropped");
+  explore->add_flag("--symmetry", ea.symmetry, "Symmetry reduction: states equal up to a graph automorphism that keeps targets are one (at most 9 nodes)");
   explore->add_flag("--timed", ea.timed, "Discrete time: copies delivered 1..delta ticks after their send, timers at their tick");
   explore->add_option("--delta", ea.delta, "Timed mode: the largest delivery delay in ticks")->capture_default_str();
   explore->add_option("--crashes", ea.crashes, "At most this many node crashes per run")->capture_default_str();
@@ -251,6 +252,7 @@ int main(int argc, char** argv) {
   prove->add_option("--semantics", pa.semantics, "unordered | fifo")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
   prove->add_option("--reduction", pa.reduction, "none | noop")->capture_default_str()->check(CLI::IsMember({"none", "noop"}));
   prove->add_option("--max-states-per-case", pa.max_states_per_case, "State limit of each exploration (verdict=bound beyond)")->capture_default_str();
+  prove->add_flag("--symmetry,!--no-symmetry", pa.symmetry, "Symmetry reduction (default on)");
   prove->add_option("--geng", pa.geng, "nauty's geng program")->capture_default_str();
   prove->add_option("--out", pa.out, "Write one CSV row per (graph, target set)");
 

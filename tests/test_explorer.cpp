@@ -510,3 +510,42 @@ TEST(ExplorerReduction, ProvesAlgorithm2OnTheThreeByThreeGrid) {
   EXPECT_EQ(r.states, 15222u);  // pinned; without the reduction the space passes 9·10⁶ states
   EXPECT_EQ(r.quiescent_states, 1u);
 }
+
+TEST(ExplorerSymmetry, KeepsVerdictsAndExactMessageCountsAndShrinksSymmetricSpaces) {
+  auto cases = zoo();
+  cases.push_back({"k4", graph::from_edges(4, edges{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}), {0}});
+  cases.push_back({"cycle6_opposite_targets", cycle_graph(6), {0, 3}});
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const level_assignment_program p(c.g.num_nodes(), c.targets);
+    for (auto red : {explore_reduction::none, explore_reduction::noop})
+      for (auto sem : {network_semantics::unordered, network_semantics::fifo}) {
+        explore_options o{.semantics = sem, .search = search_order::dfs, .reduction = red};
+        const auto plain = x_t(c.g, p, o).run({levels_are_bfs(c.g, c.targets)});
+        o.symmetry = true;
+        const x_t xs(c.g, p, o);
+        const auto sym = xs.run({levels_are_bfs(c.g, c.targets)});
+        EXPECT_EQ(plain.verdict, sym.verdict);
+        EXPECT_EQ(plain.max_messages, sym.max_messages);
+        EXPECT_EQ(plain.min_messages, sym.min_messages);
+        EXPECT_EQ(sym.quiescent_states, 1u);
+        EXPECT_LE(sym.states, plain.states);
+        if (!xs.symmetries().empty() && red == explore_reduction::none && std::string(c.name) != "disconnected") {
+          EXPECT_LT(sym.states, plain.states);
+        }
+      }
+  }
+}
+
+TEST(ExplorerSymmetry, StillFindsCounterexamplesAndRefusesWhatItCannotHandle) {
+  const auto g = cycle_graph(5);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(5, t);
+  const auto r = x_t(g, p, {.lossy = true, .symmetry = true}).run({levels_are_bfs(g, t)});
+  ASSERT_EQ(r.verdict, explore_verdict::violated);
+  EXPECT_FALSE(levels_are_bfs(g, t).holds(x_t(g, p, {.lossy = true}).replay(r.counterexample)));  // a real path
+  using M = alg2_mutant<0>;  // declares no symmetry
+  EXPECT_THROW(explorer<M>(g, M(5, t), {.symmetry = true}), std::invalid_argument);
+  const auto big = cycle_graph(10);
+  EXPECT_THROW(x_t(big, level_assignment_program(10, t), {.symmetry = true}), std::invalid_argument);
+}

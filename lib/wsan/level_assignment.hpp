@@ -197,6 +197,9 @@ public:
   /// For the explorer's `noop` reduction: a level message is ignored iff m.l + 1 >= l, and l only
   /// decreases, so a message ignored once is ignored in every later state.
   static constexpr bool ignored_messages_stay_ignored = true;
+  /// For the explorer's symmetry reduction: a node's behaviour depends only on whether it is a target.
+  static constexpr bool symmetric_under_automorphisms = true;
+  std::uint64_t node_class(node_id v) const { return is_target_.at(v); }
 
   /// `targets`: the level-0 nodes of a graph with n nodes.
   level_assignment_program(std::size_t n, std::span<const node_id> targets) : is_target_(n, 0) {

@@ -43,6 +43,7 @@
 #include <utility>     // std::pair, std::move
 #include <vector>      // std::vector
 
+#include "wsan/graph6.hpp"  // automorphisms, for symmetry reduction
 #include "wsan/program.hpp"
 #include "wsan/topology.hpp"
 
@@ -63,6 +64,12 @@ enum class explore_reduction { none, noop };
 
 template <class P>
 concept declares_ignored_messages_stay_ignored = requires { requires P::ignored_messages_stay_ignored; };
+/// For symmetry reduction: the program behaves the same on nodes of the same class, whatever their names.
+template <class P>
+concept declares_symmetric = requires(const P& p, node_id v) {
+  requires P::symmetric_under_automorphisms;
+  { p.node_class(v) } -> std::convertible_to<std::uint64_t>;
+};
 
 inline const char* to_string(network_semantics s) { return s == network_semantics::fifo ? "fifo" : "unordered"; }
 inline const char* to_string(search_order s) { return s == search_order::dfs ? "dfs" : "bfs"; }
@@ -89,6 +96,11 @@ struct explore_options {
   /// copies carry their age and timers their remaining ticks.
   bool timed = false;
   std::uint32_t delta = 1;
+  /// Symmetry reduction: states equal up to an automorphism of the graph that preserves every node's
+  /// class (P::node_class) are one state. Needs a program that declares `symmetric_under_automorphisms`
+  /// (its behaviour does not depend on node names beyond their class) and properties invariant under
+  /// those automorphisms. Brute-force automorphisms: at most 9 nodes.
+  bool symmetry = false;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.
@@ -188,6 +200,23 @@ public:
     if (opt_.reduction == explore_reduction::noop && opt_.max_duplicates > 0)
       throw std::invalid_argument("explorer: reduction noop cannot be combined with duplicates (a skipped copy could be duplicated)");
     if (opt_.timed && opt_.delta == 0) throw std::invalid_argument("explorer: timed mode needs delta >= 1");
+    if (opt_.symmetry) {
+      if constexpr (declares_symmetric<P>) {
+        if (g.num_nodes() > 9) throw std::invalid_argument("explorer: symmetry reduction computes automorphisms by brute force: at most 9 nodes");
+        std::vector<std::uint64_t> cls(g.num_nodes());
+        for (node_id v = 0; v < g.num_nodes(); ++v) cls[v] = p.node_class(v) * 2 + (v < dead_.size() && dead_[v] ? 1 : 0);
+        for (auto& perm : automorphisms(g)) {
+          bool keeps = true, identity = true;
+          for (node_id v = 0; v < g.num_nodes(); ++v) {
+            keeps = keeps && cls[perm[v]] == cls[v];
+            identity = identity && perm[v] == v;
+          }
+          if (keeps && !identity) aut_.push_back(std::move(perm));
+        }
+      } else {
+        throw std::invalid_argument("explorer: symmetry reduction needs a program that declares symmetric_under_automorphisms");
+      }
+    }
   }
 
   /// The actions explored from s: all enabled ones, or one no-op delivery under reduction `noop`.
@@ -327,26 +356,20 @@ public:
 
   /// 128-bit fingerprint: independent of the storage order of the multiset (unordered) and of the
   /// interleaving of different links (fifo), dependent on per-link order (fifo).
-  std::pair<std::uint64_t, std::uint64_t> fingerprint(const gstate& s) const {
-    std::uint64_t a = 0, b = 0;
-    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
-      a += hash_mix(hash_mix(tag, x), y);
-      b += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
-    };
-    for (node_id v = 0; v < s.nodes.size(); ++v) add(1, v, hash_mix(hash_value(s.nodes[v]), s.alive[v]));
-    const bool fifo = opt_.semantics == network_semantics::fifo;
-    for (std::size_t i = 0; i < s.msgs.size(); ++i) {
-      const auto& m = s.msgs[i];
-      std::uint64_t pos = 0;
-      if (fifo)
-        for (std::size_t j = 0; j < i; ++j) pos += (s.msgs[j].from == m.from && s.msgs[j].to == m.to);
-      add(2, (std::uint64_t(m.from) << 32) | m.to, hash_mix(hash_mix(hash_value(m.msg), pos), m.age));
-    }
-    for (const auto& tm : s.timers) add(3, (std::uint64_t(tm.node) << 32) | tm.timer, tm.remaining);
-    for (const auto& [v, f] : s.actuators) add(4, v, f);
-    add(5, s.crashes, s.duplicates);
-    return {a, b};
+  std::pair<std::uint64_t, std::uint64_t> fingerprint(const gstate& s) const { return fingerprint_under(s, hashes_of(s), nullptr); }
+
+  /// The key under which a state is stored: its fingerprint, or with symmetry reduction the least
+  /// fingerprint over the automorphisms (the same for every state of an orbit).
+  std::pair<std::uint64_t, std::uint64_t> visit_key(const gstate& s) const {
+    if (aut_.empty()) return fingerprint(s);
+    const auto h = hashes_of(s);
+    auto best = fingerprint_under(s, h, nullptr);
+    for (const auto& p : aut_) best = std::min(best, fingerprint_under(s, h, p.data()));
+    return best;
   }
+
+  /// Automorphisms used by the symmetry reduction (empty when it is off).
+  const std::vector<std::vector<node_id>>& symmetries() const { return aut_; }
 
   /// Explores every reachable state and checks `props`.
   result run(const std::vector<property>& props) const {
@@ -368,6 +391,41 @@ public:
 
 private:
   using fp = std::pair<std::uint64_t, std::uint64_t>;
+
+  /// Per-component hashes that do not depend on node names (so permutations can reuse them).
+  struct component_hashes {
+    std::vector<std::uint64_t> node, msg;
+  };
+  component_hashes hashes_of(const gstate& s) const {
+    component_hashes h;
+    h.node.reserve(s.nodes.size());
+    for (node_id v = 0; v < s.nodes.size(); ++v) h.node.push_back(hash_mix(hash_value(s.nodes[v]), s.alive[v]));
+    const bool fifo = opt_.semantics == network_semantics::fifo;
+    h.msg.reserve(s.msgs.size());
+    for (std::size_t i = 0; i < s.msgs.size(); ++i) {
+      const auto& m = s.msgs[i];
+      std::uint64_t pos = 0;
+      if (fifo)
+        for (std::size_t j = 0; j < i; ++j) pos += (s.msgs[j].from == m.from && s.msgs[j].to == m.to);
+      h.msg.push_back(hash_mix(hash_mix(hash_value(m.msg), pos), m.age));
+    }
+    return h;
+  }
+  fp fingerprint_under(const gstate& s, const component_hashes& h, const node_id* perm) const {
+    std::uint64_t a = 0, b = 0;
+    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
+      a += hash_mix(hash_mix(tag, x), y);
+      b += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
+    };
+    auto name = [perm](node_id v) { return perm ? perm[v] : v; };
+    for (node_id v = 0; v < s.nodes.size(); ++v) add(1, name(v), h.node[v]);
+    for (std::size_t i = 0; i < s.msgs.size(); ++i)
+      add(2, (std::uint64_t(name(s.msgs[i].from)) << 32) | name(s.msgs[i].to), h.msg[i]);
+    for (const auto& tm : s.timers) add(3, (std::uint64_t(name(tm.node)) << 32) | tm.timer, tm.remaining);
+    for (const auto& [v, f] : s.actuators) add(4, name(v), f);
+    add(5, s.crashes, s.duplicates);
+    return {a, b};
+  }
 
   void apply_effects(gstate& s, node_id v) const {
     for (const auto& e : outbox_) {
@@ -517,12 +575,12 @@ private:
       return path;
     };
     auto visit = [&](gstate&& s, std::uint64_t parent, const action& via, std::uint64_t depth) -> bool {
-      const auto [id, fresh] = seen.insert(fingerprint(s), rec.size());
+      const auto [id, fresh] = seen.insert(visit_key(s), rec.size());
       if (!fresh) return true;
       rec.push_back({parent, via, depth});
       ++r.states;
       r.max_depth = std::max(r.max_depth, depth);
-      if (s.quiescent()) { ++r.quiescent_states; r.quiescent_fingerprints.push_back(fingerprint(s).first); }
+      if (s.quiescent()) { ++r.quiescent_states; r.quiescent_fingerprints.push_back(visit_key(s).first); }
       if (const property* bad = chk.check(s)) {
         r.verdict = explore_verdict::violated;
         r.violated = bad->name;
@@ -578,7 +636,7 @@ private:
       return path;
     };
     auto enter = [&](gstate&& s) -> int {  // 1 pushed, 0 already seen (id in last_id), -1 violation
-      const auto f = fingerprint(s);
+      const auto f = visit_key(s);
       const auto [id, fresh] = seen.insert(f, on_stack.size());
       last_id = id;
       if (!fresh) return 0;
@@ -663,6 +721,7 @@ private:
   const P* p_;
   explore_options opt_;
   std::vector<char> dead_;
+  std::vector<std::vector<node_id>> aut_;  ///< non-identity automorphisms preserving node classes
   mutable std::vector<effect<message>> outbox_;
   mutable std::uint64_t messages_sent_ = 0;
 };
