@@ -220,23 +220,32 @@ int run_replay(const replay_args& a) {
   const x_t x(w.comm, p, to_options(ea), w.dead);
   auto s = x.initial_state();
   std::size_t k = 0;
+  std::vector<action> path;
   for (const auto& js : j["steps"]) {
     const action step = action_from_json(js, k);
     const auto enabled = x.actions(s);
     if (std::find(enabled.begin(), enabled.end(), step) == enabled.end())
       throw std::runtime_error(a.file + ": steps[" + std::to_string(k) + "] (" + describe(step) + ") is not enabled in the replayed state");
     s = x.apply(s, step);
+    path.push_back(step);
     std::cout << "step " << ++k << ": " << describe(step) << "\n";
+  }
+  // The same path through the ordinary event simulator (each step at its own time), when it can be scripted.
+  std::string via_sim = "unsupported";
+  if (!ea.timed && ea.duplicates == 0) {
+    const auto states = replay_through_simulator(w.comm, p, w.dead, std::span<const action>(path));
+    via_sim = states == s.nodes ? "true" : "false";
   }
   const auto prop = levels_property(w);
   const bool violated = s.quiescent() && !prop.holds(s);
   const std::string fp = hex(x.fingerprint(s));
   const bool same = !j.contains("final_fingerprint") || j["final_fingerprint"] == fp;
   std::cout << "steps=" << k << "\nquiescent=" << (s.quiescent() ? "true" : "false") << "\nlevels==bfs=" << (violated ? "violated" : "holds")
-            << "\nfinal_fingerprint=" << fp << "\nmatches_saved_state=" << (same ? "true" : "false") << "\nfinal_levels=";
+            << "\nfinal_fingerprint=" << fp << "\nmatches_saved_state=" << (same ? "true" : "false")
+            << "\nmatches_event_simulator=" << via_sim << "\nfinal_levels=";
   for (node_id v = 0; v < w.num_nodes(); ++v) std::cout << (v ? "," : "") << level_text(s.nodes[v].l);
   std::cout << "\n";
-  return same ? 0 : 1;
+  return same && via_sim != "false" ? 0 : 1;
 }
 
 }  // namespace wsan::cli

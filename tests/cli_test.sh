@@ -42,7 +42,7 @@ echo '{"width":10,"height":10,"rc":1,"edges":[[0,1],[1,2],[2,3],[3,4],[4,0]],"no
 check "explore proves Algorithm 2 on a 5-cycle (pinned state count)" bash -c "'$wsan' explore levels --scenario c5.json >x.txt && grep -qx verdict=holds x.txt && grep -qx states=913 x.txt"
 check "explore fifo and dfs" bash -c "'$wsan' explore levels --scenario c5.json --semantics fifo --search dfs >xf.txt && grep -qx states=433 xf.txt && grep -qx termination=holds xf.txt && grep -q '^max_messages=' xf.txt"
 check "explore --lossy finds a counterexample (exit 4) and saves it" bash -c "'$wsan' explore levels --scenario c5.json --lossy --counterexample cx.json >xl.txt; [[ \$? == 4 ]] && grep -qx verdict=violated xl.txt && grep -q '^step 1: drop' xl.txt && test -s cx.json"
-check "replay reaches the saved violating state" bash -c "'$wsan' replay cx.json >r.txt && grep -qx matches_saved_state=true r.txt && grep -qx levels==bfs=violated r.txt"
+check "replay reaches the saved violating state, also through the event simulator" bash -c "'$wsan' replay cx.json >r.txt && grep -qx matches_saved_state=true r.txt && grep -qx levels==bfs=violated r.txt && grep -qx matches_event_simulator=true r.txt"
 sed 's/"to": 4/"to": 2/' cx.json >cx_bad.json
 check "replay of a step that is not enabled is a clear error" expect_exit 1 "is not enabled" "$wsan" replay cx_bad.json
 check "explore bound is honest (exit 3)" bash -c "'$wsan' explore levels --scenario c5.json --max-states 50 >xb.txt; [[ \$? == 3 ]] && grep -qx verdict=bound xb.txt && grep -qx bound=max_states=50 xb.txt"

@@ -549,3 +549,38 @@ TEST(ExplorerSymmetry, StillFindsCounterexamplesAndRefusesWhatItCannotHandle) {
   const auto big = cycle_graph(10);
   EXPECT_THROW(x_t(big, level_assignment_program(10, t), {.symmetry = true}), std::invalid_argument);
 }
+
+TEST(ExplorerReplay, CounterexamplesReplayThroughTheEventSimulatorToTheSameState) {
+  const auto g = cycle_graph(5);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(5, t);
+  // Loss, crashes and plain interleavings: the simulator, scripted by the path, ends where the explorer does.
+  for (const explore_options& o : {explore_options{.lossy = true}, explore_options{.max_crashes = 1}}) {
+    x_t x(g, p, o);
+    const auto r = x.run({levels_are_bfs(g, t)});
+    ASSERT_EQ(r.verdict, explore_verdict::violated);
+    const auto via_sim = replay_through_simulator(g, p, {}, std::span<const x_t::action>(r.counterexample));
+    EXPECT_EQ(via_sim, x.replay(r.counterexample).nodes);
+  }
+  {  // a mutant's counterexample
+    using M = alg2_mutant<2>;
+    const M mp(5, t);
+    explorer<M> x(g, mp);
+    const auto r = x.run({levels_prop<M>(g, t)});
+    ASSERT_EQ(r.verdict, explore_verdict::violated);
+    EXPECT_EQ(replay_through_simulator(g, mp, {}, std::span<const explorer<M>::action>(r.counterexample)), x.replay(r.counterexample).nodes);
+  }
+  // Every quiescent path of a small network: replay a DFS-style random walk to quiescence too.
+  x_t x(g, p);
+  rng r(7);
+  for (int walk = 0; walk < 20; ++walk) {
+    auto s = x.initial_state();
+    std::vector<x_t::action> path;
+    while (!s.quiescent()) {
+      const auto acts = x.actions(s);
+      path.push_back(acts[r.below(acts.size())]);
+      s = x.apply(s, path.back());
+    }
+    EXPECT_EQ(replay_through_simulator(g, p, {}, std::span<const x_t::action>(path)), s.nodes) << "walk " << walk;
+  }
+}

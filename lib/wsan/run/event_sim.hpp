@@ -8,6 +8,8 @@
 #pragma once
 
 #include <algorithm>  // std::max
+#include <functional>  // std::function
+#include <optional>    // std::optional
 #include <cmath>      // std::isfinite
 #include <stdexcept>  // std::invalid_argument
 #include <string>     // std::string
@@ -76,6 +78,14 @@ public:
     check_time(t, "set_start_time");
     if (started_) throw std::logic_error("set_start_time: the simulation has already started");
     start_.at(v) = t;
+  }
+  /// Scripted runs: `oracle(from, to, msg, now)` gives each copy's arrival time (>= now), or nullopt for
+  /// a lost copy, instead of the delay and loss models. Used to replay an explorer counterexample through
+  /// this driver (wsan replay). Call before the first step.
+  using delivery_oracle = std::function<std::optional<double>(node_id, node_id, const message&, double)>;
+  void set_delivery_oracle(delivery_oracle oracle) {
+    if (started_) throw std::logic_error("set_delivery_oracle: the simulation has already started");
+    oracle_ = std::move(oracle);
   }
   /// Node v crashes at time t (>= 0).
   void crash_at(node_id v, double t) {
@@ -183,6 +193,13 @@ private:
   /// One copy: lost with probability `loss`, else delayed by a sample of the delay model (RNG draws in
   /// this order, copy by copy in neighbour order; a broadcast is one copy per neighbour).
   void transmit(node_id from, node_id to, const message& m) {
+    if (oracle_) {  // scripted: the oracle decides the arrival time, or loss
+      const std::optional<double> at = oracle_(from, to, m, now_);
+      if (!at) { this->obs_->on_drop(from, to, m); return; }
+      if (!(*at >= now_) || !std::isfinite(*at)) throw std::logic_error("delivery oracle: arrival time before now or not finite");
+      queue_.push(*at, {event_kind::deliver, from, to, 0, 0, m});
+      return;
+    }
     if (opt_.loss > 0 && rng_.bernoulli(opt_.loss)) { this->obs_->on_drop(from, to, m); return; }
     queue_.push(now_ + opt_.delay.sample(rng_), {event_kind::deliver, from, to, 0, 0, m});
   }
@@ -212,6 +229,7 @@ private:
   rng rng_;
   std::vector<double> start_;
   detail::event_queue<event> queue_;
+  delivery_oracle oracle_;
   std::uint64_t steps_ = 0, deliveries_ = 0;
   double now_ = 0, last_ = 0;
   bool started_ = false;
