@@ -39,6 +39,12 @@ public:
   /// True with probability p.
   bool bernoulli(double p) { return uniform01() < p; }
 
+  /// Normal(mean, sigma) by Box–Muller (two uniforms per draw; portable, unlike std::normal_distribution).
+  double normal(double mean, double sigma) {
+    const double u1 = 1.0 - uniform01(), u2 = uniform01();  // u1 in (0, 1]
+    return mean + sigma * std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586476925 * u2);
+  }
+
   /// Derives an independent stream for sub-task `k` (splitmix64 of seed and k).
   static std::uint64_t derive(std::uint64_t seed, std::uint64_t k) {
     std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (k + 1);

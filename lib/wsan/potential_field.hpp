@@ -1,0 +1,78 @@
+// wsan/potential_field.hpp — actuator signals and the artificial potential field (dissertation §3,
+// Eq. 3.1–3.3).
+//   Eq. 3.1: a listener j hears actuator i with strength U_ij = a_i · e_ij, e_ij = d_ij^(−m), m >= 1.
+//   Eq. 3.2: per frequency f_k the listener receives the sum over the nodes actuating at f_k; with at most
+//            one node per frequency (Assumption 1) each frequency isolates one actuator.
+//   Eq. 3.3: the UGV's artificial potential at listener j is U_j = Σ_k 1 / U_ijk = Σ_i d_ij^m / a_i.
+// Decisions, each tested:
+// - The printed Eq. 3.3 has a single amplitude a; the issue makes amplitudes per node, so each term is
+//   divided by its own a_i (equal amplitudes give the printed form up to the factor 1/a).
+// - d = 0 (a listener exactly under an actuator) is floored at `distance_floor` (the seed: "set d
+//   artificially to a very small value"); the potential is then finite and continuous.
+// - An actuator farther than r_a is not heard (Assumption 6 promises it never happens on a correct run);
+//   its term is +infinity, so a direction in which an actuator is lost is never preferred.
+#pragma once
+
+#include <cmath>      // std::pow, std::isfinite
+#include <limits>     // std::numeric_limits
+#include <span>       // std::span
+#include <stdexcept>  // std::invalid_argument
+#include <string>     // std::to_string
+
+#include "wsan/geometry.hpp"
+#include "wsan/program.hpp"  // frequency
+
+namespace wsan {
+
+/// Parameters of the actuation signal (Eq. 3.1).
+struct signal_model {
+  double exponent = 2.0;         ///< path-loss exponent m >= 1
+  double range = std::numeric_limits<double>::infinity();  ///< r_a: beyond it an actuator is not heard
+  double distance_floor = 1e-9;  ///< d below this is read as this (d = 0 handling)
+
+  void validate() const {
+    if (!(exponent >= 1) || !std::isfinite(exponent)) throw std::invalid_argument("signal model: exponent m must be finite and >= 1, got " + std::to_string(exponent));
+    if (!(range > 0)) throw std::invalid_argument("signal model: actuation range r_a must be > 0");
+    if (!(distance_floor > 0) || !std::isfinite(distance_floor)) throw std::invalid_argument("signal model: distance floor must be finite and > 0");
+  }
+};
+
+/// A node currently actuating (ground truth: only the physics sees positions).
+struct actuator {
+  point position;
+  double amplitude = 1.0;  ///< a_i > 0
+  frequency freq = 0;      ///< f_k, k in {0, 1, 2}
+};
+
+/// Eq. 3.1: the strength a · d^(−m) a listener at distance d receives; 0 beyond r_a.
+inline double signal_strength(const signal_model& s, double amplitude, double d) {
+  if (d > s.range) return 0.0;
+  return amplitude * std::pow(std::max(d, s.distance_floor), -s.exponent);
+}
+
+/// One term of Eq. 3.3, 1 / (a · d^(−m)) = d^m / a; +infinity when the actuator is not heard.
+inline double potential_term(const signal_model& s, double amplitude, double d) {
+  if (d > s.range) return std::numeric_limits<double>::infinity();
+  return std::pow(std::max(d, s.distance_floor), s.exponent) / amplitude;
+}
+
+/// Eq. 3.3 at point p from the true distances: U(p) = Σ_i d(p, i)^m / a_i.
+inline double artificial_potential(const signal_model& s, std::span<const actuator> active, const point& p) {
+  double u = 0;
+  for (const auto& a : active) u += potential_term(s, a.amplitude, distance(p, a.position));
+  return u;
+}
+
+/// Checks Assumption 1 (at most one actuator per frequency, three frequencies) and positive amplitudes.
+inline void validate_actuators(std::span<const actuator> active) {
+  bool used[3] = {false, false, false};
+  for (const auto& a : active) {
+    if (a.freq > 2) throw std::invalid_argument("actuator frequency index must be 0, 1 or 2 (Assumption 1), got " + std::to_string(a.freq));
+    if (used[a.freq]) throw std::invalid_argument("two actuators share frequency f" + std::to_string(a.freq) + " (Assumption 1)");
+    used[a.freq] = true;
+    if (!(a.amplitude > 0) || !std::isfinite(a.amplitude)) throw std::invalid_argument("actuator amplitude must be finite and > 0");
+    if (!is_finite(a.position)) throw std::invalid_argument("actuator position must be finite");
+  }
+}
+
+}  // namespace wsan

@@ -1,0 +1,108 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "wsan/listener_ring.hpp"
+#include "wsan/potential_field.hpp"
+
+using namespace wsan;
+
+TEST(PotentialField, Equations31To33) {
+  signal_model s;
+  s.exponent = 2;
+  EXPECT_DOUBLE_EQ(signal_strength(s, 3.0, 2.0), 3.0 / 4.0);   // a · d^-m
+  EXPECT_DOUBLE_EQ(potential_term(s, 3.0, 2.0), 4.0 / 3.0);    // d^m / a
+  const std::vector<actuator> abc{{{0, 0}, 1, 0}, {{4, 0}, 2, 1}, {{0, 3}, 1, 2}};
+  const point p(0, 0.5);
+  const double want = std::pow(0.5, 2) + std::pow(distance(p, {4, 0}), 2) / 2 + std::pow(2.5, 2);
+  EXPECT_DOUBLE_EQ(artificial_potential(s, abc, p), want);
+  s.exponent = 1;
+  EXPECT_NEAR(artificial_potential(s, abc, {0, 0}), 0 + 4.0 / 2 + 3, 1e-8);  // d = 0 floored at 1e-9
+}
+
+TEST(PotentialField, ZeroDistanceIsFlooredAndUnheardActuatorsAreInfinite) {
+  signal_model s;
+  s.distance_floor = 1e-3;
+  EXPECT_DOUBLE_EQ(signal_strength(s, 1, 0), std::pow(1e-3, -2));
+  EXPECT_TRUE(std::isfinite(potential_term(s, 1, 0)));
+  s.range = 10;
+  EXPECT_EQ(signal_strength(s, 1, 10.5), 0.0);
+  EXPECT_TRUE(std::isinf(potential_term(s, 1, 10.5)));
+  EXPECT_TRUE(std::isfinite(potential_term(s, 1, 10.0)));  // exactly at r_a is heard
+}
+
+TEST(PotentialField, ValidationNamesTheProblem) {
+  signal_model s;
+  s.exponent = 0.5;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  const std::vector<actuator> same_freq{{{0, 0}, 1, 1}, {{1, 0}, 1, 1}};
+  EXPECT_THROW(validate_actuators(same_freq), std::invalid_argument);
+  const std::vector<actuator> bad_amp{{{0, 0}, 0, 0}};
+  EXPECT_THROW(validate_actuators(bad_amp), std::invalid_argument);
+  const std::vector<actuator> bad_freq{{{0, 0}, 1, 3}};
+  EXPECT_THROW(validate_actuators(bad_freq), std::invalid_argument);
+}
+
+TEST(ListenerRing, GeometryAndTheDirectionRule) {
+  const listener_ring ring{8, 0.5, 0};
+  ring.validate();
+  for (unsigned j = 1; j <= 8; ++j) EXPECT_NEAR(distance(ring.position(j, {1, 1}), {1, 1}), 0.5, 1e-12);
+  EXPECT_NEAR(ring.position(1, {0, 0}, 1.5707963267948966).y(), 0.5, 1e-12);  // heading rotates the ring
+  signal_model s;
+  rng r(1);
+  // One actuator due east: listener 1 (angle 0) is nearest, so the UGV heads east.
+  const std::vector<actuator> east{{{10, 0}, 1, 0}};
+  const auto d = read_ring(ring, s, {}, east, {0, 0}, 0, r);
+  EXPECT_EQ(d.best, 1u);
+  EXPECT_NEAR(d.direction, 0, 1e-12);
+  EXPECT_FALSE(d.local_minimum);
+  // Standing on the actuator: the centre is the minimum.
+  EXPECT_TRUE(read_ring(ring, s, {}, east, {10, 0}, 0, r).local_minimum);
+  EXPECT_THROW((listener_ring{2, 1, 0}.validate()), std::invalid_argument);
+}
+
+TEST(ListenerRing, SteepestDescentStopsNearTheTripletMinimum) {
+  // m = 2 and equal amplitudes: U = Σ |p − X|², minimised at the centroid.
+  const std::vector<actuator> abc{{{0, 0}, 1, 0}, {{30, 0}, 1, 1}, {{10, 25}, 1, 2}};
+  const point centroid = (abc[0].position + abc[1].position + abc[2].position) / 3;
+  signal_model s;
+  const listener_ring ring{8, 1.0, 0};
+  rng r(3);
+  point p(-20, 40);
+  int steps = 0;
+  for (; steps < 1000; ++steps) {
+    const auto d = read_ring(ring, s, {}, abc, p, 0, r);
+    if (d.local_minimum) break;
+    p += ring.radius * point(std::cos(d.direction), std::sin(d.direction));  // step = ρ, as in the seed's simulation
+  }
+  EXPECT_LT(steps, 1000);
+  EXPECT_LT(distance(p, centroid), ring.radius) << "stopped at " << p.transpose();
+}
+
+TEST(ReadingModel, NoiseAndMissesAreSeededAndHaveTheirStatistics) {
+  reading_model rm{0.02, 0.1};
+  rm.validate();
+  rng r(11);
+  double sum = 0, sq = 0;
+  int n = 0, missed = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = rm.read(5.0, r);
+    if (std::isnan(x)) { ++missed; continue; }
+    sum += x;
+    sq += (x - 5.0) * (x - 5.0);
+    ++n;
+  }
+  EXPECT_NEAR(sum / n, 5.0, 0.002);
+  EXPECT_NEAR(std::sqrt(sq / n), 0.02, 0.002);
+  EXPECT_NEAR(double(missed) / 20000, 0.1, 0.01);
+  rng a(5), b(5);
+  EXPECT_EQ(rm.read(1, a), rm.read(1, b));
+  EXPECT_THROW((reading_model{-1, 0}.validate()), std::invalid_argument);
+  EXPECT_THROW((reading_model{0, 1}.validate()), std::invalid_argument);
+  // A missed reading makes that listener's potential unknown; a missing centre reading declares no minimum.
+  const std::vector<actuator> one{{{0, 0}, 1, 0}};
+  rng c(1);
+  const auto d = read_ring(listener_ring{4, 1, 0}, signal_model{}, reading_model{0, 0.999999}, one, {0, 0}, 0, c);
+  EXPECT_FALSE(d.local_minimum);
+}
