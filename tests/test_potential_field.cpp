@@ -106,3 +106,27 @@ TEST(ReadingModel, NoiseAndMissesAreSeededAndHaveTheirStatistics) {
   const auto d = read_ring(listener_ring{4, 1, 0}, signal_model{}, reading_model{0, 0.999999}, one, {0, 0}, 0, c);
   EXPECT_FALSE(d.local_minimum);
 }
+
+TEST(PotentialField, LocateMinimumFindsKnownMinimisers) {
+  signal_model s;
+  // m = 2: the weighted centroid (weights 1/a).
+  const std::vector<actuator> abc{{{0, 0}, 1, 0}, {{30, 0}, 2, 1}, {{10, 25}, 1, 2}};
+  const point want = (abc[0].position / 1 + abc[1].position / 2 + abc[2].position / 1) / (1 + 0.5 + 1);
+  EXPECT_LT(distance(locate_minimum(s, abc), want), 1e-6);
+  // m = 1, an angle >= 120° at B: the Fermat point is B itself.
+  s.exponent = 1;
+  const std::vector<actuator> obtuse{{{-10, 0}, 1, 0}, {{0, 1}, 1, 1}, {{10, 0}, 1, 2}};
+  EXPECT_LT(distance(locate_minimum(s, obtuse), point(0, 1)), 1e-6);
+}
+
+TEST(PotentialField, UnequalAmplitudesBreakLemma41sConclusion) {
+  // The seed (end of §4.1.2) says the minimum stays within r_c of A, B and C for unequal amplitudes too.
+  // Smallest counterexample kept as a regression: A, B, C on a line at spacing r_c = 1 (|AB| = |BC| = 1),
+  // m = 2, a_A = a_B / 2. The weighted centroid is at x = (−2 + 0 + 1)/4 = −0.25, 1.25 from C.
+  signal_model s;
+  std::vector<actuator> line{{{-1, 0}, 0.5, 0}, {{0, 0}, 1, 1}, {{1, 0}, 1, 2}};
+  EXPECT_LT(distance(locate_minimum(s, line), point(-0.25, 0)), 1e-6);
+  EXPECT_FALSE(minimum_within_range_of_all(s, line, 1.0));
+  line[0].amplitude = 1;  // equal amplitudes: Lemma 4.1 holds (the centroid, at B)
+  EXPECT_TRUE(minimum_within_range_of_all(s, line, 1.0));
+}

@@ -13,6 +13,7 @@
 //   its term is +infinity, so a direction in which an actuator is lost is never preferred.
 #pragma once
 
+#include <algorithm>  // std::max
 #include <cmath>      // std::pow, std::isfinite
 #include <limits>     // std::numeric_limits
 #include <span>       // std::span
@@ -73,6 +74,48 @@ inline void validate_actuators(std::span<const actuator> active) {
     if (!(a.amplitude > 0) || !std::isfinite(a.amplitude)) throw std::invalid_argument("actuator amplitude must be finite and > 0");
     if (!is_finite(a.position)) throw std::invalid_argument("actuator position must be finite");
   }
+}
+
+/// The minimiser of Eq. 3.3 over the plane, by grid search with zooming (no derivatives, so it also
+/// handles m = 1, where U is not smooth at the actuators). U is convex for m >= 1 (a positively weighted
+/// sum of convex d^m), so its local minimum is global and lies in the convex hull of the actuators; the
+/// search starts on their bounding box. Accuracy: a search by values resolves U only to its rounding
+/// error, so the minimiser is found to about 1e-7 of the box size (√ε). Pre: all actuators heard
+/// everywhere in the hull (r_a large enough), at least one actuator.
+inline point locate_minimum(const signal_model& s, std::span<const actuator> active) {
+  if (active.empty()) throw std::invalid_argument("locate_minimum: no actuator");
+  point lo = active[0].position, hi = lo;
+  for (const auto& a : active) { lo = lo.cwiseMin(a.position); hi = hi.cwiseMax(a.position); }
+  point centre = (lo + hi) / 2;
+  double half = std::max({(hi - lo).maxCoeff() / 2, 1e-12});
+  constexpr int cells = 40;
+  for (int round = 0; round < 60 && half > 1e-12 * std::max(1.0, (hi - lo).maxCoeff()); ++round) {
+    point best = centre;
+    double best_u = artificial_potential(s, active, centre);
+    for (int i = 0; i <= cells; ++i)
+      for (int j = 0; j <= cells; ++j) {
+        const point p = centre + half * point(2.0 * i / cells - 1, 2.0 * j / cells - 1);
+        const double u = artificial_potential(s, active, p);
+        if (u < best_u) { best_u = u; best = p; }
+      }
+    centre = best;
+    half *= 4.0 / cells;  // the minimiser of a convex U lies within one cell of the best grid point
+  }
+  return centre;
+}
+
+/// Lemma 4.1's conclusion for this triplet and these amplitudes: the minimum of Eq. 3.3 is within r_c
+/// of every actuator. Lemma 4.1 proves it for equal amplitudes when |AB|, |BC| <= r_c; for unequal
+/// amplitudes the seed's claim (end of §4.1.2) is false in general (proofs/lemma_4_1.md), so controllers
+/// that adjust amplitudes must check it.
+/// `tolerance` (relative to r_c) absorbs the minimiser's accuracy; configurations exactly on the boundary
+/// (e.g. A, B, C collinear at spacing r_c) count as inside.
+inline bool minimum_within_range_of_all(const signal_model& s, std::span<const actuator> active, double rc,
+                                        double tolerance = 1e-6) {
+  const point m = locate_minimum(s, active);
+  for (const auto& a : active)
+    if (distance(m, a.position) > rc * (1 + tolerance)) return false;
+  return true;
 }
 
 }  // namespace wsan
