@@ -1,0 +1,114 @@
+// Lemma 4.1 (dissertation §4.1.2): with equal amplitudes and m >= 1, every local minimum of
+// U_ABC = Σ d^m lies within r_c of A, B and C, whenever |AB| <= r_c and |BC| <= r_c (A–C unconstrained).
+// Minima are located twice, independently: NLopt multi-start (Nelder–Mead, derivative-free) and the
+// library's zooming grid search (wsan::locate_minimum). A mutant — unequal amplitudes — must fail.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <nlopt.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "wsan/potential_field.hpp"
+#include "wsan/random.hpp"
+
+using namespace wsan;
+
+namespace {
+
+constexpr double rc = 1.0;
+
+struct triplet_case {
+  std::vector<actuator> abc;
+  double m = 2;
+};
+
+point in_disk(rng& r, const point& c, double radius) {
+  const double a = r.uniform(0, 6.283185307179586), d = radius * std::sqrt(r.uniform01());
+  return c + d * point(std::cos(a), std::sin(a));
+}
+
+/// A at distance <= rc of B, C at distance <= rc of B; optionally on the boundary (|AB| = |BC| = rc),
+/// where the lemma is tight.
+triplet_case make_case(std::uint64_t seed, bool boundary, double amp_a = 1) {
+  rng r(seed);
+  triplet_case c;
+  c.m = r.uniform(1, 4);
+  const point b(0, 0);
+  point a = in_disk(r, b, rc), cc = in_disk(r, b, rc);
+  if (boundary) {
+    a = a.normalized() * rc;
+    cc = cc.normalized() * rc;
+  }
+  c.abc = {{a, amp_a, 0}, {b, 1, 1}, {cc, 1, 2}};
+  return c;
+}
+
+/// Every local minimum NLopt finds from 12 starts around the triplet.
+std::vector<point> nlopt_minima(const triplet_case& c, std::uint64_t seed) {
+  signal_model s;
+  s.exponent = c.m;
+  rng r(seed);
+  std::vector<point> found;
+  for (int k = 0; k < 12; ++k) {
+    nlopt::opt opt(nlopt::LN_NELDERMEAD, 2);
+    struct ctx { const signal_model* s; const std::vector<actuator>* abc; } data{&s, &c.abc};
+    opt.set_min_objective([](const std::vector<double>& x, std::vector<double>&, void* d) {
+      const auto* q = static_cast<const ctx*>(d);
+      return artificial_potential(*q->s, *q->abc, point(x[0], x[1]));
+    }, &data);
+    opt.set_xtol_abs(1e-10);
+    opt.set_maxeval(20000);
+    const point start = in_disk(r, point(0, 0), 3 * rc);
+    std::vector<double> x{start.x(), start.y()};
+    double f = 0;
+    try {
+      opt.optimize(x, f);
+    } catch (const nlopt::roundoff_limited&) {
+      // converged as far as rounding allows: keep x
+    }
+    found.emplace_back(x[0], x[1]);
+  }
+  return found;
+}
+
+bool within_rc_of_all(const triplet_case& c, const point& p, double tol) {
+  for (const auto& a : c.abc)
+    if (distance(p, a.position) > rc * (1 + tol)) return false;
+  return true;
+}
+
+/// The property, as a predicate (so a mutant can be shown to fail it).
+bool lemma_holds(const triplet_case& c, std::uint64_t seed) {
+  signal_model s;
+  s.exponent = c.m;
+  const point grid = locate_minimum(s, c.abc);
+  if (!within_rc_of_all(c, grid, 1e-6)) return false;
+  for (const point& p : nlopt_minima(c, seed)) {
+    // U is convex: every local minimum NLopt reports is the grid's minimum (to the search accuracy) ...
+    if (distance(p, grid) > 1e-4 * rc) return false;
+    // ... and lies where the lemma says.
+    if (!within_rc_of_all(c, p, 1e-4)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+RC_GTEST_PROP(Lemma41, EveryLocalMinimumIsWithinRcOfABC, (std::uint64_t seed, bool boundary)) {
+  const auto c = make_case(seed, boundary);
+  RC_TAG(boundary ? "boundary" : "interior");
+  RC_ASSERT(lemma_holds(c, seed));
+}
+
+TEST(Lemma41, TheMutantWithUnequalAmplitudesIsCaught) {
+  // Halving A's amplitude (A weighs double in Eq. 3.3): on boundary triplets the minimum leaves C's range.
+  int caught = 0;
+  for (std::uint64_t seed = 1; seed <= 200 && caught == 0; ++seed)
+    if (!lemma_holds(make_case(seed, true, 0.5), seed)) ++caught;
+  EXPECT_GT(caught, 0) << "the unequal-amplitude mutant was never caught";
+  // ... while the real (equal-amplitude) cases pass on the same seeds.
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) EXPECT_TRUE(lemma_holds(make_case(seed, true), seed)) << "seed=" << seed;
+}
