@@ -5,6 +5,7 @@
 
 #include "wsan/listener_ring.hpp"
 #include "wsan/potential_field.hpp"
+#include "wsan/ugv_body.hpp"
 
 using namespace wsan;
 
@@ -129,4 +130,22 @@ TEST(PotentialField, UnequalAmplitudesBreakLemma41sConclusion) {
   EXPECT_FALSE(minimum_within_range_of_all(s, line, 1.0));
   line[0].amplitude = 1;  // equal amplitudes: Lemma 4.1 holds (the centroid, at B)
   EXPECT_TRUE(minimum_within_range_of_all(s, line, 1.0));
+}
+
+TEST(UgvBody, PointMassAndUnicycleCostTheirMoves) {
+  point_mass pm({0, 0});
+  pm.step(0, 3);
+  pm.step(1.5707963267948966, 4);
+  EXPECT_NEAR(distance(pm.position, {3, 4}), 0, 1e-12);
+  EXPECT_DOUBLE_EQ(pm.travelled, 7);
+  EXPECT_EQ(pm.trail.size(), 3u);
+  unicycle u({0, 0}, 0, 0.5, 1.0);
+  u.step(3.141592653589793, 1);  // half a turn (π s at 1 rad/s) then 2 s of driving
+  EXPECT_NEAR(u.position.x(), -1, 1e-12);
+  EXPECT_NEAR(u.elapsed, 3.141592653589793 + 2, 1e-12);
+  u.step(-3.141592653589793 + 0.1, 1);  // nearly the same heading: a 0.1 rad turn, not 2π − 0.1
+  EXPECT_NEAR(u.turned, 3.141592653589793 + 0.1, 1e-9);
+  EXPECT_NEAR(wrap_angle(7.0), 7.0 - 6.283185307179586, 1e-12);
+  EXPECT_THROW(unicycle({0, 0}, 0, 0, 1), std::invalid_argument);
+  EXPECT_THROW(pm.step(0, -1), std::invalid_argument);
 }
