@@ -8,7 +8,9 @@
 
 #include <nlopt.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "wsan/potential_field.hpp"
@@ -46,12 +48,13 @@ triplet_case make_case(std::uint64_t seed, bool boundary, double amp_a = 1) {
   return c;
 }
 
-/// Every local minimum NLopt finds from 12 starts around the triplet.
-std::vector<point> nlopt_minima(const triplet_case& c, std::uint64_t seed) {
+/// Where NLopt's Nelder–Mead ends from 12 random starts around the triplet, with the value there.
+/// Nelder–Mead can stall on a kink of U (m close to 1, near an actuator), so not every end is a minimum.
+std::vector<std::pair<point, double>> nlopt_ends(const triplet_case& c, std::uint64_t seed) {
   signal_model s;
   s.exponent = c.m;
   rng r(seed);
-  std::vector<point> found;
+  std::vector<std::pair<point, double>> found;
   for (int k = 0; k < 12; ++k) {
     nlopt::opt opt(nlopt::LN_NELDERMEAD, 2);
     struct ctx { const signal_model* s; const std::vector<actuator>* abc; } data{&s, &c.abc};
@@ -69,7 +72,7 @@ std::vector<point> nlopt_minima(const triplet_case& c, std::uint64_t seed) {
     } catch (const nlopt::roundoff_limited&) {
       // converged as far as rounding allows: keep x
     }
-    found.emplace_back(x[0], x[1]);
+    found.emplace_back(point(x[0], x[1]), artificial_potential(s, c.abc, point(x[0], x[1])));
   }
   return found;
 }
@@ -85,14 +88,21 @@ bool lemma_holds(const triplet_case& c, std::uint64_t seed) {
   signal_model s;
   s.exponent = c.m;
   const point grid = locate_minimum(s, c.abc);
+  const double u_grid = artificial_potential(s, c.abc, grid);
   if (!within_rc_of_all(c, grid, 1e-6)) return false;
-  for (const point& p : nlopt_minima(c, seed)) {
-    // U is convex: every local minimum NLopt reports is the grid's minimum (to the search accuracy) ...
-    if (distance(p, grid) > 1e-4 * rc) return false;
-    // ... and lies where the lemma says.
+  const auto ends = nlopt_ends(c, seed);
+  double best = std::numeric_limits<double>::infinity();
+  point best_at = grid;
+  for (const auto& [p, u] : ends) {
+    // Every place NLopt stops (a local minimum, or a stall next to one) must satisfy the lemma too.
     if (!within_rc_of_all(c, p, 1e-4)) return false;
+    // The grid found the global minimum: no NLopt end is lower (up to rounding).
+    if (u < u_grid - 1e-9 * std::max(1.0, u_grid)) return false;
+    if (u < best) { best = u; best_at = p; }
   }
-  return true;
+  // ... and the two locators agree on where it is: U is convex, its minimiser unique (m > 1) or, for
+  // m = 1, the weighted Fermat point.
+  return distance(best_at, grid) <= 1e-4 * rc;
 }
 
 }  // namespace
