@@ -37,6 +37,16 @@ struct promela_args {
 };
 int run_promela(const promela_args& a);
 
+struct navigate_args {
+  std::string scenario, control = "centralized", assist = "common", trace, triplets;
+  unsigned actuators = 3, listeners = 8;
+  std::size_t ugv = 0;
+  double ring_radius = 0, step = 0, exponent = 2, noise = 0, miss = 0, tolerance = 0;
+  std::uint64_t seed = 1;
+};
+/// Exit code 0 when the UGV reached a level-0 node, 4 when the mission failed (reason printed).
+int run_navigate(const navigate_args& a);
+
 struct replay_args {
   std::string file, scenario;  ///< scenario: overrides the path saved in the file
 };

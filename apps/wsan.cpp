@@ -263,6 +263,24 @@ int main(int argc, char** argv) {
   promela->add_option("--semantics", ma.semantics, "unordered | fifo")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
   promela->add_option("--out", ma.out, "Model file (default: stdout)");
 
+  cli::navigate_args na;
+  auto* navigate = app.add_subcommand("navigate", "One UGV mission through actuator-triplet potential fields (Algorithm 3)");
+  navigate->add_option("--scenario", na.scenario, "Scenario file with positions and a UGV (JSON)")->required();
+  navigate->add_option("--control", na.control, "centralized (Algorithm 3); distributed is not implemented yet")->capture_default_str();
+  navigate->add_option("--actuators", na.actuators, "3 (the one-actuator variant is not implemented yet)")->capture_default_str();
+  navigate->add_option("--assist", na.assist, "common (a neighbour of both B and C, default) | any (as printed in Algorithm 3)")->capture_default_str()->check(CLI::IsMember({"common", "any"}));
+  navigate->add_option("--ugv", na.ugv, "Index of the UGV in the scenario")->capture_default_str();
+  navigate->add_option("--listeners", na.listeners, "Ring listeners k (>= 3)")->capture_default_str();
+  navigate->add_option("--ring-radius", na.ring_radius, "Ring radius rho (default r_c/20)");
+  navigate->add_option("--step", na.step, "Step length (default: the ring radius, as in the seed's simulation)");
+  navigate->add_option("--exponent", na.exponent, "Path-loss exponent m >= 1")->capture_default_str();
+  navigate->add_option("--noise", na.noise, "Gaussian ranging noise sigma")->capture_default_str();
+  navigate->add_option("--miss", na.miss, "Probability that a listener misses a reading")->capture_default_str();
+  navigate->add_option("--tolerance", na.tolerance, "Relative local-minimum tolerance")->capture_default_str();
+  navigate->add_option("--seed", na.seed, "Seed of the reading noise")->capture_default_str();
+  navigate->add_option("--trace", na.trace, "Write the trajectory (CSV)");
+  navigate->add_option("--triplets", na.triplets, "Write the (A, B, C) triplets, their levels and the stops (CSV)");
+
   cli::replay_args ra;
   auto* replay = app.add_subcommand("replay", "Replay a counterexample saved by wsan explore and check it reaches the same state");
   replay->add_option("file", ra.file, "Counterexample file (JSON)")->required();
@@ -280,6 +298,7 @@ int main(int argc, char** argv) {
     if (*replay) return cli::run_replay(ra);
     if (*prove) return cli::run_prove(pa);
     if (*promela) return cli::run_promela(ma);
+    if (*navigate) return cli::run_navigate(na);
   } catch (const usage_error& e) {
     std::cerr << "wsan: error: " << e.what() << "\n";
     return 2;

@@ -56,6 +56,12 @@ if command -v spin >/dev/null && command -v gcc >/dev/null; then
 fi
 check "explore rejects an unknown program" expect_exit 2 "unknown program" "$wsan" explore leaders --scenario c5.json
 
+# Navigation (Algorithm 3).
+check "navigate reaches a target and writes its files" bash -c "'$wsan' navigate --scenario s.json --trace tr.csv --triplets tp.csv >n.txt && grep -qx reached=true n.txt && for k in reason distance R1 R2 phases steps messages start_level seed; do grep -q \"^\$k=\" n.txt || exit 1; done && head -1 tp.csv | grep -q '^phase,A,B,C' && [[ \$(wc -l < tr.csv) -gt 2 ]]"
+check "navigate is seeded under noise" bash -c "'$wsan' navigate --scenario s.json --noise 0.5 --seed 4 >n1.txt; '$wsan' navigate --scenario s.json --noise 0.5 --seed 4 | cmp -s - n1.txt"
+check "navigate refuses what is not built yet" expect_exit 2 "only \"centralized\"" "$wsan" navigate --scenario s.json --control distributed
+check "navigate needs positions" expect_exit 2 "no node positions" "$wsan" navigate --scenario c5.json
+
 # Bad input: a clear error naming the problem, a non-zero exit, and no half-written output.
 echo '{"width":10,"height":10,"rc":3,"ra":4,"nodes":[{"id":0,"x":1,"y":1}],"targets":[0]}' >bad_ra.json
 check "ra < 2rc rejected" expect_exit 1 "ra: .*Assumption 4" "$wsan" levels --scenario bad_ra.json --out never.csv

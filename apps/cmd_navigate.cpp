@@ -1,0 +1,78 @@
+// wsan navigate — one UGV mission on a scenario (Algorithm 3, centralized control, for now).
+#include <iostream>
+
+#include "commands.hpp"
+#include "wsan/detail/atomic_file.hpp"
+#include "wsan/level_assignment.hpp"
+#include "wsan/scenario.hpp"
+#include "wsan/ugv_control.hpp"
+
+namespace wsan::cli {
+
+int run_navigate(const navigate_args& a) {
+  if (a.control != "centralized")
+    throw usage_error("--control: only \"centralized\" (Algorithm 3) is implemented so far; distributed (Algorithm 5) is issue #4");
+  if (a.actuators != 3) throw usage_error("--actuators: only 3 is implemented so far (the one-actuator variant is issue #4)");
+  if (a.assist != "common" && a.assist != "any") throw usage_error("--assist: expected common or any");
+  scenario_options so;
+  so.require_targets = true;
+  const scenario sc = load_scenario(a.scenario, so);
+  for (const auto& warn : sc.warnings) std::cerr << "wsan: warning: " << warn << "\n";
+  const world& w = sc.w;
+  if (w.positions.empty()) throw usage_error("navigate: the scenario has no node positions (graph-only scenarios cannot be navigated)");
+  if (w.ugvs.empty()) throw usage_error("navigate: the scenario has no UGV");
+  if (a.ugv >= w.ugvs.size()) throw usage_error("--ugv: the scenario has " + std::to_string(w.ugvs.size()) + " UGVs");
+  mission_options o;
+  o.ring = {a.listeners, a.ring_radius > 0 ? a.ring_radius : w.rc / 20, a.tolerance};
+  o.step = a.step > 0 ? a.step : o.ring.radius;
+  o.signal.exponent = a.exponent;
+  o.signal.range = w.ra;
+  o.reading = {a.noise, a.miss};
+  o.seed = a.seed;
+  try {
+    o.ring.validate();
+    o.signal.validate();
+    o.reading.validate();
+  } catch (const std::invalid_argument& e) {
+    throw usage_error(e.what());
+  }
+  const auto lv = centralized_levels(w.comm, w.targets, w.dead);
+  // The initial node p: the UGV's neighbour (within r_c) with the lowest level, ties to the lowest id.
+  const auto around = w.ugv_neighbourhood(a.ugv);
+  node_id p = no_node;
+  for (node_id v : around)
+    if (lv[v] != unreached && (p == no_node || lv[v] < lv[p])) p = v;
+  if (p == no_node) throw std::runtime_error("navigate: no node within r_c of the UGV has a level (Assumption 7)");
+  const auto plan = centralized_plan(w.comm, lv, p, a.assist == "common" ? assist_rule::common_neighbour : assist_rule::any_neighbour);
+  const point start = w.ugvs[a.ugv].position;
+  const auto r = run_mission(w.positions, plan, start, o);
+  if (!a.trace.empty()) {
+    detail::write_file_atomically(a.trace, [&](std::ostream& out) {
+      out << "step,x,y\n";
+      for (std::size_t i = 0; i < r.trajectory.size(); ++i) out << i << ',' << r.trajectory[i].x() << ',' << r.trajectory[i].y() << '\n';
+    });
+  }
+  if (!a.triplets.empty()) {
+    detail::write_file_atomically(a.triplets, [&](std::ostream& out) {
+      out << "phase,A,B,C,level_B,level_C,stop_x,stop_y\n";
+      for (std::size_t i = 0; i < plan.size(); ++i) {
+        out << i + 1 << ',' << (plan[i].a == no_node ? std::string("none") : std::to_string(plan[i].a)) << ',' << plan[i].b << ','
+            << plan[i].c << ',' << lv[plan[i].b] << ',' << lv[plan[i].c] << ',';
+        if (i < r.minima.size()) out << r.minima[i].x() << ',' << r.minima[i].y();
+        else out << ',';
+        out << '\n';
+      }
+    });
+  }
+  std::cout << "control=centralized\nactuators=3\nassist=" << a.assist << "\nreached=" << (r.reached ? "true" : "false") << "\nreason=" << r.reason
+            << "\nstart_level=" << lv[p] << "\nphases=" << r.phases << "\nsteps=" << r.steps << "\ndistance=" << r.distance
+            << "\nstraight=" << r.straight << "\nR1=" << r.r1() << "\nR2=" << r.r2() << "\nmessages=0"
+            << "\nlisteners=" << o.ring.count << "\nring_radius=" << o.ring.radius << "\nstep=" << o.step << "\nexponent=" << o.signal.exponent
+            << "\nnoise=" << o.reading.noise_sigma << "\nseed=" << a.seed;
+  if (!a.trace.empty()) std::cout << "\ntrace=" << a.trace;
+  if (!a.triplets.empty()) std::cout << "\ntriplets=" << a.triplets;
+  std::cout << "\n";
+  return r.reached ? 0 : 4;
+}
+
+}  // namespace wsan::cli
