@@ -2,6 +2,7 @@
 # cli_test.sh WSAN WORKDIR — the command line as a user meets it: summaries, files, errors, exit codes.
 set -uo pipefail
 wsan=$(realpath "$1") work=$2
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fails=0
 check() {  # check NAME CONDITION...
@@ -57,8 +58,8 @@ fi
 check "explore rejects an unknown program" expect_exit 2 "unknown program" "$wsan" explore leaders --scenario c5.json
 
 # Navigation (Algorithm 3).
-check "navigate reaches a target and writes its files" bash -c "'$wsan' navigate --scenario s.json --trace tr.csv --triplets tp.csv >n.txt && grep -qx reached=true n.txt && for k in reason distance R1 R2 phases steps messages start_level seed; do grep -q \"^\$k=\" n.txt || exit 1; done && head -1 tp.csv | grep -q '^phase,A,B,C' && [[ \$(wc -l < tr.csv) -gt 2 ]]"
-check "navigate is seeded under noise" bash -c "'$wsan' navigate --scenario s.json --noise 0.5 --seed 4 >n1.txt; '$wsan' navigate --scenario s.json --noise 0.5 --seed 4 | cmp -s - n1.txt"
+check "navigate reaches a target and writes its files" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --trace tr.csv --triplets tp.csv >n.txt && grep -qx reached=true n.txt && for k in reason distance R1 R2 phases steps messages start_level seed; do grep -q \"^\$k=\" n.txt || exit 1; done && head -1 tp.csv | grep -q '^phase,A,B,C' && [[ \$(wc -l < tr.csv) -gt 2 ]]"
+check "navigate is seeded under noise" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --noise 0.5 --seed 4 >n1.txt; grep -qx reached=true n1.txt && '$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --noise 0.5 --seed 4 | cmp -s - n1.txt"
 check "navigate refuses what is not built yet" expect_exit 2 "only \"centralized\"" "$wsan" navigate --scenario s.json --control distributed
 check "navigate needs positions" expect_exit 2 "no node positions" "$wsan" navigate --scenario c5.json
 
