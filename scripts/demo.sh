@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# The level-assignment demo (the main job until the report lands). Results go to results/demo/.
+# The demo (the main job until the comparison report of issue #7 lands). Results go to results/demo/.
+#   1. Level assignment: Algorithm 2 under both drivers on a seeded 400-node scenario, checked against
+#      Algorithm 1.
+#   2. A UGV mission (Algorithm 3) on the same scenario: trajectory and triplets.
+#   3. The explorer proving Algorithm 2 on a 3x3 grid in every interleaving.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 wsan=${WSAN_BIN:-${WSAN_BUILD_DIR:-$root/build}/bin/wsan}
 out=$root/results/demo
 mkdir -p "$out"
-"$wsan" levels --scenario "$root/scenarios/demo_uniform_400.json" --driver rounds --out "$out/levels_rounds.csv"
-"$wsan" levels --scenario "$root/scenarios/demo_uniform_400.json" --driver async --seed 7 \
-  --delay uniform:0.5,1.5 --out "$out/levels_async.csv"
-echo "demo: level tables in $out"
+scenario=$root/scenarios/demo_uniform_400.json
+"$wsan" levels --scenario "$scenario" --driver rounds --out "$out/levels_rounds.csv"
+"$wsan" levels --scenario "$scenario" --driver async --seed 7 --delay uniform:0.5,1.5 --out "$out/levels_async.csv"
+"$wsan" navigate --scenario "$scenario" --trace "$out/trajectory.csv" --triplets "$out/triplets.csv"
+"$wsan" explore levels --scenario "$root/scenarios/grid3x3.json" --reduction noop
+echo "demo: results in $out"
