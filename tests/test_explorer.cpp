@@ -180,6 +180,7 @@ TEST(Explorer, WorstCaseBroadcastsAreWithinTheSeedBound) {
     ASSERT_TRUE(r.max_messages && r.min_messages);
     const std::uint64_t n = c.g.num_nodes(), k = c.targets.size();
     EXPECT_LE(*r.max_messages, level_assignment_broadcast_bound(n, k));
+    EXPECT_LE(*r.max_messages, level_assignment_exact_broadcast_bound(n, k));  // Claim 5
     // The fewest is the synchronous count: one broadcast per reached node (Claim 4).
     const auto lv = centralized_levels(c.g, c.targets);
     EXPECT_EQ(*r.min_messages, std::uint64_t(std::count_if(lv.begin(), lv.end(), [](level l) { return l != unreached; })));
