@@ -50,7 +50,10 @@ int run_prove(const prove_args& a) {
   std::uint64_t total_violated = 0, total_bounded = 0;
   for (std::size_t n = a.min_nodes; n <= a.max_nodes; ++n) {
     const auto lines = geng_graphs(a.geng, n);
+    std::size_t done = 0;
     for (const auto& g6 : lines) {
+      if (a.progress && done % 50 == 0) std::cerr << "wsan prove: n=" << n << " graph " << done << "/" << lines.size() << "\n";
+      ++done;
       const graph g = parse_graph6(g6);
       const auto aut = automorphisms(g);
       std::map<std::size_t, bool> counted;

@@ -25,7 +25,7 @@ int run_explore(const explore_args& a);
 
 struct prove_args {
   std::string program = "levels", semantics = "unordered", reduction = "noop", geng = "nauty-geng", out;
-  bool symmetry = true;
+  bool symmetry = true, progress = false;
   std::size_t min_nodes = 1, max_nodes = 5;
   std::uint64_t max_states_per_case = 2'000'000;
 };

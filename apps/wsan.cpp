@@ -253,6 +253,7 @@ int main(int argc, char** argv) {
   prove->add_option("--reduction", pa.reduction, "none | noop")->capture_default_str()->check(CLI::IsMember({"none", "noop"}));
   prove->add_option("--max-states-per-case", pa.max_states_per_case, "State limit of each exploration (verdict=bound beyond)")->capture_default_str();
   prove->add_flag("--symmetry,!--no-symmetry", pa.symmetry, "Symmetry reduction (default on)");
+  prove->add_flag("--progress", pa.progress, "Report progress on stderr every 50 graphs");
   prove->add_option("--geng", pa.geng, "nauty's geng program")->capture_default_str();
   prove->add_option("--out", pa.out, "Write one CSV row per (graph, target set)");
 
