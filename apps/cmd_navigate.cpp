@@ -12,7 +12,7 @@ namespace wsan::cli {
 int run_navigate(const navigate_args& a) {
   if (a.control != "centralized")
     throw usage_error("--control: only \"centralized\" (Algorithm 3) is implemented so far; distributed (Algorithm 5) is issue #4");
-  if (a.actuators != 3) throw usage_error("--actuators: only 3 is implemented so far (the one-actuator variant is issue #4)");
+  if (a.actuators != 3 && a.actuators != 1) throw usage_error("--actuators: expected 3 (triplets) or 1 (the one-actuator variant)");
   if (a.assist != "common" && a.assist != "any") throw usage_error("--assist: expected common or any");
   scenario_options so;
   so.require_targets = true;
@@ -29,6 +29,7 @@ int run_navigate(const navigate_args& a) {
   o.signal.range = w.ra;
   o.reading = {a.noise, a.miss};
   o.seed = a.seed;
+  o.actuators = a.actuators;
   try {
     o.ring.validate();
     o.signal.validate();
@@ -64,7 +65,7 @@ int run_navigate(const navigate_args& a) {
       }
     });
   }
-  std::cout << "control=centralized\nactuators=3\nassist=" << a.assist << "\nreached=" << (r.reached ? "true" : "false") << "\nreason=" << r.reason
+  std::cout << "control=centralized\nactuators=" << a.actuators << "\nassist=" << a.assist << "\nreached=" << (r.reached ? "true" : "false") << "\nreason=" << r.reason
             << "\nstart_level=" << lv[p] << "\nphases=" << r.phases << "\nsteps=" << r.steps << "\ndistance=" << r.distance
             << "\nstraight=" << r.straight << "\nR1=" << r.r1() << "\nR2=" << r.r2() << "\nmessages=0"
             << "\nlisteners=" << o.ring.count << "\nring_radius=" << o.ring.radius << "\nstep=" << o.step << "\nexponent=" << o.signal.exponent

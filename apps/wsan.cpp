@@ -268,7 +268,7 @@ int main(int argc, char** argv) {
   auto* navigate = app.add_subcommand("navigate", "One UGV mission through actuator-triplet potential fields (Algorithm 3)");
   navigate->add_option("--scenario", na.scenario, "Scenario file with positions and a UGV (JSON)")->required();
   navigate->add_option("--control", na.control, "centralized (Algorithm 3); distributed is not implemented yet")->capture_default_str();
-  navigate->add_option("--actuators", na.actuators, "3 (the one-actuator variant is not implemented yet)")->capture_default_str();
+  navigate->add_option("--actuators", na.actuators, "3 (triplets) | 1 (the one-actuator variant: only base nodes)")->capture_default_str()->check(CLI::IsMember({1u, 3u}));
   navigate->add_option("--assist", na.assist, "common (a neighbour of both B and C, default) | any (as printed in Algorithm 3)")->capture_default_str()->check(CLI::IsMember({"common", "any"}));
   navigate->add_option("--ugv", na.ugv, "Index of the UGV in the scenario")->capture_default_str();
   navigate->add_option("--listeners", na.listeners, "Ring listeners k (>= 3)")->capture_default_str();

@@ -60,6 +60,7 @@ check "explore rejects an unknown program" expect_exit 2 "unknown program" "$wsa
 # Navigation (Algorithm 3).
 check "navigate reaches a target and writes its files" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --trace tr.csv --triplets tp.csv >n.txt && grep -qx reached=true n.txt && for k in reason distance R1 R2 phases steps messages start_level seed; do grep -q \"^\$k=\" n.txt || exit 1; done && head -1 tp.csv | grep -q '^phase,A,B,C' && [[ \$(wc -l < tr.csv) -gt 2 ]]"
 check "navigate is seeded under noise" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --noise 0.5 --seed 4 >n1.txt; grep -qx reached=true n1.txt && '$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --noise 0.5 --seed 4 | cmp -s - n1.txt"
+check "navigate one-actuator variant" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --actuators 1 >n3.txt && grep -qx actuators=1 n3.txt && grep -qx reached=true n3.txt"
 check "navigate refuses what is not built yet" expect_exit 2 "only \"centralized\"" "$wsan" navigate --scenario s.json --control distributed
 check "navigate needs positions" expect_exit 2 "no node positions" "$wsan" navigate --scenario c5.json
 

@@ -110,3 +110,24 @@ TEST(Algorithm3, TheSeedsAssistRuleCanStrandTheUgvOutOfRange) {
   for (std::size_t i = 0; i < plan.size(); ++i)
     for (node_id v : {plan[i].a, plan[i].b, plan[i].c}) EXPECT_LT(distance(fixed.minima[i], pts[v]), rc) << "phase " << i;
 }
+
+TEST(Algorithm3, OneActuatorVariantVisitsEveryBaseNode) {
+  const double rc = 10;
+  const auto pts = deploy_triangular(100, 80, rc);
+  const auto g = unit_disk_graph(pts, rc);
+  const std::vector<node_id> t{0};
+  const auto lv = centralized_levels(g, t);
+  node_id far = 0;
+  for (node_id v = 0; v < g.num_nodes(); ++v)
+    if (lv[v] > lv[far]) far = v;
+  const auto plan = centralized_plan(g, lv, far);
+  mission_options o;
+  o.actuators = 1;
+  const auto one = run_mission(pts, plan, pts[far] + point(2, 1), o);
+  ASSERT_TRUE(one.reached) << one.reason;
+  EXPECT_EQ(one.phases, plan.size() + 1);
+  for (std::size_t i = 0; i < plan.size(); ++i) EXPECT_LT(distance(one.minima[i], pts[plan[i].b]), 2 * o.step) << "phase " << i;
+  EXPECT_LT(distance(one.minima.back(), pts[0]), 2 * o.step);  // ends on the target itself
+  o.actuators = 2;
+  EXPECT_THROW(run_mission(pts, plan, pts[far], o), std::invalid_argument);
+}

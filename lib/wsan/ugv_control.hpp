@@ -75,6 +75,10 @@ inline std::vector<triplet> centralized_plan(const graph& g, std::span<const lev
 }
 
 struct mission_options {
+  /// 3: the triplets of the plan; 1: the one-actuator variant of §7 ("only finding and using the base
+  /// nodes"): each phase actuates one base node, whose field's minimum is the node itself, ending on the
+  /// level-0 node; one more phase than the three-actuator mission.
+  unsigned actuators = 3;
   listener_ring ring{8, 1.0, 0.0};
   signal_model signal{};
   reading_model reading{};
@@ -105,15 +109,25 @@ inline mission_result run_mission(std::span<const point> positions, const std::v
   o.signal.validate();
   o.reading.validate();
   if (!(o.step > 0)) throw std::invalid_argument("mission: step must be > 0");
+  if (o.actuators != 1 && o.actuators != 3) throw std::invalid_argument("mission: actuators must be 1 or 3");
   mission_result r;
   r.triplets = plan;
   rng noise(o.seed);
   point_mass ugv(start);
-  for (const triplet& t : plan) {
-    std::vector<actuator> active;
-    if (t.a != no_node) active.push_back({positions[t.a], 1.0, 0});
-    active.push_back({positions[t.b], 1.0, 1});
-    active.push_back({positions[t.c], 1.0, 2});
+  std::vector<std::vector<actuator>> phases;
+  if (o.actuators == 3) {
+    for (const triplet& t : plan) {
+      std::vector<actuator> active;
+      if (t.a != no_node) active.push_back({positions[t.a], 1.0, 0});
+      active.push_back({positions[t.b], 1.0, 1});
+      active.push_back({positions[t.c], 1.0, 2});
+      phases.push_back(std::move(active));
+    }
+  } else if (!plan.empty()) {
+    for (const triplet& t : plan) phases.push_back({{positions[t.b], 1.0, 1}});
+    phases.push_back({{positions[plan.back().c], 1.0, 1}});
+  }
+  for (const auto& active : phases) {
     ++r.phases;
     bool at_minimum = false;
     for (std::size_t k = 0; k < o.max_steps_per_phase; ++k) {
