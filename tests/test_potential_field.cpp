@@ -149,3 +149,31 @@ TEST(UgvBody, PointMassAndUnicycleCostTheirMoves) {
   EXPECT_THROW(unicycle({0, 0}, 0, 0, 1), std::invalid_argument);
   EXPECT_THROW(pm.step(0, -1), std::invalid_argument);
 }
+
+TEST(PotentialField, AdmissibleAmplitudeRanges) {
+  signal_model s;
+  // The collinear extreme of Lemma 4.1: any change of A's amplitude moves the minimum out of range.
+  const std::vector<actuator> line{{{-1, 0}, 1, 0}, {{0, 0}, 1, 1}, {{1, 0}, 1, 2}};
+  const auto [lo, hi] = admissible_amplitude_range(s, line, 0, 1.0);
+  EXPECT_NEAR(lo, 1.0, 1e-3);
+  EXPECT_NEAR(hi, 1.0, 1e-3);
+  // An equilateral triangle of side r_c has slack: a range around 1, and just outside it the check fails.
+  const std::vector<actuator> tri{{{0, 0}, 1, 0}, {{1, 0}, 1, 1}, {{0.5, 0.8660254037844386}, 1, 2}};
+  const auto [tlo, thi] = admissible_amplitude_range(s, tri, 0, 1.0);
+  EXPECT_LT(tlo, 0.9);
+  EXPECT_GT(thi, 1.1);
+  auto at = [&](double f) {
+    auto t2 = tri;
+    t2[0].amplitude = f;
+    return minimum_within_range_of_all(s, t2, 1.0);
+  };
+  EXPECT_TRUE(at(tlo * 1.01));
+  EXPECT_TRUE(at(std::min(thi * 0.99, 999.0)));
+  if (tlo > 1e-3) {
+    EXPECT_FALSE(at(tlo * 0.9));
+  }
+  // Out of range to begin with: refused.
+  std::vector<actuator> bad = line;
+  bad[0].amplitude = 0.5;
+  EXPECT_THROW(admissible_amplitude_range(s, bad, 0, 1.0), std::invalid_argument);
+}

@@ -19,6 +19,8 @@
 #include <span>       // std::span
 #include <stdexcept>  // std::invalid_argument
 #include <string>     // std::to_string
+#include <utility>    // std::pair
+#include <vector>     // std::vector
 
 #include "wsan/geometry.hpp"
 #include "wsan/program.hpp"  // frequency
@@ -116,6 +118,32 @@ inline bool minimum_within_range_of_all(const signal_model& s, std::span<const a
   for (const auto& a : active)
     if (distance(m, a.position) > rc * (1 + tolerance)) return false;
   return true;
+}
+
+/// The range [lo, hi] of factors s such that multiplying actuator `which`'s amplitude by s (the others
+/// fixed) keeps the minimum of Eq. 3.3 within r_c of every actuator. Found by bisection outwards from
+/// s = 1 on each side, so it is the connected interval around 1 (to relative precision 1e-6), searched up
+/// to factors of 1e-3 and 1e3. Throws std::invalid_argument when the configuration fails already at s = 1.
+/// A controller that adjusts amplitudes clamps them to this range (see proofs/lemma_4_1.md).
+inline std::pair<double, double> admissible_amplitude_range(const signal_model& s, std::vector<actuator> active, std::size_t which,
+                                                            double rc) {
+  if (which >= active.size()) throw std::invalid_argument("admissible_amplitude_range: no actuator " + std::to_string(which));
+  const double a0 = active[which].amplitude;
+  auto ok = [&](double factor) {
+    active[which].amplitude = a0 * factor;
+    return minimum_within_range_of_all(s, active, rc);
+  };
+  if (!ok(1.0)) throw std::invalid_argument("admissible_amplitude_range: the minimum is out of range already at the given amplitudes");
+  auto edge = [&](double limit) {  // the last admissible factor between 1 and limit, by bisection in log scale
+    if (ok(limit)) return limit;
+    double good = 0, bad = std::log(limit);
+    while (std::abs(bad - good) > 1e-6) {
+      const double mid = (good + bad) / 2;
+      (ok(std::exp(mid)) ? good : bad) = mid;
+    }
+    return std::exp(good);
+  };
+  return {edge(1e-3), edge(1e3)};
 }
 
 }  // namespace wsan

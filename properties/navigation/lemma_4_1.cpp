@@ -20,7 +20,7 @@ using namespace wsan;
 
 namespace {
 
-constexpr double rc = 1.0;
+constexpr double r_c = 1.0;
 
 struct triplet_case {
   std::vector<actuator> abc;
@@ -32,17 +32,17 @@ point in_disk(rng& r, const point& c, double radius) {
   return c + d * point(std::cos(a), std::sin(a));
 }
 
-/// A at distance <= rc of B, C at distance <= rc of B; optionally on the boundary (|AB| = |BC| = rc),
+/// A at distance <= r_c of B, C at distance <= r_c of B; optionally on the boundary (|AB| = |BC| = r_c),
 /// where the lemma is tight.
 triplet_case make_case(std::uint64_t seed, bool boundary, double amp_a = 1) {
   rng r(seed);
   triplet_case c;
   c.m = r.uniform(1, 4);
   const point b(0, 0);
-  point a = in_disk(r, b, rc), cc = in_disk(r, b, rc);
+  point a = in_disk(r, b, r_c), cc = in_disk(r, b, r_c);
   if (boundary) {
-    a = a.normalized() * rc;
-    cc = cc.normalized() * rc;
+    a = a.normalized() * r_c;
+    cc = cc.normalized() * r_c;
   }
   c.abc = {{a, amp_a, 0}, {b, 1, 1}, {cc, 1, 2}};
   return c;
@@ -64,7 +64,7 @@ std::vector<std::pair<point, double>> nlopt_ends(const triplet_case& c, std::uin
     }, &data);
     opt.set_xtol_abs(1e-10);
     opt.set_maxeval(20000);
-    const point start = in_disk(r, point(0, 0), 3 * rc);
+    const point start = in_disk(r, point(0, 0), 3 * r_c);
     std::vector<double> x{start.x(), start.y()};
     double f = 0;
     try {
@@ -79,7 +79,7 @@ std::vector<std::pair<point, double>> nlopt_ends(const triplet_case& c, std::uin
 
 bool within_rc_of_all(const triplet_case& c, const point& p, double tol) {
   for (const auto& a : c.abc)
-    if (distance(p, a.position) > rc * (1 + tol)) return false;
+    if (distance(p, a.position) > r_c * (1 + tol)) return false;
   return true;
 }
 
@@ -102,7 +102,7 @@ bool lemma_holds(const triplet_case& c, std::uint64_t seed) {
   }
   // ... and the two locators agree on where it is: U is convex, its minimiser unique (m > 1) or, for
   // m = 1, the weighted Fermat point.
-  return distance(best_at, grid) <= 1e-4 * rc;
+  return distance(best_at, grid) <= 1e-4 * r_c;
 }
 
 }  // namespace
@@ -110,6 +110,24 @@ bool lemma_holds(const triplet_case& c, std::uint64_t seed) {
 RC_GTEST_PROP(Lemma41, EveryLocalMinimumIsWithinRcOfABC, (std::uint64_t seed, bool boundary)) {
   const auto c = make_case(seed, boundary);
   RC_TAG(boundary ? "boundary" : "interior");
+  RC_ASSERT(lemma_holds(c, seed));
+}
+
+// The seed's unequal-amplitude claim is false in general (proofs/lemma_4_1.md) but true when all three
+// sides are <= r_c (A is also a neighbour of C, as the common-neighbour assist rule arranges): the
+// minimum of a positively weighted convex sum lies in the triangle, and every point of such a triangle is
+// within r_c of each vertex. Checked with amplitudes spread over six orders of magnitude.
+RC_GTEST_PROP(Lemma41, AnyAmplitudesAreSafeWhenAllThreeSidesAreWithinRc, (std::uint64_t seed)) {
+  rng r(seed);
+  triplet_case c;
+  c.m = r.uniform(1, 4);
+  point a, cc;
+  do {
+    a = in_disk(r, point(0, 0), r_c);
+    cc = in_disk(r, point(0, 0), r_c);
+  } while (distance(a, cc) > r_c);
+  auto amp = [&] { return std::pow(10.0, r.uniform(-3, 3)); };
+  c.abc = {{a, amp(), 0}, {point(0, 0), amp(), 1}, {cc, amp(), 2}};
   RC_ASSERT(lemma_holds(c, seed));
 }
 
