@@ -20,6 +20,12 @@ graph path_graph(std::size_t n) {
   for (node_id i = 0; i + 1 < n; ++i) e.emplace_back(i, i + 1);
   return graph::from_edges(n, e);
 }
+graph complete_graph(std::size_t n) {
+  edges e;
+  for (node_id i = 0; i < n; ++i)
+    for (node_id j = i + 1; j < n; ++j) e.emplace_back(i, j);
+  return graph::from_edges(n, e);
+}
 graph cycle_graph(std::size_t n) {
   edges e;
   for (node_id i = 0; i < n; ++i) e.emplace_back(i, node_id((i + 1) % n));
@@ -348,7 +354,7 @@ TEST(Explorer, ExactWorstCaseBroadcastsOnK4) {
   // K4, target 0: the last node can hear 3 (via 0→1→2), then 2, then 1, broadcasting each — so the worst
   // run has 1 + 1 + 2 + 3 = 7 broadcasts (below the seed's bound k + (n−k)² = 10, and the per-node
   // bound n−k−d+1 = 3 of proofs/level_assignment.md is reached by that node); the best has 4.
-  const auto g = graph::from_edges(4, edges{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}});
+  const auto g = complete_graph(4);
   const std::vector<node_id> t{0};
   const level_assignment_program p(4, t);
   const auto r = x_t(g, p, {.semantics = network_semantics::fifo, .search = search_order::dfs}).run({levels_are_bfs(g, t)});
@@ -433,7 +439,7 @@ TEST(ExplorerTimed, Algorithm2HoldsAndCountsArePinned) {
 
 TEST(ExplorerReduction, NoopKeepsQuiescentStatesVerdictsAndMessageCounts) {
   auto cases = zoo();
-  cases.push_back({"k4", graph::from_edges(4, edges{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}), {0}});
+  cases.push_back({"k4", complete_graph(4), {0}});
   cases.push_back({"cycle6_two_targets", cycle_graph(6), {0, 2}});
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
@@ -514,7 +520,7 @@ TEST(ExplorerReduction, ProvesAlgorithm2OnTheThreeByThreeGrid) {
 
 TEST(ExplorerSymmetry, KeepsVerdictsAndExactMessageCountsAndShrinksSymmetricSpaces) {
   auto cases = zoo();
-  cases.push_back({"k4", graph::from_edges(4, edges{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}), {0}});
+  cases.push_back({"k4", complete_graph(4), {0}});
   cases.push_back({"cycle6_opposite_targets", cycle_graph(6), {0, 3}});
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);

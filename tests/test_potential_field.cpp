@@ -157,21 +157,18 @@ TEST(PotentialField, AdmissibleAmplitudeRanges) {
   const auto [lo, hi] = admissible_amplitude_range(s, line, 0, 1.0);
   EXPECT_NEAR(lo, 1.0, 1e-3);
   EXPECT_NEAR(hi, 1.0, 1e-3);
-  // An equilateral triangle of side r_c has slack: a range around 1, and just outside it the check fails.
+  // An equilateral triangle of side r_c: every side <= r_c, so any amplitude is admissible (the whole
+  // searched range [1e-3, 1e3]).
   const std::vector<actuator> tri{{{0, 0}, 1, 0}, {{1, 0}, 1, 1}, {{0.5, 0.8660254037844386}, 1, 2}};
   const auto [tlo, thi] = admissible_amplitude_range(s, tri, 0, 1.0);
-  EXPECT_LT(tlo, 0.9);
-  EXPECT_GT(thi, 1.1);
-  auto at = [&](double f) {
-    auto t2 = tri;
-    t2[0].amplitude = f;
-    return minimum_within_range_of_all(s, t2, 1.0);
-  };
-  EXPECT_TRUE(at(tlo * 1.01));
-  EXPECT_TRUE(at(std::min(thi * 0.99, 999.0)));
-  if (tlo > 1e-3) {
-    EXPECT_FALSE(at(tlo * 0.9));
-  }
+  EXPECT_NEAR(tlo, 1e-3, 1e-9);
+  EXPECT_NEAR(thi, 1e3, 1e-6);
+  // A right angle at B (|AC| = √2 r_c), m = 2: with A's weight w = 1/s the minimum is (w, 1)/(w + 2);
+  // it stays within r_c of C iff w <= 3 and of A iff w >= √5 − 2, so s ∈ [1/3, 1/(√5 − 2)] exactly.
+  const std::vector<actuator> right{{{1, 0}, 1, 0}, {{0, 0}, 1, 1}, {{0, 1}, 1, 2}};
+  const auto [rlo, rhi] = admissible_amplitude_range(s, right, 0, 1.0);
+  EXPECT_NEAR(rlo, 1.0 / 3, 1e-4);
+  EXPECT_NEAR(rhi, 1.0 / (std::sqrt(5.0) - 2), 1e-3);
   // Out of range to begin with: refused.
   std::vector<actuator> bad = line;
   bad[0].amplitude = 0.5;

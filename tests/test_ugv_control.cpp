@@ -6,15 +6,29 @@
 
 using namespace wsan;
 
+namespace {
+/// The seed's equilateral-triangle network (spacing exactly r_c = 10) in a 100×80 field, target 0, and
+/// the node farthest from it in hops.
+struct lattice_case {
+  double rc = 10;
+  std::vector<point> pts = deploy_triangular(100, 80, rc);
+  graph g = unit_disk_graph(pts, rc);
+  std::vector<level> lv = centralized_levels(g, std::vector<node_id>{0});
+  node_id far = farthest();
+  node_id farthest() const {
+    node_id f = 0;
+    for (node_id v = 0; v < g.num_nodes(); ++v)
+      if (lv[v] > lv[f]) f = v;
+    return f;
+  }
+};
+}  // namespace
+
 TEST(Algorithm3, PlanDescendsOneLevelPerPhaseWithAssistNodes) {
-  const double rc = 10;
-  const auto pts = deploy_triangular(100, 80, rc);
-  const auto g = unit_disk_graph(pts, rc);
-  const std::vector<node_id> t{0};
-  const auto lv = centralized_levels(g, t);
-  node_id far = 0;
-  for (node_id v = 0; v < g.num_nodes(); ++v)
-    if (lv[v] > lv[far]) far = v;
+  const lattice_case lc;
+  const auto& g = lc.g;
+  const auto& lv = lc.lv;
+  const node_id far = lc.far;
   const auto plan = centralized_plan(g, lv, far);
   ASSERT_EQ(plan.size(), lv[far]);
   for (std::size_t i = 0; i < plan.size(); ++i) {
@@ -35,14 +49,12 @@ TEST(Algorithm3, PlanDescendsOneLevelPerPhaseWithAssistNodes) {
 }
 
 TEST(Algorithm3, MissionReachesTheTargetThroughLemma41Minima) {
-  const double rc = 10;
-  const auto pts = deploy_triangular(100, 80, rc);
-  const auto g = unit_disk_graph(pts, rc);
-  const std::vector<node_id> t{0};
-  const auto lv = centralized_levels(g, t);
-  node_id far = 0;
-  for (node_id v = 0; v < g.num_nodes(); ++v)
-    if (lv[v] > lv[far]) far = v;
+  const lattice_case lc;
+  const double rc = lc.rc;
+  const auto& pts = lc.pts;
+  const auto& g = lc.g;
+  const auto& lv = lc.lv;
+  const node_id far = lc.far;
   mission_options o;
   o.ring = {8, 1.0, 0.0};
   o.step = 1.0;
@@ -92,14 +104,12 @@ TEST(Algorithm3, TheSeedsAssistRuleCanStrandTheUgvOutOfRange) {
   // phase's A can lie opposite the target C through B: the minimum of Eq. 3.3 is then B itself, exactly
   // r_c from C (Lemma 4.1's bound, attained), and the ring's stop — near, not at, the minimum — ends
   // beyond r_c: the UGV cannot talk to the target. The common-neighbour rule keeps every stop in range.
-  const double rc = 10;
-  const auto pts = deploy_triangular(100, 80, rc);
-  const auto g = unit_disk_graph(pts, rc);
-  const std::vector<node_id> t{0};
-  const auto lv = centralized_levels(g, t);
-  node_id far = 0;
-  for (node_id v = 0; v < g.num_nodes(); ++v)
-    if (lv[v] > lv[far]) far = v;
+  const lattice_case lc;
+  const double rc = lc.rc;
+  const auto& pts = lc.pts;
+  const auto& g = lc.g;
+  const auto& lv = lc.lv;
+  const node_id far = lc.far;
   const point start = pts[far] + point(2, 1);
   const auto seed_rule = run_mission(pts, centralized_plan(g, lv, far, assist_rule::any_neighbour), start, mission_options{});
   ASSERT_TRUE(seed_rule.reached);
@@ -112,14 +122,11 @@ TEST(Algorithm3, TheSeedsAssistRuleCanStrandTheUgvOutOfRange) {
 }
 
 TEST(Algorithm3, OneActuatorVariantVisitsEveryBaseNode) {
-  const double rc = 10;
-  const auto pts = deploy_triangular(100, 80, rc);
-  const auto g = unit_disk_graph(pts, rc);
-  const std::vector<node_id> t{0};
-  const auto lv = centralized_levels(g, t);
-  node_id far = 0;
-  for (node_id v = 0; v < g.num_nodes(); ++v)
-    if (lv[v] > lv[far]) far = v;
+  const lattice_case lc;
+  const auto& pts = lc.pts;
+  const auto& g = lc.g;
+  const auto& lv = lc.lv;
+  const node_id far = lc.far;
   const auto plan = centralized_plan(g, lv, far);
   mission_options o;
   o.actuators = 1;

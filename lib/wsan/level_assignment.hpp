@@ -242,8 +242,8 @@ inline std::uint64_t level_assignment_broadcast_bound(std::uint64_t n, std::uint
 
 /// The exact worst case, k + (n-k)(n-k+1)/2 (proofs/level_assignment.md, Claim 5): the i-th non-target
 /// to get a level gets at most level i first, so it broadcasts at most i times. Attained on the complete
-/// graph (checked by the explorer over every connected graph up to 6 nodes). The seed's bound is about
-/// twice this.
+/// graph (checked by the explorer over every connected graph up to 6 nodes, and 7 nodes but for 28 cases
+/// at the state limit; proofs/levels_all_graphs.md). The seed's bound is about twice this.
 inline std::uint64_t level_assignment_exact_broadcast_bound(std::uint64_t n, std::uint64_t k) {
   return k + (n - k) * (n - k + 1) / 2;
 }

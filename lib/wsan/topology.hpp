@@ -33,13 +33,14 @@ struct default_init_allocator : std::allocator<T> {
   template <class U>
   struct rebind { using other = default_init_allocator<U>; };
   using std::allocator<T>::allocator;
+  /// Arrays of at least this size are 2 MiB-aligned and marked for transparent huge pages (fewer page
+  /// faults when a 10^6-node graph is built); smaller ones use std::allocator.
+  static constexpr std::size_t huge_page = std::size_t{2} << 20, huge_threshold = 2 * huge_page;
   T* allocate(std::size_t k) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    // Large arrays (>= 4 MiB) are 2 MiB-aligned and marked for transparent huge pages: random access
-    // over a 10^6-node adjacency array is otherwise dominated by TLB misses.
-    constexpr std::size_t huge = std::size_t{2} << 20;
+    constexpr std::size_t huge = huge_page;
     const std::size_t bytes = k * sizeof(T);
-    if (bytes >= 2 * huge) {
+    if (bytes >= huge_threshold) {
       const std::size_t rounded = (bytes + huge - 1) / huge * huge;
       void* p = std::aligned_alloc(huge, rounded);
       if (!p) throw std::bad_alloc();
@@ -51,7 +52,7 @@ struct default_init_allocator : std::allocator<T> {
   }
   void deallocate(T* p, std::size_t k) noexcept {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (k * sizeof(T) >= (std::size_t{4} << 20)) { std::free(p); return; }
+    if (k * sizeof(T) >= huge_threshold) { std::free(p); return; }
 #endif
     std::allocator<T>::deallocate(p, k);
   }

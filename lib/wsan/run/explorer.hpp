@@ -496,14 +496,6 @@ private:
       ++count;
       return {id, true};
     }
-    std::optional<std::uint64_t> find(const fp& k) const {
-      std::size_t i = std::size_t(k.first) & (keys.size() - 1);
-      while (ids[i] != ~std::uint64_t{0}) {
-        if (keys[i] == k) return ids[i];
-        i = (i + 1) & (keys.size() - 1);
-      }
-      return std::nullopt;
-    }
     void grow() {
       visited_table bigger;
       bigger.keys.assign(keys.size() * 2, {});
