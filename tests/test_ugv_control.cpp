@@ -26,9 +26,7 @@ struct lattice_case {
 
 TEST(Algorithm3, PlanDescendsOneLevelPerPhaseWithAssistNodes) {
   const lattice_case lc;
-  const auto& g = lc.g;
-  const auto& lv = lc.lv;
-  const node_id far = lc.far;
+  const auto& [rc, pts, g, lv, far] = lc;
   const auto plan = centralized_plan(g, lv, far);
   ASSERT_EQ(plan.size(), lv[far]);
   for (std::size_t i = 0; i < plan.size(); ++i) {
@@ -50,11 +48,7 @@ TEST(Algorithm3, PlanDescendsOneLevelPerPhaseWithAssistNodes) {
 
 TEST(Algorithm3, MissionReachesTheTargetThroughLemma41Minima) {
   const lattice_case lc;
-  const double rc = lc.rc;
-  const auto& pts = lc.pts;
-  const auto& g = lc.g;
-  const auto& lv = lc.lv;
-  const node_id far = lc.far;
+  const auto& [rc, pts, g, lv, far] = lc;
   mission_options o;
   o.ring = {8, 1.0, 0.0};
   o.step = 1.0;
@@ -105,11 +99,7 @@ TEST(Algorithm3, TheSeedsAssistRuleCanStrandTheUgvOutOfRange) {
   // r_c from C (Lemma 4.1's bound, attained), and the ring's stop — near, not at, the minimum — ends
   // beyond r_c: the UGV cannot talk to the target. The common-neighbour rule keeps every stop in range.
   const lattice_case lc;
-  const double rc = lc.rc;
-  const auto& pts = lc.pts;
-  const auto& g = lc.g;
-  const auto& lv = lc.lv;
-  const node_id far = lc.far;
+  const auto& [rc, pts, g, lv, far] = lc;
   const point start = pts[far] + point(2, 1);
   const auto seed_rule = run_mission(pts, centralized_plan(g, lv, far, assist_rule::any_neighbour), start, mission_options{});
   ASSERT_TRUE(seed_rule.reached);
@@ -123,10 +113,7 @@ TEST(Algorithm3, TheSeedsAssistRuleCanStrandTheUgvOutOfRange) {
 
 TEST(Algorithm3, OneActuatorVariantVisitsEveryBaseNode) {
   const lattice_case lc;
-  const auto& pts = lc.pts;
-  const auto& g = lc.g;
-  const auto& lv = lc.lv;
-  const node_id far = lc.far;
+  const auto& [rc, pts, g, lv, far] = lc;
   const auto plan = centralized_plan(g, lv, far);
   mission_options o;
   o.actuators = 1;
