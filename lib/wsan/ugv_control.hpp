@@ -1,6 +1,6 @@
 // wsan/ugv_control.hpp — UGV control through actuator triplets (dissertation §4.1.2). This header holds
 // the centralized control of Algorithm 3 and the mission loop shared by the controllers; the
-// distributed protocol of Algorithm 5 (a node program) is issue #4's next part.
+// distributed protocol of Algorithm 5 is a node program (ugv_protocol.hpp) run by ugv_mission.hpp.
 //   Algorithm 3: base nodes baseNode[L] form a descending chain from the UGV's initial node p (level l)
 //   to a level-0 node; assistNode[L] is another neighbour of baseNode[L]. Step L switches on
 //   (A, B, C) = (assistNode[L], baseNode[L], baseNode[L−1]) and moves the UGV to the local minimum.
@@ -89,7 +89,8 @@ struct mission_options {
 
 struct mission_result {
   bool reached = false;
-  std::string reason;                ///< "reached", or "no_minimum" (a phase hit max_steps_per_phase)
+  std::string reason;                ///< "reached", "no_minimum" (a phase hit max_steps_per_phase), or a
+                                     ///< distributed failure: no_reply, no_lower_level_node, too_many_phases
   std::size_t phases = 0, steps = 0;
   double distance = 0;               ///< d: the path length
   double straight = 0;               ///< d′: start to end, straight
@@ -97,9 +98,36 @@ struct mission_result {
   std::vector<point> minima;         ///< where each phase stopped
   std::vector<triplet> triplets;
   std::vector<point> trajectory;
+  std::uint64_t messages = 0;        ///< radio messages (a broadcast counts once); 0 for centralized control
+  std::size_t failures = 0;          ///< actuators that failed after being chosen
+  std::size_t backtracks = 0;        ///< returns to an earlier spot (backtracking option)
   double r1() const { return straight > 0 ? distance / straight : 0; }
   double r2() const { return through_minima > 0 ? distance / through_minima : 0; }
 };
+
+namespace detail {
+/// One navigation phase: read the ring, step towards the least potential, until the centre listener is
+/// the least (true) or `max_steps_per_phase` reads have passed (false). Adds the steps taken to `steps`.
+inline bool descend_to_minimum(point_mass& ugv, std::span<const actuator> active, const mission_options& o, rng& noise,
+                               std::size_t& steps) {
+  for (std::size_t k = 0; k < o.max_steps_per_phase; ++k) {
+    const auto d = read_ring(o.ring, o.signal, o.reading, active, ugv.position, ugv.heading, noise);
+    if (d.local_minimum) return true;
+    if (d.best == 0) continue;  // no usable reading this step: read again
+    ugv.step(d.direction, o.step);
+    ++steps;
+  }
+  return false;
+}
+/// d, d′, d* and the trajectory from the body and the recorded minima.
+inline void finish_metrics(mission_result& r, const point_mass& ugv, point start) {
+  r.distance = ugv.travelled;
+  r.trajectory = ugv.trail;
+  r.straight = wsan::distance(start, ugv.position);
+  point from = start;
+  for (const point& m : r.minima) { r.through_minima += wsan::distance(from, m); from = m; }
+}
+}  // namespace detail
 
 /// Moves a point-mass UGV through the phases of `plan` (Algorithm 3, lines 17–24), reading the listener
 /// ring at every step. Positions are ground truth (physics only).
@@ -129,24 +157,12 @@ inline mission_result run_mission(std::span<const point> positions, const std::v
   }
   for (const auto& active : phases) {
     ++r.phases;
-    bool at_minimum = false;
-    for (std::size_t k = 0; k < o.max_steps_per_phase; ++k) {
-      const auto d = read_ring(o.ring, o.signal, o.reading, active, ugv.position, ugv.heading, noise);
-      if (d.local_minimum) { at_minimum = true; break; }
-      if (d.best == 0) continue;  // no usable reading this step: read again
-      ugv.step(d.direction, o.step);
-      ++r.steps;
-    }
-    if (!at_minimum) { r.reason = "no_minimum"; break; }
+    if (!detail::descend_to_minimum(ugv, active, o, noise, r.steps)) { r.reason = "no_minimum"; break; }
     r.minima.push_back(ugv.position);
   }
   r.reached = r.reason.empty();
   if (r.reached) r.reason = "reached";
-  r.distance = ugv.travelled;
-  r.trajectory = ugv.trail;
-  r.straight = wsan::distance(start, ugv.position);
-  point from = start;
-  for (const point& m : r.minima) { r.through_minima += wsan::distance(from, m); from = m; }
+  detail::finish_metrics(r, ugv, start);
   return r;
 }
 

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <cstdint>        // std::uint64_t
+#include <functional>     // std::function
 #include <map>            // std::map
 #include <span>           // std::span
-#include <stdexcept>      // std::invalid_argument
+#include <stdexcept>      // std::invalid_argument, std::out_of_range
+#include <string>         // std::to_string
 #include <unordered_map>  // std::unordered_map
 #include <utility>        // std::pair
 #include <vector>         // std::vector
@@ -36,6 +38,21 @@ public:
   const std::vector<state>& states() const { return states_; }
   const state& state_of(node_id v) const { return states_[v]; }
   const graph& network() const { return *g_; }
+  /// Node u is mobile (a UGV): instead of its graph edges, u hears and is heard by exactly the nodes v
+  /// with in_range(v), decided at each transmission (the UGV's radio neighbourhood changes as it moves,
+  /// Assumption 6). u must be a node of the graph (usually an extra, isolated vertex). A broadcast by u
+  /// scans every node: O(n) per UGV broadcast.
+  void set_mobile_node(node_id u, std::function<bool(node_id)> in_range) {
+    if (u >= g_->num_nodes()) throw std::out_of_range("set_mobile_node: no node " + std::to_string(u));
+    if (g_->degree(u) != 0) throw std::invalid_argument("set_mobile_node: node " + std::to_string(u) + " has graph edges; a mobile node must be isolated");
+    mobile_ = u;
+    in_range_ = std::move(in_range);
+  }
+  /// Crashes node v now (between runs: the experimenter's failure injection).
+  void crash_now(node_id v) {
+    if (v >= alive_.size()) throw std::out_of_range("crash_now: no node " + std::to_string(v));
+    kill(v);
+  }
   /// (node, frequency) -> amplitude of every actuator currently on.
   const std::map<std::pair<node_id, frequency>, double>& actuators() const { return actuators_; }
 
@@ -51,6 +68,24 @@ protected:
       case effect_kind::set_timer:
       case effect_kind::cancel_timer: break;
     }
+  }
+
+  /// Calls f(w) for every node that hears a transmission of v.
+  template <class F>
+  void for_each_receiver(node_id v, F&& f) const {
+    if (v == mobile_) {
+      for (node_id w = 0; w < g_->num_nodes(); ++w)
+        if (w != v && in_range_(w)) f(w);
+      return;
+    }
+    for (node_id w : g_->neighbours(v)) f(w);
+    if (mobile_ != no_node && in_range_(v)) f(mobile_);
+  }
+  /// Whether a unicast from v reaches w.
+  bool linked(node_id v, node_id w) const {
+    if (v == mobile_) return w != v && w < g_->num_nodes() && in_range_(w);
+    if (w == mobile_) return in_range_(v);
+    return w < g_->num_nodes() && g_->adjacent(v, w);
   }
 
   void kill(node_id v) {
@@ -78,6 +113,8 @@ protected:
   std::vector<effect<message>> outbox_;
   std::map<std::pair<node_id, frequency>, double> actuators_;
   std::unordered_map<std::uint64_t, std::uint64_t> timer_gen_;
+  node_id mobile_ = no_node;
+  std::function<bool(node_id)> in_range_;
 };
 
 }  // namespace wsan::detail

@@ -95,6 +95,15 @@ public:
     queue_.push(t, {event_kind::crash, v, v, 0, 0, {}});
   }
 
+  /// Delivers m to node v, as from v itself, `after` time units from now (never lost): how the world
+  /// reports a sensor event (e.g. the UGV's body at a local minimum) to a program.
+  void inject(node_id v, const message& m, double after = 0) {
+    check_time(after, "inject");
+    if (v >= this->g_->num_nodes()) throw std::out_of_range("inject: no node " + std::to_string(v));
+    start_once();
+    queue_.push(now_ + after, {event_kind::deliver, v, v, 0, 0, m});
+  }
+
   double now() const { return now_; }
   bool quiescent() const { return started_ && queue_.empty(); }
   /// Pending events (message copies in flight, timers, crashes, starts not yet run).
@@ -208,10 +217,10 @@ private:
       this->note_effect(v, e);
       switch (e.kind) {
         case effect_kind::broadcast:
-          for (node_id u : this->g_->neighbours(v)) transmit(v, u, e.msg);
+          this->for_each_receiver(v, [&](node_id u) { transmit(v, u, e.msg); });
           break;
         case effect_kind::send:
-          if (this->g_->adjacent(v, e.to)) transmit(v, e.to, e.msg);
+          if (this->linked(v, e.to)) transmit(v, e.to, e.msg);
           else this->obs_->on_drop(v, e.to, e.msg);
           break;
         case effect_kind::set_timer: {

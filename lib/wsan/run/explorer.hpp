@@ -11,7 +11,7 @@
 //   add messages, so their order does not matter (as in the drivers: start at t = 0, delays > 0).
 // - Actions: deliver an in-flight message copy to its receiver; fire a pending timer (untimed: a timer
 //   may fire at any point after it is set, i.e. timers race with every message); optionally drop a copy
-//   (`lossy`), duplicate a copy (at most `max_duplicates` in a run) and crash an alive node (at most
+//   (`lossy`, at most `max_drops` in a run), duplicate a copy (at most `max_duplicates` in a run) and crash an alive node (at most
 //   `max_crashes`). A broadcast puts one copy per alive neighbour in flight; a send to a non-neighbour and
 //   messages to a crashed node are discarded.
 // - Semantics: `unordered` — any in-flight copy may be delivered next (a multiset; identical copies give
@@ -84,6 +84,7 @@ struct explore_options {
   search_order search = search_order::bfs;
   explore_reduction reduction = explore_reduction::none;
   bool lossy = false;                 ///< drop actions
+  unsigned max_drops = ~0u;           ///< lossy: at most this many drops per run ("k losses" proofs)
   unsigned max_crashes = 0;           ///< crash actions, at most this many per run
   unsigned max_duplicates = 0;        ///< duplicate actions, at most this many per run
   std::uint64_t max_states = 10'000'000;
@@ -150,7 +151,7 @@ struct global_state {
   std::vector<in_flight> msgs;                              ///< fifo: in send order (per link order matters)
   std::vector<pending_timer> timers;                        ///< pending, sorted
   std::vector<std::pair<node_id, frequency>> actuators;     ///< active, sorted (amplitude not tracked)
-  std::uint32_t crashes = 0, duplicates = 0;
+  std::uint32_t crashes = 0, duplicates = 0, drops = 0;
 
   bool quiescent() const { return msgs.empty() && timers.empty(); }
 };
@@ -269,7 +270,7 @@ public:
       // unordered: identical copies are interchangeable (one action each); fifo: positions matter.
       if (!fifo && !first_copy) continue;
       if ((!fifo || pos == 0) && (!opt_.timed || m.age >= 1)) out.push_back({K::deliver, m.from, m.to, 0, 0, m.age, m.msg});
-      if (opt_.lossy) out.push_back({K::drop, m.from, m.to, 0, fifo ? pos : 0, m.age, m.msg});
+      if (opt_.lossy && s.drops < opt_.max_drops) out.push_back({K::drop, m.from, m.to, 0, fifo ? pos : 0, m.age, m.msg});
       if (s.duplicates < opt_.max_duplicates) out.push_back({K::duplicate, m.from, m.to, 0, fifo ? pos : 0, m.age, m.msg});
     }
     for (const auto& tm : s.timers)
@@ -321,7 +322,7 @@ public:
       case K::duplicate: {
         const std::size_t i = find_copy(a.position);
         if (i == t.msgs.size()) throw std::logic_error("explorer: drop/duplicate of a message not in flight");
-        if (a.what == K::drop) t.msgs.erase(t.msgs.begin() + std::ptrdiff_t(i));
+        if (a.what == K::drop) { t.msgs.erase(t.msgs.begin() + std::ptrdiff_t(i)); ++t.drops; }
         else { t.msgs.push_back(t.msgs[i]); ++t.duplicates; }
         break;
       }
@@ -425,6 +426,7 @@ private:
     for (const auto& tm : s.timers) add(3, (std::uint64_t(name(tm.node)) << 32) | tm.timer, tm.remaining);
     for (const auto& [v, f] : s.actuators) add(4, name(v), f);
     add(5, s.crashes, s.duplicates);
+    if (opt_.lossy && opt_.max_drops != ~0u) add(6, s.drops, 0);  // only a bounded count tells states apart
     return {a, b};
   }
 

@@ -11,6 +11,8 @@
 #include <algorithm>  // std::sort, std::max
 #include <cmath>    // std::ceil
 #include <map>      // std::map
+#include <stdexcept>  // std::out_of_range
+#include <string>     // std::to_string
 #include <vector>   // std::vector
 
 #include "wsan/run/driver_common.hpp"
@@ -53,8 +55,8 @@ public:
       bool active = !current_.empty();
       for (const auto& f : current_) {
         if (f.to == no_node) {
-          for (node_id v : this->g_->neighbours(f.from)) deliver(f.from, v, f.msg);
-        } else if (this->g_->adjacent(f.from, f.to)) {
+          this->for_each_receiver(f.from, [&](node_id v) { deliver(f.from, v, f.msg); });
+        } else if (f.from == f.to ? injected(f) : this->linked(f.from, f.to)) {
           deliver(f.from, f.to, f.msg);
         } else {
           this->obs_->on_drop(f.from, f.to, f.msg);
@@ -84,13 +86,22 @@ public:
   }
 
   std::uint64_t round() const { return round_; }
+
+  /// Delivers m to node v, as from v itself, at the start of the next round: how the world reports a
+  /// sensor event (e.g. the UGV's body at a local minimum) to a program.
+  void inject(node_id v, const message& m) {
+    if (v >= this->g_->num_nodes()) throw std::out_of_range("inject: no node " + std::to_string(v));
+    next_.push_back({v, v, m, true});
+  }
   bool quiescent() const { return next_.empty() && timers_.empty(); }
 
 private:
   struct in_flight {
     node_id from, to;  // to == no_node: broadcast
     message msg;
+    bool injected = false;  // from inject(): delivered although from == to
   };
+  static bool injected(const in_flight& f) { return f.injected; }
   struct timer_entry {
     node_id node;
     timer_id timer;
