@@ -3,6 +3,11 @@
 // reaches a level-0 node within (initial level) phases, and every phase's stop is within r_c of the next
 // base node C (so the UGV can talk to it: the premise of the next phase). The seed proves the last part
 // for the exact minimum; the controller stops only near it (proofs/lemma_4_1.md).
+#include <array>   // std::array
+#include <cmath>   // std::cos
+#include <cstdio>  // std::printf
+#include <limits>  // std::numeric_limits
+
 #include "support/networks.hpp"
 #include "wsan/ugv_control.hpp"
 
@@ -68,4 +73,68 @@ TEST(MonotoneDescent, ThePrintedAssistRuleWithLargeStepsIsCaught) {
   }
   EXPECT_GT(caught, 0) << "no network stranded the UGV";
   std::printf("mutant caught: %s\n", example.c_str());
+}
+
+// The exact descent condition for m = 2 (proofs/lemma_4_1.md, "The descent condition"). With equal
+// amplitudes the potential Σ|x − P_i|² is 3|x − G|² + const, G the centroid, so the ring test (centre
+// least, tolerance 0) passes exactly when |x − G| · max_j cos θ_j <= ρ/2: every stop lies within
+// δ = ρ / (2 cos(π/k)) of G, and that bound is attained. A common-neighbour triplet has |G − C| <= 2 r_c/3,
+// so descent is guaranteed whenever δ <= r_c/3 and step <= ρ. (Step <= ρ makes every move decrease the
+// convex potential, so the UGV enters the stop region; a longer step can jump over it forever.)
+namespace {
+double stop_offset(const std::array<point, 3>& abc, point start, double rho, unsigned k, double step) {
+  mission_options o;
+  o.ring = {k, rho, 0.0};
+  o.step = step;
+  o.signal.exponent = 2;
+  o.max_steps_per_phase = 1u << 20;
+  std::vector<actuator> act;
+  for (int i = 0; i < 3; ++i) act.push_back({abc[std::size_t(i)], 1.0, frequency(i)});
+  point_mass ugv(start);
+  rng noise(1);
+  std::size_t steps = 0;
+  if (!detail::descend_to_minimum(ugv, act, o, noise, steps)) return std::numeric_limits<double>::infinity();
+  const point g = (abc[0] + abc[1] + abc[2]) / 3.0;
+  return distance(ugv.position, g);
+}
+}  // namespace
+
+RC_GTEST_PROP(MonotoneDescent, ForMEqualsTwoEveryStopIsWithinRhoOverTwoCosPiOverKOfTheCentroid, ()) {
+  const double rc = 10;
+  const auto sides = *rc::gen::inRange(0, 1000);
+  const double a = rc * (0.2 + 0.8 * sides / 1000.0);
+  const auto ang = *rc::gen::inRange(300, 3142);  // angle ABC in (0.3, π) radians: |AB| = a, |BC| = rc
+  const point B(0, 0), C(rc, 0), A = a * point(std::cos(ang / 1000.0), std::sin(ang / 1000.0));
+  const unsigned k = *rc::gen::element(3u, 4u, 6u, 8u, 12u);
+  const double rho = rc * (*rc::gen::inRange(20, 200)) / 1000.0;
+  const double step = rho * (*rc::gen::inRange(10, 101)) / 100.0;  // step <= ρ (see the oscillation test)
+  const point start(*rc::gen::inRange(-30, 30), *rc::gen::inRange(-30, 30));
+  const double off = stop_offset({A, B, C}, start, rho, k, step);
+  const double delta = rho / (2 * std::cos(3.14159265358979323846 / k));
+  RC_LOG() << "k=" << k << " rho=" << rho << " step=" << step << " A=(" << A.x() << "," << A.y() << ") start=(" << start.x() << "," << start.y() << ") offset=" << off << " bound=" << delta;
+  RC_ASSERT(off <= delta * (1 + 1e-9));
+}
+
+TEST(MonotoneDescent, TheStopBoundIsAttainedSoATighterOneIsCaught) {
+  // The mutant bound ρ/2 (forgetting the angular gap between listeners) is exceeded: the centroid sits
+  // between two listener directions.
+  const double rc = 10, rho = 1.0;
+  const unsigned k = 8;
+  double worst = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double t = 6.283185307179586 * i / 400.0;
+    worst = std::max(worst, stop_offset({point(0, 5), point(0, 0), point(rc, 0)}, point(30 * std::cos(t), 30 * std::sin(t)), rho, k, 0.05));
+  }
+  const double delta = rho / (2 * std::cos(3.14159265358979323846 / k));
+  std::printf("worst stop offset %.4f, rho/2 = %.4f, bound rho/(2cos(pi/k)) = %.4f\n", worst, rho / 2, delta);
+  EXPECT_GT(worst, rho / 2);
+  EXPECT_LE(worst, delta * (1 + 1e-9));
+}
+
+TEST(MonotoneDescent, AStepLongerThanTheRingRadiusCanOscillateForever) {
+  // Found by the property above when steps up to 2ρ were allowed: k = 4, ρ = 0.2, step 0.22.
+  const double rc = 10;
+  const std::array<point, 3> abc{point(1.45242, 1.37494), point(0, 0), point(rc, 0)};
+  EXPECT_TRUE(std::isinf(stop_offset(abc, point(-26, -30), 0.2, 4, 0.22)));
+  EXPECT_LE(stop_offset(abc, point(-26, -30), 0.2, 4, 0.2), 0.2 / (2 * std::cos(3.14159265358979323846 / 4)) * (1 + 1e-9));
 }
