@@ -1,4 +1,5 @@
-// wsan navigate — one UGV mission on a scenario (Algorithm 3, centralized control, for now).
+// wsan navigate — one UGV mission on a scenario: Algorithm 3 (centralized plan) or Algorithm 5 (the
+// distributed protocol under a driver).
 #include <iostream>
 
 #include "commands.hpp"
@@ -6,14 +7,25 @@
 #include "wsan/level_assignment.hpp"
 #include "wsan/scenario.hpp"
 #include "wsan/ugv_control.hpp"
+#include "wsan/ugv_mission.hpp"
 
 namespace wsan::cli {
 
+namespace {
+std::string id_or_none(node_id v) { return v == no_node ? std::string("none") : std::to_string(v); }
+std::string level_or_none(const std::vector<level>& lv, node_id v) { return v == no_node ? std::string("none") : std::to_string(lv[v]); }
+}  // namespace
+
 int run_navigate(const navigate_args& a) {
-  if (a.control != "centralized")
-    throw usage_error("--control: only \"centralized\" (Algorithm 3) is implemented so far; distributed (Algorithm 5) is issue #4");
+  const bool distributed = a.control == "distributed";
+  if (!distributed && a.control != "centralized") throw usage_error("--control: expected centralized or distributed");
   if (a.actuators != 3 && a.actuators != 1) throw usage_error("--actuators: expected 3 (triplets) or 1 (the one-actuator variant)");
   if (a.assist != "common" && a.assist != "any") throw usage_error("--assist: expected common or any");
+  if (!distributed && (a.dead_fraction != 0 || a.loss != 0 || a.backtracking))
+    throw usage_error("--dead-fraction, --loss and --backtracking need --control distributed");
+  if (!(a.dead_fraction >= 0 && a.dead_fraction <= 1)) throw usage_error("--dead-fraction: expected a probability in [0, 1]");
+  if (!(a.loss >= 0 && a.loss < 1)) throw usage_error("--loss: expected a probability in [0, 1)");
+  if (a.loss != 0 && a.driver != "async") throw usage_error("--loss needs --driver async (the rounds driver is lossless)");
   scenario_options so;
   so.require_targets = true;
   const scenario sc = load_scenario(a.scenario, so);
@@ -44,9 +56,28 @@ int run_navigate(const navigate_args& a) {
   for (node_id v : around)
     if (lv[v] != unreached && (p == no_node || lv[v] < lv[p])) p = v;
   if (p == no_node) throw std::runtime_error("navigate: no node within r_c of the UGV has a level (Assumption 7)");
-  const auto plan = centralized_plan(w.comm, lv, p, a.assist == "common" ? assist_rule::common_neighbour : assist_rule::any_neighbour);
   const point start = w.ugvs[a.ugv].position;
-  const auto r = run_mission(w.positions, plan, start, o);
+  const auto rule = a.assist == "common" ? assist_rule::common_neighbour : assist_rule::any_neighbour;
+  mission_result r;
+  if (distributed) {
+    distributed_mission_options d;
+    d.motion = o;
+    d.protocol.assist = rule;
+    d.protocol.backtracking = a.backtracking;
+    d.protocol.max_retries = d.protocol.wake_retries = a.retries;
+    d.driver = a.driver == "rounds" ? distributed_mission_options::radio::rounds : distributed_mission_options::radio::async;
+    d.async.loss = a.loss;
+    d.async.seed = rng::derive(a.seed, 0xA5);
+    d.dead_fraction = a.dead_fraction;
+    try {
+      d.validate();
+    } catch (const std::invalid_argument& e) {
+      throw usage_error(e.what());
+    }
+    r = run_distributed_mission(w, lv, start, d);
+  } else {
+    r = run_mission(w.positions, centralized_plan(w.comm, lv, p, rule), start, o);
+  }
   if (!a.trace.empty()) {
     detail::write_file_atomically(a.trace, [&](std::ostream& out) {
       out << "step,x,y\n";
@@ -55,20 +86,24 @@ int run_navigate(const navigate_args& a) {
   }
   if (!a.triplets.empty()) {
     detail::write_file_atomically(a.triplets, [&](std::ostream& out) {
-      out << "phase,A,B,C,level_B,level_C,stop_x,stop_y\n";
-      for (std::size_t i = 0; i < plan.size(); ++i) {
-        out << i + 1 << ',' << (plan[i].a == no_node ? std::string("none") : std::to_string(plan[i].a)) << ',' << plan[i].b << ','
-            << plan[i].c << ',' << lv[plan[i].b] << ',' << lv[plan[i].c] << ',';
+      out << "phase,A,B,C,level_A,level_B,level_C,stop_x,stop_y\n";
+      for (std::size_t i = 0; i < r.triplets.size(); ++i) {
+        const triplet& t = r.triplets[i];
+        out << i + 1 << ',' << id_or_none(t.a) << ',' << t.b << ',' << id_or_none(t.c) << ',' << level_or_none(lv, t.a) << ','
+            << lv[t.b] << ',' << level_or_none(lv, t.c) << ',';
         if (i < r.minima.size()) out << r.minima[i].x() << ',' << r.minima[i].y();
         else out << ',';
         out << '\n';
       }
     });
   }
-  std::cout << "control=centralized\nactuators=" << a.actuators << "\nassist=" << a.assist << "\nreached=" << (r.reached ? "true" : "false") << "\nreason=" << r.reason
-            << "\nstart_level=" << lv[p] << "\nphases=" << r.phases << "\nsteps=" << r.steps << "\ndistance=" << r.distance
-            << "\nstraight=" << r.straight << "\nR1=" << r.r1() << "\nR2=" << r.r2() << "\nmessages=0"
-            << "\nlisteners=" << o.ring.count << "\nring_radius=" << o.ring.radius << "\nstep=" << o.step << "\nexponent=" << o.signal.exponent
+  std::cout << "control=" << a.control << "\nactuators=" << a.actuators << "\nassist=" << a.assist << "\nreached=" << (r.reached ? "true" : "false")
+            << "\nreason=" << r.reason << "\nstart_level=" << lv[p] << "\nphases=" << r.phases << "\nsteps=" << r.steps << "\ndistance=" << r.distance
+            << "\nstraight=" << r.straight << "\nR1=" << r.r1() << "\nR2=" << r.r2() << "\nmessages=" << r.messages;
+  if (distributed)
+    std::cout << "\ndriver=" << a.driver << "\ndead_fraction=" << a.dead_fraction << "\nloss=" << a.loss << "\nfailures=" << r.failures
+              << "\nbacktracking=" << (a.backtracking ? "true" : "false") << "\nbacktracks=" << r.backtracks;
+  std::cout << "\nlisteners=" << o.ring.count << "\nring_radius=" << o.ring.radius << "\nstep=" << o.step << "\nexponent=" << o.signal.exponent
             << "\nnoise=" << o.reading.noise_sigma << "\nseed=" << a.seed;
   if (!a.trace.empty()) std::cout << "\ntrace=" << a.trace;
   if (!a.triplets.empty()) std::cout << "\ntriplets=" << a.triplets;

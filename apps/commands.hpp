@@ -38,10 +38,12 @@ struct promela_args {
 int run_promela(const promela_args& a);
 
 struct navigate_args {
-  std::string scenario, control = "centralized", assist = "common", trace, triplets;
-  unsigned actuators = 3, listeners = 8;
+  std::string scenario, control = "centralized", assist = "common", trace, triplets, driver = "async";
+  unsigned actuators = 3, listeners = 8, retries = 3;
   std::size_t ugv = 0;
   double ring_radius = 0, step = 0, exponent = 2, noise = 0, miss = 0, tolerance = 0;
+  double dead_fraction = 0, loss = 0;  ///< distributed control only
+  bool backtracking = false;           ///< distributed control only
   std::uint64_t seed = 1;
 };
 /// Exit code 0 when the UGV reached a level-0 node, 4 when the mission failed (reason printed).

@@ -265,9 +265,14 @@ int main(int argc, char** argv) {
   promela->add_option("--out", ma.out, "Model file (default: stdout)");
 
   cli::navigate_args na;
-  auto* navigate = app.add_subcommand("navigate", "One UGV mission through actuator-triplet potential fields (Algorithm 3)");
+  auto* navigate = app.add_subcommand("navigate", "One UGV mission through actuator-triplet potential fields (Algorithm 3 or 5)");
   navigate->add_option("--scenario", na.scenario, "Scenario file with positions and a UGV (JSON)")->required();
-  navigate->add_option("--control", na.control, "centralized (Algorithm 3); distributed is not implemented yet")->capture_default_str();
+  navigate->add_option("--control", na.control, "centralized (Algorithm 3) | distributed (Algorithm 5, a message protocol)")->capture_default_str()->check(CLI::IsMember({"centralized", "distributed"}));
+  navigate->add_option("--driver", na.driver, "distributed: async (event simulator, delays 0.5..1.5) | rounds")->capture_default_str()->check(CLI::IsMember({"async", "rounds"}));
+  navigate->add_option("--dead-fraction", na.dead_fraction, "distributed: probability that a node fails when switched on as an actuator (§7)")->capture_default_str();
+  navigate->add_option("--loss", na.loss, "distributed, async: per-copy message loss probability")->capture_default_str();
+  navigate->add_option("--retries", na.retries, "distributed: repetitions of a request, query, wake-up or switch-off")->capture_default_str();
+  navigate->add_flag("--backtracking", na.backtracking, "distributed: return to the previous spot and try another B when stuck (not in the seed)");
   navigate->add_option("--actuators", na.actuators, "3 (triplets) | 1 (the one-actuator variant: only base nodes)")->capture_default_str()->check(CLI::IsMember({1u, 3u}));
   navigate->add_option("--assist", na.assist, "common (a neighbour of both B and C, default) | any (as printed in Algorithm 3)")->capture_default_str()->check(CLI::IsMember({"common", "any"}));
   navigate->add_option("--ugv", na.ugv, "Index of the UGV in the scenario")->capture_default_str();
@@ -278,7 +283,7 @@ int main(int argc, char** argv) {
   navigate->add_option("--noise", na.noise, "Gaussian ranging noise sigma")->capture_default_str();
   navigate->add_option("--miss", na.miss, "Probability that a listener misses a reading")->capture_default_str();
   navigate->add_option("--tolerance", na.tolerance, "Relative local-minimum tolerance")->capture_default_str();
-  navigate->add_option("--seed", na.seed, "Seed of the reading noise")->capture_default_str();
+  navigate->add_option("--seed", na.seed, "Seed of the reading noise, the failures and the radio")->capture_default_str();
   navigate->add_option("--trace", na.trace, "Write the trajectory (CSV)");
   navigate->add_option("--triplets", na.triplets, "Write the (A, B, C) triplets, their levels and the stops (CSV)");
 
