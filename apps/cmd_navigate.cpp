@@ -1,5 +1,6 @@
 // wsan navigate — one UGV mission on a scenario: Algorithm 3 (centralized plan) or Algorithm 5 (the
 // distributed protocol under a driver).
+#include <cmath>
 #include <iostream>
 
 #include "commands.hpp"
@@ -42,6 +43,16 @@ int run_navigate(const navigate_args& a) {
   o.reading = {a.noise, a.miss};
   o.seed = a.seed;
   o.actuators = a.actuators;
+  o.rc = w.rc;
+  o.drop_node_at_start = a.drop_node;
+  if (a.amplitudes.size() != 3) throw usage_error("--amplitudes: expected three values a_A a_B a_C");
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!(a.amplitudes[i] > 0) || !std::isfinite(a.amplitudes[i])) throw usage_error("--amplitudes: each amplitude must be finite and > 0");
+    o.amplitudes[i] = a.amplitudes[i];
+  }
+  o.policy = a.amplitude_policy == "refuse" ? mission_options::amplitude_policy::refuse
+             : a.amplitude_policy == "as_is" ? mission_options::amplitude_policy::as_is
+                                             : mission_options::amplitude_policy::clamp;
   try {
     o.ring.validate();
     o.signal.validate();

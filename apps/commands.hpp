@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace wsan::cli {
 
@@ -44,6 +45,9 @@ struct navigate_args {
   double ring_radius = 0, step = 0, exponent = 2, noise = 0, miss = 0, tolerance = 0;
   double dead_fraction = 0, loss = 0;  ///< distributed control only
   bool backtracking = false;           ///< distributed control only
+  std::vector<double> amplitudes{1, 1, 1};  ///< a_A, a_B, a_C
+  std::string amplitude_policy = "clamp";
+  bool drop_node = false;
   std::uint64_t seed = 1;
 };
 /// Exit code 0 when the UGV reached a level-0 node, 4 when the mission failed (reason printed).

@@ -272,6 +272,9 @@ int main(int argc, char** argv) {
   navigate->add_option("--dead-fraction", na.dead_fraction, "distributed: probability that a node fails when switched on as an actuator (§7)")->capture_default_str();
   navigate->add_option("--loss", na.loss, "distributed, async: per-copy message loss probability")->capture_default_str();
   navigate->add_option("--retries", na.retries, "distributed: repetitions of a request, query, wake-up or switch-off")->capture_default_str();
+  navigate->add_option("--amplitudes", na.amplitudes, "Amplitudes a_A a_B a_C (Eq. 3.1)")->expected(3)->capture_default_str();
+  navigate->add_option("--amplitude-policy", na.amplitude_policy, "clamp (to the admissible range) | refuse | as_is, for unequal amplitudes")->capture_default_str()->check(CLI::IsMember({"clamp", "refuse", "as_is"}));
+  navigate->add_flag("--drop-node", na.drop_node, "The seed's degree-one remedy: a node dropped at the start acts as A in the first phase");
   navigate->add_flag("--backtracking", na.backtracking, "distributed: return to the previous spot and try another B when stuck (not in the seed)");
   navigate->add_option("--actuators", na.actuators, "3 (triplets) | 1 (the one-actuator variant: only base nodes)")->capture_default_str()->check(CLI::IsMember({1u, 3u}));
   navigate->add_option("--assist", na.assist, "common (a neighbour of both B and C, default) | any (as printed in Algorithm 3)")->capture_default_str()->check(CLI::IsMember({"common", "any"}));

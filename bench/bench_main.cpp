@@ -10,6 +10,11 @@
 //   queue_std_heap/N   ... against std::priority_queue over (time, seq, payload)
 //   alg2_rounds/N      Algorithm 2 under the synchronous rounds driver (items = deliveries)
 //   alg2_async/N       Algorithm 2 under the event simulator, uniform(0.5,1.5) delays (items = deliveries)
+//   nav_levels/N       the level assignment a mission needs (Algorithm 1) on the navigation network
+//   nav_centralized/N  one Algorithm 3 mission (plan + listener-ring descent), items = UGV steps
+//   nav_distributed/N  one Algorithm 5 mission (the protocol under the event simulator), items = steps
+//     N = 400: §7's network (800×600, r_c = 48, σ ≈ 6.0), from the highest-level node;
+//     N = 10^6: the unit-density network above (σ ≈ 10), from a node 100 levels from the targets.
 // Before the benchmarks, a child process forked at start-up deploys 10^6 nodes, builds the graph and runs
 // Algorithm 1; its peak resident set (getrusage of the child) is printed as peak_memory_mib.
 #include <benchmark/benchmark.h>
@@ -28,6 +33,7 @@
 #include "wsan/boost_graph.hpp"
 #include "wsan/deployment.hpp"
 #include "wsan/level_assignment.hpp"
+#include "wsan/ugv_mission.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/rounds.hpp"
 
@@ -163,6 +169,79 @@ void queue_std_heap(benchmark::State& st) {
   st.SetItemsProcessed(std::int64_t(st.iterations()));
 }
 
+/// The navigation benchmarks' network, start point and levels.
+struct nav_instance {
+  world w;
+  std::vector<level> lv;
+  point start{0, 0};
+};
+const nav_instance& nav_cached(std::size_t n) {
+  static std::map<std::size_t, std::unique_ptr<nav_instance>> cache;
+  auto& slot = cache[n];
+  if (slot) return *slot;
+  slot = std::make_unique<nav_instance>();
+  auto& ni = *slot;
+  if (n == 400) {
+    ni.w = make_world(deploy_uniform_connected(400, 800, 600, 48, 2013), {0, 0, 800, 600}, 48);
+    ni.w.targets = {0};
+  } else {
+    const auto& in = cached(n);
+    const double side = std::sqrt(double(n));
+    ni.w = make_world(in.pts, {0, 0, side, side}, in.rc);
+    ni.w.targets = in.targets;
+  }
+  ni.lv = centralized_levels(ni.w.comm, ni.w.targets);
+  node_id s = 0;
+  const level want = n == 400 ? ~level{0} : 100;
+  for (node_id v = 0; v < ni.w.num_nodes(); ++v)
+    if (ni.lv[v] != unreached && (ni.lv[s] == unreached || (ni.lv[v] > ni.lv[s] && ni.lv[s] < want) || ni.lv[v] == want)) {
+      s = v;
+      if (ni.lv[v] == want) break;
+    }
+  ni.start = ni.w.positions[s] + point(0.1 * ni.w.rc, 0.05 * ni.w.rc);
+  return ni;
+}
+mission_options nav_motion(const nav_instance& ni) {
+  mission_options o;
+  o.ring = {8, ni.w.rc / 20, 0.0};
+  o.step = o.ring.radius;
+  return o;
+}
+void nav_levels(benchmark::State& st) {
+  const auto& ni = nav_cached(std::size_t(st.range(0)));
+  for (auto _ : st) benchmark::DoNotOptimize(centralized_levels(ni.w.comm, ni.w.targets));
+}
+void nav_centralized(benchmark::State& st) {
+  const auto& ni = nav_cached(std::size_t(st.range(0)));
+  node_id p = no_node;
+  for (node_id v : ni.w.nodes_within(ni.start, ni.w.rc))
+    if (p == no_node || ni.lv[v] < ni.lv[p]) p = v;
+  std::size_t steps = 0, phases = 0;
+  for (auto _ : st) {
+    const auto r = run_mission(ni.w.positions, centralized_plan(ni.w.comm, ni.lv, p), ni.start, nav_motion(ni));
+    if (!r.reached) st.SkipWithError("mission failed");
+    steps = r.steps, phases = r.phases;
+  }
+  st.counters["phases"] = double(phases);
+  st.counters["start_level"] = double(ni.lv[p]);
+  st.SetItemsProcessed(std::int64_t(st.iterations() * steps));
+}
+void nav_distributed(benchmark::State& st) {
+  const auto& ni = nav_cached(std::size_t(st.range(0)));
+  distributed_mission_options o;
+  o.motion = nav_motion(ni);
+  std::size_t steps = 0, phases = 0;
+  std::uint64_t messages = 0;
+  for (auto _ : st) {
+    const auto r = run_distributed_mission(ni.w, ni.lv, ni.start, o);
+    if (!r.reached) st.SkipWithError("mission failed");
+    steps = r.steps, phases = r.phases, messages = r.messages;
+  }
+  st.counters["phases"] = double(phases);
+  st.counters["messages"] = double(messages);
+  st.SetItemsProcessed(std::int64_t(st.iterations() * steps));
+}
+
 /// Records each run's time per iteration and items/s so that ratios can be printed at the end; with
 /// --benchmark_repetitions=R the summary uses the median of the R repetitions.
 class ratio_reporter : public benchmark::ConsoleReporter {
@@ -215,6 +294,9 @@ BENCHMARK(queue_calendar)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
 BENCHMARK(queue_std_heap)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
 BENCHMARK(alg2_rounds)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(alg2_async)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(nav_levels)->Arg(400)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(nav_centralized)->Arg(400)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(nav_distributed)->Arg(400)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   const double peak = peak_memory_mib(1'000'000);  // first, while this process is still small
@@ -239,6 +321,12 @@ int main(int argc, char** argv) {
   ratio("alg1/1000000", "bgl_csr_deploy_order/1000000");
   for (const auto& [name, r] : rep.rate)
     if (name.rfind("alg2", 0) == 0) std::printf("deliveries_per_second %-22s = %.3g\n", name.c_str(), r);
+  for (const char* n : {"400", "1000000"}) {
+    ratio(std::string("nav_centralized/") + n, std::string("nav_levels/") + n);
+    ratio(std::string("nav_distributed/") + n, std::string("nav_levels/") + n);
+    for (const char* c : {"nav_centralized/", "nav_distributed/"})
+      if (rep.rate.count(std::string(c) + n)) std::printf("steps_per_second %-26s = %.3g\n", (std::string(c) + n).c_str(), rep.rate[std::string(c) + n]);
+  }
   if (rep.seconds.count("graph_build/1000000")) std::printf("graph_build_1e6_seconds=%.3f\n", rep.seconds["graph_build/1000000"]);
   return 0;
 }

@@ -66,6 +66,9 @@ check "navigate distributed under rounds and async agree without loss" bash -c "
 check "navigate distributed with every actuator failing exits 4 with a reason" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --control distributed --dead-fraction 1 >d2.txt; [[ \$? == 4 ]] && grep -qx reached=false d2.txt && grep -qx reason=no_lower_level_node d2.txt"
 check "navigate refuses failure options for centralized control" expect_exit 2 "need --control distributed" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --dead-fraction 0.1
 check "navigate refuses loss under rounds" expect_exit 2 "needs --driver async" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --control distributed --driver rounds --loss 0.1
+check "navigate clamps unequal amplitudes, refuses them on request" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --amplitudes 0.5 1 1 | grep -qx reached=true && '$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --amplitudes 1 1 1 --amplitude-policy refuse | grep -qx reached=true"
+check "navigate refuses a non-positive amplitude" expect_exit 2 "amplitude" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --amplitudes 0 1 1
+check "navigate --drop-node runs" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --drop-node --control distributed | grep -qx reached=true"
 check "navigate refuses a bad dead fraction" expect_exit 2 "dead-fraction" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --control distributed --dead-fraction 2
 check "navigate needs positions" expect_exit 2 "no node positions" "$wsan" navigate --scenario c5.json
 

@@ -111,3 +111,14 @@ TEST(Graph6, AutomorphismsAndTargetSetsUpToSymmetry) {
   // Path 0-1-2: {0}~{2}, {1}, {0,1}~{1,2}, {0,2}, {0,1,2}.
   EXPECT_EQ(subsets_up_to_symmetry(3, automorphisms(p3)), (std::vector<std::uint32_t>{1, 2, 3, 5, 7}));
 }
+
+TEST(Graph, WithIsolatedVerticesKeepsEveryEdge) {
+  const auto g = graph::from_edges(4, std::vector<std::pair<node_id, node_id>>{{0, 1}, {1, 2}, {2, 3}, {3, 0}});
+  const auto h = g.with_isolated_vertices(2);
+  ASSERT_EQ(h.num_nodes(), 6u);
+  EXPECT_EQ(h.edge_list(), g.edge_list());
+  EXPECT_EQ(h.degree(4), 0u);
+  EXPECT_EQ(h.degree(5), 0u);
+  EXPECT_TRUE(h.adjacent(3, 0));
+  EXPECT_EQ(h, graph::from_edges(6, g.edge_list()));
+}

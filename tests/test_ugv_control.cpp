@@ -125,3 +125,53 @@ TEST(Algorithm3, OneActuatorVariantVisitsEveryBaseNode) {
   o.actuators = 2;
   EXPECT_THROW(run_mission(pts, plan, pts[far], o), std::invalid_argument);
 }
+
+TEST(Algorithm3, DroppedNodeRemedyAddsAThirdActuatorAtTheStart) {
+  std::vector<point> pts;
+  for (int i = 0; i < 6; ++i) pts.emplace_back(8.0 * i, 0);
+  const auto g = unit_disk_graph(pts, 10);
+  const auto lv = centralized_levels(g, std::vector<node_id>{0});
+  const auto plan = centralized_plan(g, lv, 5);
+  ASSERT_EQ(plan.front().a, no_node);  // degree one at the start
+  mission_options o;
+  o.ring = {8, 0.2, 0.0};
+  o.step = 0.2;
+  const point start{41, 6};
+  const auto two = run_mission(pts, plan, start, o);
+  o.drop_node_at_start = true;
+  const auto three = run_mission(pts, plan, start, o);
+  ASSERT_TRUE(two.reached);
+  ASSERT_TRUE(three.reached);
+  // Two actuators stop on segment BC; with the dropped node the first stop moves towards the start.
+  EXPECT_NEAR(two.minima[0].y(), 0.0, 0.2);
+  EXPECT_GT(three.minima[0].y(), 1.0);
+  for (const point& p : {start, pts[plan[0].b], pts[plan[0].c]}) EXPECT_LT(distance(three.minima[0], p), 10.0);
+}
+
+TEST(Algorithm3, UnequalAmplitudesAreClampedOrRefused) {
+  // The refuted claim's extreme: A, B, C collinear at spacing r_c, a_A = a_B / 2 moves the minimum
+  // about 1.25 r_c from C (proofs/lemma_4_1.md). The policy clamps it, refuses it, or (as_is) shows it.
+  const double rc = 10;
+  const std::vector<point> pts{{-10, 0}, {0, 0}, {10, 0}};
+  const std::vector<triplet> plan{{0, 1, 2}};
+  mission_options o;
+  o.ring = {8, 0.1, 0.0};
+  o.step = 0.1;
+  o.rc = rc;
+  o.amplitudes = {0.5, 1.0, 1.0};
+  o.policy = mission_options::amplitude_policy::as_is;
+  const auto raw = run_mission(pts, plan, {0, 3}, o);
+  ASSERT_TRUE(raw.reached);
+  EXPECT_GT(distance(raw.minima[0], pts[2]), rc) << "unchecked amplitudes strand the UGV beyond C's range";
+  o.policy = mission_options::amplitude_policy::clamp;
+  const auto clamped = run_mission(pts, plan, {0, 3}, o);
+  ASSERT_TRUE(clamped.reached);
+  EXPECT_LE(distance(clamped.minima[0], pts[2]), rc + o.ring.radius);
+  o.policy = mission_options::amplitude_policy::refuse;
+  EXPECT_THROW(run_mission(pts, plan, {0, 3}, o), std::invalid_argument);
+  o.rc = 0;
+  o.policy = mission_options::amplitude_policy::clamp;
+  EXPECT_THROW(run_mission(pts, plan, {0, 3}, o), std::invalid_argument);  // needs r_c
+  o.amplitudes = {1, 1, 1};
+  EXPECT_NO_THROW(run_mission(pts, plan, {0, 3}, o));  // equal amplitudes need no r_c
+}

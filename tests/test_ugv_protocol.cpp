@@ -144,7 +144,7 @@ TEST(Algorithm5, EveryActuatorFailingEndsWithAReason) {
 
 namespace {
 struct failure_rates {
-  int one = 0, three = 0, three_back = 0, missions = 0;
+  int one = 0, one_back = 0, three = 0, three_back = 0, missions = 0;
   std::size_t backtracks = 0;
 };
 failure_rates measure_failures(double p, int networks, int per_network) {
@@ -160,8 +160,9 @@ failure_rates measure_failures(double p, int networks, int per_network) {
       const auto b = run_distributed_mission(R.w, R.lv, R.start(), o);
       f.three_back += !b.reached;
       f.backtracks += b.backtracks;
-      o.protocol.backtracking = false;
       o.motion.actuators = 1;
+      f.one_back += !run_distributed_mission(R.w, R.lv, R.start(), o).reached;
+      o.protocol.backtracking = false;
       f.one += !run_distributed_mission(R.w, R.lv, R.start(), o).reached;
     }
   }
@@ -172,8 +173,8 @@ failure_rates measure_failures(double p, int networks, int per_network) {
 TEST(Algorithm5, ThreeActuatorsTolerateFailuresBetterThanOne) {
   // §7, Fig. 7.6: the failure rate F with three actuators is below the one-actuator rate.
   const auto f = measure_failures(0.05, 4, 10);
-  std::cout << "[ F ] " << f.missions << " missions, 5% doomed: one actuator " << f.one << ", three " << f.three
-            << ", three with backtracking " << f.three_back << " (" << f.backtracks << " backtracks)\n";
+  std::cout << "[ F ] " << f.missions << " missions, 5% doomed, failures: one actuator " << f.one << " (with backtracking "
+            << f.one_back << "), three " << f.three << " (with backtracking " << f.three_back << ", " << f.backtracks << " backtracks)\n";
   EXPECT_LT(f.three, f.one);
   EXPECT_GT(f.one, 0);
   EXPECT_LE(f.three_back, f.three) << "backtracking never loses a mission here";

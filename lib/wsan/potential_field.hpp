@@ -13,7 +13,7 @@
 //   its term is +infinity, so a direction in which an actuator is lost is never preferred.
 #pragma once
 
-#include <algorithm>  // std::max
+#include <algorithm>  // std::max, std::clamp
 #include <cmath>      // std::pow, std::isfinite
 #include <limits>     // std::numeric_limits
 #include <span>       // std::span
@@ -144,6 +144,25 @@ inline std::pair<double, double> admissible_amplitude_range(const signal_model& 
     return std::exp(good);
   };
   return {edge(1e-3), edge(1e3)};
+}
+
+/// Amplitudes as close to the wanted ones (each actuator's `amplitude`) as keeps the minimum of Eq. 3.3
+/// within r_c of every actuator: starting from equal amplitudes (Lemma 4.1), each actuator in turn gets
+/// its wanted factor clamped to its admissible range given the ones already set. Needs only the
+/// actuators' mutual distances (in a deployment: ranging), not absolute coordinates. Throws
+/// std::invalid_argument when even equal amplitudes put the minimum out of range.
+inline std::vector<actuator> clamp_amplitudes(const signal_model& s, std::vector<actuator> active, double rc) {
+  std::vector<double> want;
+  for (auto& a : active) {
+    if (!(a.amplitude > 0) || !std::isfinite(a.amplitude)) throw std::invalid_argument("clamp_amplitudes: amplitudes must be finite and > 0");
+    want.push_back(a.amplitude);
+    a.amplitude = 1.0;
+  }
+  for (std::size_t i = 0; i < active.size(); ++i) {
+    const auto [lo, hi] = admissible_amplitude_range(s, active, i, rc);
+    active[i].amplitude = std::clamp(want[i], lo, hi);
+  }
+  return active;
 }
 
 }  // namespace wsan

@@ -125,6 +125,15 @@ public:
     return out;
   }
 
+  /// This graph plus k isolated vertices numbered n..n+k-1 (e.g. a mobile UGV's vertex). O(n + m).
+  graph with_isolated_vertices(std::size_t k) const {
+    graph g;
+    g.offsets_ = offsets_;
+    g.offsets_.resize(offsets_.size() + k, offsets_.back());
+    g.adjacency_ = adjacency_;
+    return g;
+  }
+
   friend bool operator==(const graph&, const graph&) = default;
 
 private:

@@ -10,12 +10,14 @@
 //   printed rule, found by test, fixed without coordinates.
 // - Degree one (baseNode[L] has no neighbour besides baseNode[L−1]): the step runs with two actuators,
 //   B and C. Their field's minimum lies on segment BC, within r_c of both, so descent is preserved;
-//   the seed's remedy (dropping a node at the start) is not needed for this controller.
+//   the seed's remedy (dropping a node at the start, mission_options::drop_node_at_start) is offered
+//   and tested, but this controller does not need it.
 // - A step ends at a local minimum (the listener ring's test) or after `max_steps_per_phase` moves,
 //   which fails the mission with reason "no_minimum".
 #pragma once
 
 #include <algorithm>  // std::min
+#include <array>      // std::array
 #include <cmath>      // std::cos, std::sin
 #include <optional>   // std::optional
 #include <stdexcept>  // std::invalid_argument
@@ -82,7 +84,17 @@ struct mission_options {
   listener_ring ring{8, 1.0, 0.0};
   signal_model signal{};
   reading_model reading{};
-  double step = 1.0;  ///< step length (the seed's simulation: ρ)
+  double step = 1.0;  ///< step length (the seed's simulation: ρ); <= ρ guarantees each phase ends (proofs/lemma_4_1.md)
+  /// Amplitudes a of the actuators on frequencies f_0 (A), f_1 (B), f_2 (C) (Eq. 3.1).
+  std::array<double, 3> amplitudes{1.0, 1.0, 1.0};
+  /// Unequal amplitudes can move the minimum out of range (the seed's claim is refuted,
+  /// proofs/lemma_4_1.md): `clamp` (default) clamps them per phase with clamp_amplitudes, `refuse` throws
+  /// std::invalid_argument for a phase whose amplitudes are not admissible, `as_is` uses them unchecked.
+  enum class amplitude_policy { clamp, refuse, as_is } policy = amplitude_policy::clamp;
+  /// The seed's remedy for a degree-one start (§4.1.2.2): the UGV drops a node at its initial position,
+  /// which acts as A in the first phase when B has no other neighbour than C.
+  bool drop_node_at_start = false;
+  double rc = 0;  ///< r_c, for the amplitude policy (needed only when the amplitudes differ)
   std::size_t max_steps_per_phase = 10'000;
   std::uint64_t seed = 1;
 };
@@ -106,6 +118,20 @@ struct mission_result {
 };
 
 namespace detail {
+/// The physics' view of one phase's actuators, with the amplitude policy applied.
+inline std::vector<actuator> phase_actuators(std::vector<actuator> active, const mission_options& o) {
+  const double rc = o.rc;
+  for (auto& a : active) a.amplitude = o.amplitudes.at(a.freq);
+  bool equal = true;
+  for (const auto& a : active) equal = equal && a.amplitude == active.front().amplitude;
+  if (equal || o.policy == mission_options::amplitude_policy::as_is || active.size() < 2) return active;
+  if (!(rc > 0)) throw std::invalid_argument("mission: unequal amplitudes need mission_options::rc for the amplitude policy");
+  if (o.policy == mission_options::amplitude_policy::clamp) return clamp_amplitudes(o.signal, std::move(active), rc);
+  if (!minimum_within_range_of_all(o.signal, active, rc))
+    throw std::invalid_argument("mission: these amplitudes put the potential's minimum out of r_c of an actuator (policy refuse)");
+  return active;
+}
+
 /// One navigation phase: read the ring, step towards the least potential, until the centre listener is
 /// the least (true) or `max_steps_per_phase` reads have passed (false). Adds the steps taken to `steps`.
 inline bool descend_to_minimum(point_mass& ugv, std::span<const actuator> active, const mission_options& o, rng& noise,
@@ -147,6 +173,7 @@ inline mission_result run_mission(std::span<const point> positions, const std::v
     for (const triplet& t : plan) {
       std::vector<actuator> active;
       if (t.a != no_node) active.push_back({positions[t.a], 1.0, 0});
+      else if (o.drop_node_at_start && phases.empty()) active.push_back({start, 1.0, 0});  // the dropped node acts as A
       active.push_back({positions[t.b], 1.0, 1});
       active.push_back({positions[t.c], 1.0, 2});
       phases.push_back(std::move(active));
@@ -155,8 +182,9 @@ inline mission_result run_mission(std::span<const point> positions, const std::v
     for (const triplet& t : plan) phases.push_back({{positions[t.b], 1.0, 1}});
     phases.push_back({{positions[plan.back().c], 1.0, 1}});
   }
-  for (const auto& active : phases) {
+  for (const auto& planned : phases) {
     ++r.phases;
+    const auto active = detail::phase_actuators(planned, o);
     if (!detail::descend_to_minimum(ugv, active, o, noise, r.steps)) { r.reason = "no_minimum"; break; }
     r.minima.push_back(ugv.position);
   }

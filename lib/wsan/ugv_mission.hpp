@@ -13,7 +13,8 @@
 // straight back to the previous spot (odometry; costed in the path length) and reports moved_back.
 #pragma once
 
-#include <cmath>      // std::atan2
+#include <algorithm>  // std::min
+#include <cmath>      // std::atan2, std::floor
 #include <map>        // std::map
 #include <stdexcept>  // std::logic_error, std::invalid_argument
 #include <string>     // std::string
@@ -53,11 +54,46 @@ struct distributed_mission_options {
 };
 
 namespace detail {
-/// The network plus one isolated vertex for the UGV (node n).
-inline graph with_mobile_vertex(const graph& g) {
-  const auto e = g.edge_list();
-  return graph::from_edges(g.num_nodes() + 1, e);
-}
+/// Nodes bucketed by square cells of side r_c: the candidates within r_c of a point are in its 3×3 cells.
+class cell_index {
+public:
+  cell_index(std::span<const point> pts, double cell) : cell_(cell) {
+    if (pts.empty() || !(cell > 0)) return;
+    lo_ = hi_ = pts[0];
+    for (const point& p : pts) lo_ = lo_.cwiseMin(p), hi_ = hi_.cwiseMax(p);
+    nx_ = std::size_t((hi_.x() - lo_.x()) / cell_) + 1;
+    ny_ = std::size_t((hi_.y() - lo_.y()) / cell_) + 1;
+    start_.assign(nx_ * ny_ + 1, 0);
+    for (const point& p : pts) ++start_[cell_of(p) + 1];
+    for (std::size_t i = 0; i + 1 < start_.size(); ++i) start_[i + 1] += start_[i];
+    ids_.resize(pts.size());
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    for (node_id v = 0; v < pts.size(); ++v) ids_[fill[cell_of(pts[v])]++] = v;
+  }
+  /// Appends every node whose cell touches the 3×3 block around p.
+  void near(const point& p, std::vector<node_id>& out) const {
+    if (ids_.empty()) return;
+    const long cx = long(std::floor((p.x() - lo_.x()) / cell_)), cy = long(std::floor((p.y() - lo_.y()) / cell_));
+    for (long y = cy - 1; y <= cy + 1; ++y)
+      for (long x = cx - 1; x <= cx + 1; ++x) {
+        if (x < 0 || y < 0 || x >= long(nx_) || y >= long(ny_)) continue;
+        const std::size_t c = std::size_t(y) * nx_ + std::size_t(x);
+        out.insert(out.end(), ids_.begin() + std::ptrdiff_t(start_[c]), ids_.begin() + std::ptrdiff_t(start_[c + 1]));
+      }
+  }
+
+private:
+  std::size_t cell_of(const point& p) const {
+    const std::size_t x = std::min(nx_ - 1, std::size_t((p.x() - lo_.x()) / cell_));
+    const std::size_t y = std::min(ny_ - 1, std::size_t((p.y() - lo_.y()) / cell_));
+    return y * nx_ + x;
+  }
+  double cell_;
+  point lo_{0, 0}, hi_{0, 0};
+  std::size_t nx_ = 0, ny_ = 0;
+  std::vector<std::size_t> start_;
+  std::vector<node_id> ids_;
+};
 
 template <class Driver>
 void run_driver(Driver& d, std::uint64_t max_events) {
@@ -77,7 +113,9 @@ mission_result drive_distributed(Driver& d, const world& w, const graph& net, po
     for (auto& x : doomed) x = doom.bernoulli(o.dead_fraction);
   std::vector<point> spots{start};
   const double rc2 = w.rc * w.rc;
-  d.set_mobile_node(u, [&](node_id v) { return distance_squared(ugv.position, w.positions[v]) <= rc2; });
+  const cell_index cells(w.positions, w.rc);
+  d.set_mobile_node(u, [&](node_id v) { return distance_squared(ugv.position, w.positions[v]) <= rc2; },
+                    [&](std::vector<node_id>& out) { cells.near(ugv.position, out); });
   auto inject = [&](navigation_message::kind k, std::size_t steps_taken, frequency heard = 0) {
     navigation_message m;
     m.what = k;
@@ -108,6 +146,11 @@ mission_result drive_distributed(Driver& d, const world& w, const graph& net, po
     std::vector<actuator> active;
     for (const auto& [key, amp] : d.actuators()) active.push_back({w.positions[key.first], amp, key.second});
     if (active.empty()) { inject(navigation_message::kind::no_signal, 0); continue; }
+    if (o.motion.drop_node_at_start && r.phases == 0 && s.a == no_node && o.motion.actuators == 3)
+      active.push_back({start, 1.0, 0});  // the seed's degree-one remedy: the node dropped at the start acts as A
+    mission_options motion = o.motion;
+    if (!(motion.rc > 0)) motion.rc = w.rc;
+    active = detail::phase_actuators(std::move(active), motion);
     ++r.phases;
     const std::size_t before = r.steps;
     if (!detail::descend_to_minimum(ugv, active, o.motion, noise, r.steps)) { r.reason = "no_minimum"; break; }
@@ -135,7 +178,7 @@ inline mission_result run_distributed_mission(const world& w, std::span<const le
   if (levels.size() != w.num_nodes()) throw std::invalid_argument("mission: one level per node expected");
   protocol_options po = opt.protocol;
   po.actuators = opt.motion.actuators;
-  const graph g1 = detail::with_mobile_vertex(w.comm);
+  const graph g1 = w.comm.with_isolated_vertices(1);  // the UGV is node n
   const node_id u = node_id(w.num_nodes());
   const distributed_navigation prog(w.comm, levels, u, po);
   std::vector<char> dead(w.dead.begin(), w.dead.end());

@@ -41,8 +41,11 @@ public:
   /// Node u is mobile (a UGV): instead of its graph edges, u hears and is heard by exactly the nodes v
   /// with in_range(v), decided at each transmission (the UGV's radio neighbourhood changes as it moves,
   /// Assumption 6). u must be a node of the graph (usually an extra, isolated vertex). A broadcast by u
-  /// scans every node: O(n) per UGV broadcast.
-  void set_mobile_node(node_id u, std::function<bool(node_id)> in_range) {
+  /// tests the nodes `candidates` lists (a superset of those in range, e.g. from a spatial grid), or
+  /// every node when it is empty: O(n) per UGV broadcast.
+  using candidate_list = std::function<void(std::vector<node_id>&)>;
+  void set_mobile_node(node_id u, std::function<bool(node_id)> in_range, candidate_list candidates = {}) {
+    candidates_ = std::move(candidates);
     if (u >= g_->num_nodes()) throw std::out_of_range("set_mobile_node: no node " + std::to_string(u));
     if (g_->degree(u) != 0) throw std::invalid_argument("set_mobile_node: node " + std::to_string(u) + " has graph edges; a mobile node must be isolated");
     mobile_ = u;
@@ -74,6 +77,13 @@ protected:
   template <class F>
   void for_each_receiver(node_id v, F&& f) const {
     if (v == mobile_) {
+      if (candidates_) {
+        scratch_.clear();
+        candidates_(scratch_);
+        for (node_id w : scratch_)
+          if (w != v && w < g_->num_nodes() && in_range_(w)) f(w);
+        return;
+      }
       for (node_id w = 0; w < g_->num_nodes(); ++w)
         if (w != v && in_range_(w)) f(w);
       return;
@@ -115,6 +125,8 @@ protected:
   std::unordered_map<std::uint64_t, std::uint64_t> timer_gen_;
   node_id mobile_ = no_node;
   std::function<bool(node_id)> in_range_;
+  candidate_list candidates_;
+  mutable std::vector<node_id> scratch_;
 };
 
 }  // namespace wsan::detail
