@@ -178,6 +178,7 @@ TEST(Algorithm5, ThreeActuatorsTolerateFailuresBetterThanOne) {
   EXPECT_LT(f.three, f.one);
   EXPECT_GT(f.one, 0);
   EXPECT_LE(f.three_back, f.three) << "backtracking never loses a mission here";
+  EXPECT_LE(f.one_back, f.one);
 }
 
 TEST(Algorithm5, LossIsRecoveredByTimeouts) {
