@@ -330,9 +330,9 @@ TEST(Algorithm5Explorer, UntimedWithARetryHasNoViolationInABoundedSearch) {
   const auto r = untimed_rules(triangle{}, 1, 0, 300'000, search_order::dfs);
   EXPECT_NE(r.verdict, explore_verdict::violated) << r.violated << "\n" << show(r.counterexample);
 }
-// Longer searches; run with --gtest_also_run_disabled_tests.
-TEST(Algorithm5Explorer, DISABLED_UntimedDiamond) {
-  EXPECT_EQ(untimed_rules(diamond{}, 0, 0, 50'000'000).verdict, explore_verdict::holds);
+TEST(Algorithm5Explorer, UntimedOnTheDiamond) {
+  const auto d = untimed_rules(diamond{}, 0, 0, 5'000'000);
+  EXPECT_EQ(d.verdict, explore_verdict::holds) << d.violated << "\n" << show(d.counterexample);
 }
 
 TEST(Algorithm5Explorer, UntimedSynchronousChoiceIsNotGuaranteed) {
