@@ -6,12 +6,17 @@
 #include <string>
 #include <vector>
 
+#include "wsan/run/event_sim.hpp"  // delay_model
+
 namespace wsan::cli {
 
 /// A bad command line (exit code 2); any other exception is bad input (exit code 1).
 struct usage_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// "fixed:1", "uniform:0.5,1.5", "exponential:1" (or "exp:1"); throws usage_error.
+delay_model parse_delay(const std::string& s);
 
 struct explore_args {
   std::string program = "levels", scenario, semantics = "unordered", search = "bfs", reduction = "none", counterexample;
@@ -37,6 +42,16 @@ struct promela_args {
   std::string program = "levels", scenario, semantics = "unordered", out;
 };
 int run_promela(const promela_args& a);
+
+struct elect_args {
+  std::string scenario, driver = "async", delay = "uniform:0.5,1.5";
+  bool all = false, hop_count = false;
+  double hop_time = 0, initial_delay = 1, skew = 0;
+  std::uint32_t d_max = 0;
+  std::uint64_t seed = 1;
+};
+/// Exit code 0 when every cluster has exactly one leader that every member knows, 4 otherwise.
+int run_elect(const elect_args& a);
 
 struct navigate_args {
   std::string scenario, control = "centralized", assist = "common", trace, triplets, driver = "async";

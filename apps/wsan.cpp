@@ -17,11 +17,7 @@
 #include "wsan/run/rounds.hpp"
 #include "wsan/scenario.hpp"
 
-namespace {
-
-using namespace wsan;
-using cli::usage_error;
-
+namespace wsan::cli {
 /// "fixed:1", "uniform:0.5,1.5", "exponential:1" (or "exp:1").
 delay_model parse_delay(const std::string& s) {
   const auto colon = s.find(':');
@@ -48,6 +44,13 @@ delay_model parse_delay(const std::string& s) {
   try { d.validate(); } catch (const std::invalid_argument& e) { throw usage_error(std::string("--delay: ") + e.what()); }
   return d;
 }
+}  // namespace wsan::cli
+
+namespace {
+
+using namespace wsan;
+using cli::usage_error;
+using cli::parse_delay;
 
 // ----------------------------------------------------------------------------------------- deploy
 struct deploy_args {
@@ -264,6 +267,19 @@ int main(int argc, char** argv) {
   promela->add_option("--semantics", ma.semantics, "unordered | fifo")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
   promela->add_option("--out", ma.out, "Model file (default: stdout)");
 
+  cli::elect_args ela;
+  auto* elect = app.add_subcommand("elect", "Leader election of each event cluster (Algorithm 6), optionally followed by the hop count (Algorithm 7)");
+  elect->add_option("--scenario", ela.scenario, "Scenario file (JSON); its targets are the nodes that sensed the event")->required();
+  elect->add_flag("--all", ela.all, "Every node sensed the event (one cluster per component; the setting of Fig. 7.7)");
+  elect->add_option("--hop-time", ela.hop_time, "T_p + T_t: the time one hop takes (default: the delay model's longest delay)");
+  elect->add_option("--d-max", ela.d_max, "Estimated cluster diameter in hops (default: the largest cluster's true diameter)");
+  elect->add_option("--initial-delay", ela.initial_delay, "Delay before a member's first broadcast")->capture_default_str();
+  elect->add_option("--skew", ela.skew, "Members detect the event up to this much late (uniform, seeded)")->capture_default_str();
+  elect->add_option("--driver", ela.driver, "async | rounds")->capture_default_str()->check(CLI::IsMember({"async", "rounds"}));
+  elect->add_option("--delay", ela.delay, "Async delay model: fixed:D | uniform:A,B | exponential:MEAN")->capture_default_str();
+  elect->add_option("--seed", ela.seed, "Seed of the skews and the asynchronous driver")->capture_default_str();
+  elect->add_flag("--hop-count", ela.hop_count, "Then run Algorithm 7 and check every node's map against BFS");
+
   cli::navigate_args na;
   auto* navigate = app.add_subcommand("navigate", "One UGV mission through actuator-triplet potential fields (Algorithm 3 or 5)");
   navigate->add_option("--scenario", na.scenario, "Scenario file with positions and a UGV (JSON)")->required();
@@ -308,6 +324,7 @@ int main(int argc, char** argv) {
     if (*prove) return cli::run_prove(pa);
     if (*promela) return cli::run_promela(ma);
     if (*navigate) return cli::run_navigate(na);
+    if (*elect) return cli::run_elect(ela);
   } catch (const usage_error& e) {
     std::cerr << "wsan: error: " << e.what() << "\n";
     return 2;

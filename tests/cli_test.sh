@@ -69,6 +69,10 @@ check "navigate refuses loss under rounds" expect_exit 2 "needs --driver async" 
 check "navigate clamps unequal amplitudes, refuses them on request" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --amplitudes 0.5 1 1 | grep -qx reached=true && '$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --amplitudes 1 1 1 --amplitude-policy refuse | grep -qx reached=true"
 check "navigate refuses a non-positive amplitude" expect_exit 2 "amplitude" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --amplitudes 0 1 1
 check "navigate --drop-node runs" bash -c "'$wsan' navigate --scenario '$root/scenarios/demo_uniform_400.json' --drop-node --control distributed | grep -qx reached=true"
+check "elect: one agreed leader per cluster, hop maps match BFS, seeded" bash -c "'$wsan' elect --scenario '$root/scenarios/demo_uniform_400.json' --all --hop-count --seed 2 >e1.txt && grep -qx agreed=true e1.txt && grep -qx maps_match_bfs=true e1.txt && grep -q '^messages=[1-9]' e1.txt && grep -qx clusters=1 e1.txt && '$wsan' elect --scenario '$root/scenarios/demo_uniform_400.json' --all --hop-count --seed 2 | cmp -s - e1.txt"
+check "elect under rounds elects the highest id" bash -c "'$wsan' elect --scenario '$root/scenarios/demo_uniform_400.json' --all --driver rounds >e2.txt && grep -qx leaders=399 e2.txt"
+check "elect with a hop time shorter than the delays can fail (exit 4)" bash -c "'$wsan' elect --scenario '$root/scenarios/demo_uniform_400.json' --all --hop-time 0.2 --delay uniform:0.5,3 --skew 20 >e3.txt; [[ \$? == 4 ]] && grep -qx agreed=false e3.txt"
+check "elect refuses a bad skew" expect_exit 2 "skew" "$wsan" elect --scenario "$root/scenarios/demo_uniform_400.json" --all --skew -1
 check "navigate refuses a bad dead fraction" expect_exit 2 "dead-fraction" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --control distributed --dead-fraction 2
 check "navigate needs positions" expect_exit 2 "no node positions" "$wsan" navigate --scenario c5.json
 

@@ -1,0 +1,128 @@
+// wsan elect — Algorithm 6 on the event clusters of a scenario (its targets, or every node with --all),
+// optionally followed by Algorithm 7's hop count, under the event simulator or synchronous rounds.
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "wsan/hop_maps.hpp"
+#include "wsan/random.hpp"
+#include "wsan/run/event_sim.hpp"
+#include "wsan/run/observer.hpp"
+#include "wsan/run/rounds.hpp"
+#include "wsan/scenario.hpp"
+
+namespace wsan::cli {
+
+namespace {
+/// Connected components of the subgraph induced by the members.
+std::vector<std::vector<node_id>> member_clusters(const graph& g, const std::vector<char>& member) {
+  std::vector<std::vector<node_id>> out;
+  std::vector<char> seen(g.num_nodes(), 0);
+  for (node_id s = 0; s < g.num_nodes(); ++s) {
+    if (!member[s] || seen[s]) continue;
+    std::vector<node_id> c{s};
+    seen[s] = 1;
+    for (std::size_t i = 0; i < c.size(); ++i)
+      for (node_id u : g.neighbours(c[i]))
+        if (member[u] && !seen[u]) { seen[u] = 1; c.push_back(u); }
+    std::sort(c.begin(), c.end());
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+/// The largest hop diameter over the clusters, inside each cluster's induced subgraph.
+std::uint32_t largest_diameter(const graph& g, const std::vector<char>& member, const std::vector<std::vector<node_id>>& clusters) {
+  std::uint32_t d = 0;
+  std::vector<std::uint32_t> dist(g.num_nodes(), ~0u);
+  for (const auto& c : clusters)
+    for (node_id s : c) {
+      for (node_id v : c) dist[v] = ~0u;
+      std::vector<node_id> q{s};
+      dist[s] = 0;
+      for (std::size_t i = 0; i < q.size(); ++i)
+        for (node_id u : g.neighbours(q[i]))
+          if (member[u] && dist[u] == ~0u) { dist[u] = dist[q[i]] + 1; d = std::max(d, dist[u]); q.push_back(u); }
+    }
+  return d;
+}
+/// Messages sent, split into the election's (Algorithm 6) and the hop count's (Algorithm 7).
+struct split_counter : null_observer {
+  std::uint64_t election = 0, hop = 0;
+  void count(const event_framework::message& m) { ++(m.what == event_framework::message::kind::hop ? hop : election); }
+  void on_broadcast(node_id, const event_framework::message& m) { count(m); }
+  void on_send(node_id, node_id, const event_framework::message& m) { count(m); }
+};
+}  // namespace
+
+int run_elect(const elect_args& a) {
+  const delay_model delay = parse_delay(a.delay);
+  if (!(a.skew >= 0) || !(a.skew < 1e9)) throw usage_error("--skew: expected a finite value >= 0");
+  scenario_options so;
+  so.require_targets = !a.all;
+  const scenario sc = load_scenario(a.scenario, so);
+  for (const auto& warn : sc.warnings) std::cerr << "wsan: warning: " << warn << "\n";
+  const world& w = sc.w;
+  const std::size_t n = w.num_nodes();
+  std::vector<char> member(n, a.all ? 1 : 0);
+  for (node_id t : w.targets) member[t] = 1;
+  for (node_id v = 0; v < n; ++v)
+    if (w.is_dead(v)) member[v] = 0;
+  const auto clusters = member_clusters(w.comm, member);
+  election_options o;
+  o.hop_time = a.hop_time > 0 ? a.hop_time : (a.driver == "rounds" ? 1.0 : std::max(delay.a, delay.b));
+  o.d_max = a.d_max > 0 ? a.d_max : std::max<std::uint32_t>(1, largest_diameter(w.comm, member, clusters));
+  o.initial_delay = a.initial_delay;
+  std::vector<double> skew(n, 0.0);
+  rng r(rng::derive(a.seed, 0x5C));
+  for (node_id v = 0; v < n; ++v)
+    if (member[v] && a.skew > 0) skew[v] = r.uniform(0, a.skew);
+  try {
+    o.validate();
+  } catch (const std::invalid_argument& e) {
+    throw usage_error(e.what());
+  }
+  const event_framework prog(member, o, skew);
+  split_counter count;
+  std::vector<event_framework::state> states;
+  if (a.driver == "rounds") {
+    round_driver<event_framework, split_counter> d(w.comm, prog, count);
+    d.set_dead(w.dead);
+    d.run(~std::uint64_t{0});
+    states = d.states();
+  } else {
+    event_simulator<event_framework, split_counter> d(w.comm, prog, {delay, 0.0, a.seed}, count);
+    d.set_dead(w.dead);
+    d.run();
+    states = d.states();
+  }
+  std::vector<node_id> leaders(n, no_node);
+  for (node_id v = 0; v < n; ++v) leaders[v] = states[v].election.leader;
+  bool agreed = true;
+  std::ostringstream ids;
+  for (std::size_t i = 0; i < clusters.size(); ++i) {
+    agreed = agreed && unique_agreed_leader(leaders, clusters[i]);
+    ids << (i ? "," : "") << (leaders[clusters[i][0]] == no_node ? std::string("none") : std::to_string(leaders[clusters[i][0]]));
+  }
+  std::size_t members = 0;
+  for (char m : member) members += m != 0;
+  std::cout << "nodes=" << n << "\nmembers=" << members << "\nclusters=" << clusters.size() << "\nleaders=" << ids.str()
+            << "\nagreed=" << (agreed ? "true" : "false") << "\nhop_time=" << o.hop_time << "\nd_max=" << o.d_max
+            << "\nskew=" << a.skew << "\ndriver=" << a.driver << "\nmessages=" << count.election
+            << "\nmessages_per_node=" << (n ? double(count.election) / double(n) : 0.0);
+  if (a.hop_count) {
+    bool maps_ok = true;
+    for (const auto& c : clusters) {
+      const node_id task = leaders[c[0]];
+      if (task == no_node) { maps_ok = false; continue; }
+      const auto lv = centralized_levels(w.comm, c, w.dead);
+      for (node_id v = 0; v < n; ++v)
+        if (!w.is_dead(v) && states[v].map.get(task) != lv[v]) maps_ok = false;
+    }
+    std::cout << "\nhop_count_messages=" << count.hop << "\nmaps_match_bfs=" << (maps_ok ? "true" : "false");
+  }
+  std::cout << "\nseed=" << a.seed << "\n";
+  return agreed ? 0 : 4;
+}
+
+}  // namespace wsan::cli
