@@ -53,6 +53,14 @@ struct elect_args {
 /// Exit code 0 when every cluster has exactly one leader that every member knows, 4 otherwise.
 int run_elect(const elect_args& a);
 
+struct tour_args {
+  std::string scenario, method = "wsan-nn";
+  double p = 0.35, q = 0.65;
+  std::size_t ugv = 0;
+};
+/// Exit code 0 when every target was visited, 4 otherwise (the printed Algorithm 9 can forget some).
+int run_tour(const tour_args& a);
+
 struct navigate_args {
   std::string scenario, control = "centralized", assist = "common", trace, triplets, driver = "async";
   unsigned actuators = 3, listeners = 8, retries = 3;

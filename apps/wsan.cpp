@@ -280,6 +280,14 @@ int main(int argc, char** argv) {
   elect->add_option("--seed", ela.seed, "Seed of the skews and the asynchronous driver")->capture_default_str();
   elect->add_flag("--hop-count", ela.hop_count, "Then run Algorithm 7 and check every node's map against BFS");
 
+  cli::tour_args ta;
+  auto* tour = app.add_subcommand("tour", "One UGV visiting every target (Algorithm 9, nearest neighbour, or the exact tour for Eq. 4.1)");
+  tour->add_option("--scenario", ta.scenario, "Scenario file with positions, targets (the destinations) and a UGV")->required();
+  tour->add_option("--method", ta.method, "wsan-nn (Algorithm 9) | wsan-nn-literal (as printed) | nn | exact")->capture_default_str()->check(CLI::IsMember({"wsan-nn", "wsan-nn-literal", "nn", "exact"}));
+  tour->add_option("--P", ta.p, "Weight of distance in Eq. 4.1")->capture_default_str();
+  tour->add_option("--Q", ta.q, "Weight of heading change (degrees) in Eq. 4.1")->capture_default_str();
+  tour->add_option("--ugv", ta.ugv, "Index of the UGV in the scenario")->capture_default_str();
+
   cli::navigate_args na;
   auto* navigate = app.add_subcommand("navigate", "One UGV mission through actuator-triplet potential fields (Algorithm 3 or 5)");
   navigate->add_option("--scenario", na.scenario, "Scenario file with positions and a UGV (JSON)")->required();
@@ -325,6 +333,7 @@ int main(int argc, char** argv) {
     if (*promela) return cli::run_promela(ma);
     if (*navigate) return cli::run_navigate(na);
     if (*elect) return cli::run_elect(ela);
+    if (*tour) return cli::run_tour(ta);
   } catch (const usage_error& e) {
     std::cerr << "wsan: error: " << e.what() << "\n";
     return 2;

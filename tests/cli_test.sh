@@ -73,6 +73,9 @@ check "elect: one agreed leader per cluster, hop maps match BFS, seeded" bash -c
 check "elect under rounds elects the highest id" bash -c "'$wsan' elect --scenario '$root/scenarios/demo_uniform_400.json' --all --driver rounds >e2.txt && grep -qx leaders=399 e2.txt"
 check "elect with a hop time shorter than the delays can fail (exit 4)" bash -c "'$wsan' elect --scenario '$root/scenarios/demo_uniform_400.json' --all --hop-time 0.2 --delay uniform:0.5,3 --skew 20 >e3.txt; [[ \$? == 4 ]] && grep -qx agreed=false e3.txt"
 check "elect refuses a bad skew" expect_exit 2 "skew" "$wsan" elect --scenario "$root/scenarios/demo_uniform_400.json" --all --skew -1
+check "tour: every method visits every target; exact is cheapest" bash -c "'$wsan' deploy --nodes 200 --width 800 --height 600 --rc 80 --connected --targets 8 --ugvs 1 --seed 3 --out tt.json >/dev/null && for m in wsan-nn nn exact; do '$wsan' tour --scenario tt.json --method \$m >t_\$m.txt && grep -qx complete=true t_\$m.txt || exit 1; done && awk -F= '/^cost=/{print \$2}' t_exact.txt t_nn.txt | awk 'NR==1{e=\$1} NR==2{exit !(e <= \$1)}'"
+check "tour as printed forgets destinations (exit 4)" bash -c "'$wsan' tour --scenario tt.json --method wsan-nn-literal >tl.txt; [[ \$? == 4 ]] && grep -qx complete=false tl.txt"
+check "tour refuses a negative weight" expect_exit 2 "must be >= 0" "$wsan" tour --scenario tt.json --P -1
 check "navigate refuses a bad dead fraction" expect_exit 2 "dead-fraction" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --control distributed --dead-fraction 2
 check "navigate needs positions" expect_exit 2 "no node positions" "$wsan" navigate --scenario c5.json
 
