@@ -390,6 +390,30 @@ TEST(Algorithm5Explorer, LossNeverDeadlocksButALostSwitchOffLeavesStaleActuators
                           [](const auto& a) { return a.what == explore_action<navigation_message>::kind::drop; }));
 }
 
+TEST(Algorithm5Explorer, TimedWithOneLossTheTimeoutsAlwaysRecover) {
+  // Waits above the thresholds, one repetition of everything, any single copy lost: every interleaving
+  // ends navigating with a valid triplet — the timeouts recover from the loss (never "failed").
+  const triangle s;
+  protocol_options po;
+  po.max_retries = 1;
+  po.wake_retries = 1;
+  po.reply_wait = po.query_wait = 3;  // 2Δ + 1 for Δ = 1
+  po.triplet_wait = 4 + 2 * (1 + po.wake_retries) * po.query_wait + 1;
+  const prog_t p(s.net, s.lv, s.ugv, po);
+  const auto always_navigating = x_t::property::at_quiescence("navigating after one loss", [&s](const gs_t& g) {
+    const auto& u = g.nodes[s.ugv];
+    return u.phase == prog_t::ugv_phase::navigating && u.b == 1 && u.c == 0;
+  });
+  const auto r = x_t(s.with_ugv, p, {.lossy = true, .max_drops = 1, .max_states = 5'000'000, .timed = true, .delta = 1}).run({always_navigating});
+  std::cout << "[ explorer ] timed, one loss, one retry: states=" << r.states << " verdict=" << to_string(r.verdict) << "\n";
+  EXPECT_EQ(r.verdict, explore_verdict::holds) << r.violated << "\n" << show(r.counterexample);
+  // Without repetitions the same single loss can fail the phase: the retries are what recovers.
+  po.max_retries = po.wake_retries = 0;
+  const prog_t q(s.net, s.lv, s.ugv, po);
+  EXPECT_EQ(x_t(s.with_ugv, q, {.lossy = true, .max_drops = 1, .max_states = 5'000'000, .timed = true, .delta = 1}).run({always_navigating}).verdict,
+            explore_verdict::violated);
+}
+
 TEST(Algorithm5Explorer, MutantThatSkipsTheRoundCheckIsCaught) {
   // Without round numbers on wake-ups a late "nb" re-lights an actuator the UGV already switched off:
   // emulated by a UGV that never abandons B (triplet_wait huge) versus the real one is not enough, so
