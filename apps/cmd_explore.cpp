@@ -38,6 +38,8 @@ explore_options to_options(const explore_args& a) {
   o.symmetry = a.symmetry;
   o.delta = a.delta;
   o.lossy = a.lossy;
+  if (a.max_drops != ~0u && !a.lossy) throw usage_error("--max-drops needs --lossy");
+  o.max_drops = a.max_drops;
   o.max_crashes = a.crashes;
   o.max_duplicates = a.duplicates;
   o.max_states = a.max_states;
@@ -48,7 +50,7 @@ explore_options to_options(const explore_args& a) {
 }
 
 nlohmann::json options_json(const explore_args& a) {
-  return {{"semantics", a.semantics}, {"search", a.search}, {"lossy", a.lossy}, {"crashes", a.crashes},
+  return {{"semantics", a.semantics}, {"search", a.search}, {"lossy", a.lossy}, {"max_drops", a.max_drops}, {"crashes", a.crashes},
           {"duplicates", a.duplicates}, {"reduction", a.reduction}, {"timed", a.timed}, {"delta", a.delta}, {"symmetry", a.symmetry}};
 }
 
@@ -148,7 +150,7 @@ int run_explore(const explore_args& a) {
   const auto r = x.run({levels_property(w)});
   const std::uint64_t n = w.num_nodes(), k = w.targets.size();
   std::cout << "program=levels\nnodes=" << n << "\nedges=" << w.comm.num_edges() << "\ntargets=" << k
-            << "\nsemantics=" << a.semantics << "\nsearch=" << a.search << "\nreduction=" << a.reduction << "\nlossy=" << (a.lossy ? "true" : "false")
+            << "\nsemantics=" << a.semantics << "\nsearch=" << a.search << "\nreduction=" << a.reduction << "\nlossy=" << (a.lossy ? "true" : "false") << "\nmax_drops=" << (a.max_drops == ~0u ? std::string("unbounded") : std::to_string(a.max_drops))
             << "\ncrashes=" << a.crashes << "\nduplicates=" << a.duplicates << "\ntimed=" << (a.timed ? "true" : "false")
             << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nautomorphisms=" << x.symmetries().size() + 1;
   if (a.timed) std::cout << "\ndelta=" << a.delta;
@@ -204,6 +206,7 @@ int run_replay(const replay_args& a) {
   try {
     ea.semantics = jo.value("semantics", "unordered");
     ea.lossy = jo.value("lossy", false);
+    ea.max_drops = jo.value("max_drops", ~0u);
     ea.crashes = jo.value("crashes", 0u);
     ea.duplicates = jo.value("duplicates", 0u);
     ea.timed = jo.value("timed", false);

@@ -22,7 +22,7 @@ struct explore_args {
   std::string program = "levels", scenario, semantics = "unordered", search = "bfs", reduction = "none", counterexample;
   bool lossy = false, strict = false, timed = false, symmetry = false;
   std::uint32_t delta = 1;
-  unsigned crashes = 0, duplicates = 0;
+  unsigned crashes = 0, duplicates = 0, max_drops = ~0u;
   std::uint64_t max_states = 10'000'000, max_depth = ~std::uint64_t{0}, max_memory_mib = 4096;
   double max_seconds = 600;
 };

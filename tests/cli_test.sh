@@ -76,6 +76,8 @@ check "elect refuses a bad skew" expect_exit 2 "skew" "$wsan" elect --scenario "
 check "tour: every method visits every target; exact is cheapest" bash -c "'$wsan' deploy --nodes 200 --width 800 --height 600 --rc 80 --connected --targets 8 --ugvs 1 --seed 3 --out tt.json >/dev/null && for m in wsan-nn nn exact; do '$wsan' tour --scenario tt.json --method \$m >t_\$m.txt && grep -qx complete=true t_\$m.txt || exit 1; done && awk -F= '/^cost=/{print \$2}' t_exact.txt t_nn.txt | awk 'NR==1{e=\$1} NR==2{exit !(e <= \$1)}'"
 check "tour as printed forgets destinations (exit 4)" bash -c "'$wsan' tour --scenario tt.json --method wsan-nn-literal >tl.txt; [[ \$? == 4 ]] && grep -qx complete=false tl.txt"
 check "tour refuses a negative weight" expect_exit 2 "must be >= 0" "$wsan" tour --scenario tt.json --P -1
+check "explore --lossy --max-drops bounds the losses" bash -c "'$wsan' explore levels --scenario c5.json --lossy --max-drops 0 >x0.txt && grep -qx verdict=holds x0.txt && grep -qx states=913 x0.txt && grep -qx max_drops=0 x0.txt; '$wsan' explore levels --scenario c5.json --lossy --max-drops 1 >x1.txt; [[ \$? == 4 ]] && grep -qx verdict=violated x1.txt"
+check "explore refuses --max-drops without --lossy" expect_exit 2 "needs --lossy" "$wsan" explore levels --scenario "$root/scenarios/grid3x3.json" --max-drops 1
 check "navigate refuses a bad dead fraction" expect_exit 2 "dead-fraction" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --control distributed --dead-fraction 2
 check "navigate needs positions" expect_exit 2 "no node positions" "$wsan" navigate --scenario c5.json
 
