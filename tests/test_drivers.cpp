@@ -339,3 +339,69 @@ TEST(EventSimulator, MatchesAnIndependentReferenceOfItsSemantics) {
     }
   }
 }
+
+namespace {
+/// Counts what each node hears; node 0 is a mobile "UGV" that broadcasts on start and on every injection.
+struct beacon_program {
+  struct message {
+    std::uint32_t tag = 0;
+    friend bool operator==(const message&, const message&) = default;
+    friend std::uint64_t hash_value(const message& m) { return m.tag; }
+  };
+  struct state {
+    std::uint32_t heard = 0, pokes = 0;
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state& s) { return hash_mix(s.heard, s.pokes); }
+  };
+  state initial_state(node_id) const { return {}; }
+  void on_start(state&, context<message>& ctx) const {
+    if (ctx.self() == 0) ctx.broadcast({1});
+  }
+  void on_message(state& s, node_id from, const message& m, context<message>& ctx) const {
+    if (from == ctx.self()) {  // an injected sensor event
+      ++s.pokes;
+      ctx.broadcast({m.tag});
+      return;
+    }
+    ++s.heard;
+    if (ctx.self() != 0 && m.tag == 1) ctx.send(0, {7});  // answer the mobile node
+  }
+  void on_timer(state&, timer_id, context<message>&) const {}
+};
+
+template <class Driver>
+void check_mobile(Driver& d, bool& near3) {
+  near3 = true;  // the mobile node (0, isolated in the graph) hears and is heard by 1 and 3 only
+  d.set_mobile_node(0, [&](node_id v) { return v == 1 || (near3 && v == 3); });
+  d.run(100);
+  EXPECT_EQ(d.state_of(1).heard, 1u);
+  EXPECT_EQ(d.state_of(2).heard, 0u);
+  EXPECT_EQ(d.state_of(3).heard, 1u);
+  EXPECT_EQ(d.state_of(0).heard, 2u);  // both answers arrive: the link is decided at each transmission
+  near3 = false;                       // the UGV moved away from 3
+  d.inject(0, {1});
+  d.run(200);
+  EXPECT_EQ(d.state_of(0).pokes, 1u);
+  EXPECT_EQ(d.state_of(1).heard, 2u);
+  EXPECT_EQ(d.state_of(3).heard, 1u);
+  EXPECT_EQ(d.state_of(0).heard, 3u);
+}
+}  // namespace
+
+TEST(Drivers, AMobileNodeHearsWhoeverIsInRangeAndInjectedEventsReachIt) {
+  // Nodes 1–2–3 on a path; node 0 is the mobile one (no graph edges).
+  const auto g = graph::from_edges(4, std::vector<std::pair<node_id, node_id>>{{1, 2}, {2, 3}});
+  const beacon_program p;
+  bool near3 = true;
+  null_observer obs;
+  round_driver<beacon_program, null_observer> r(g, p, obs);
+  check_mobile(r, near3);
+  event_simulator<beacon_program, null_observer> a(g, p, {}, obs);
+  check_mobile(a, near3);
+  // A mobile node must be an isolated vertex of the graph.
+  round_driver<beacon_program, null_observer> bad(g, p, obs);
+  EXPECT_THROW(bad.set_mobile_node(2, [](node_id) { return true; }), std::invalid_argument);
+  EXPECT_THROW(bad.set_mobile_node(9, [](node_id) { return true; }), std::out_of_range);
+  EXPECT_THROW(bad.inject(9, {1}), std::out_of_range);
+  EXPECT_THROW(bad.crash_now(9), std::out_of_range);
+}
