@@ -414,10 +414,9 @@ TEST(Algorithm5Explorer, TimedWithOneLossTheTimeoutsAlwaysRecover) {
             explore_verdict::violated);
 }
 
-TEST(Algorithm5Explorer, MutantThatSkipsTheRoundCheckIsCaught) {
-  // Without round numbers on wake-ups a late "nb" re-lights an actuator the UGV already switched off:
-  // emulated by a UGV that never abandons B (triplet_wait huge) versus the real one is not enough, so
-  // we check the guard directly: a node given an nb of an old round stays dark.
+TEST(Algorithm5Explorer, ALateWakeUpOfASwitchedOffRoundStaysDark) {
+  // The round guard on wake-ups, unit by unit (the bounded search above catches its removal in context):
+  // a node switched off for round 2 ignores a late "nb" of round 2 and obeys one of round 3.
   prog_t::state s;
   std::vector<effect<navigation_message>> out;
   context<navigation_message> ctx(3, out);
