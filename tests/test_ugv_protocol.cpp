@@ -415,7 +415,8 @@ TEST(Algorithm5Explorer, TimedWithOneLossTheTimeoutsAlwaysRecover) {
 }
 
 TEST(Algorithm5Explorer, ALateWakeUpOfASwitchedOffRoundStaysDark) {
-  // The round guard on wake-ups, unit by unit (the bounded search above catches its removal in context):
+  // The round guard on wake-ups, unit by unit (in context, the bounded search above catches the removal
+  // of its sibling, the switch-off guard):
   // a node switched off for round 2 ignores a late "nb" of round 2 and obeys one of round 3.
   prog_t::state s;
   std::vector<effect<navigation_message>> out;
