@@ -31,21 +31,6 @@ std::vector<std::vector<node_id>> member_clusters(const graph& g, const std::vec
   }
   return out;
 }
-/// The largest hop diameter over the clusters, inside each cluster's induced subgraph.
-std::uint32_t largest_diameter(const graph& g, const std::vector<char>& member, const std::vector<std::vector<node_id>>& clusters) {
-  std::uint32_t d = 0;
-  std::vector<std::uint32_t> dist(g.num_nodes(), ~0u);
-  for (const auto& c : clusters)
-    for (node_id s : c) {
-      for (node_id v : c) dist[v] = ~0u;
-      std::vector<node_id> q{s};
-      dist[s] = 0;
-      for (std::size_t i = 0; i < q.size(); ++i)
-        for (node_id u : g.neighbours(q[i]))
-          if (member[u] && dist[u] == ~0u) { dist[u] = dist[q[i]] + 1; d = std::max(d, dist[u]); q.push_back(u); }
-    }
-  return d;
-}
 /// Messages sent, split into the election's (Algorithm 6) and the hop count's (Algorithm 7).
 struct split_counter : null_observer {
   std::uint64_t election = 0, hop = 0;
@@ -71,7 +56,7 @@ int run_elect(const elect_args& a) {
   const auto clusters = member_clusters(w.comm, member);
   election_options o;
   o.hop_time = a.hop_time > 0 ? a.hop_time : (a.driver == "rounds" ? 1.0 : std::max(delay.a, delay.b));
-  o.d_max = a.d_max > 0 ? a.d_max : std::max<std::uint32_t>(1, largest_diameter(w.comm, member, clusters));
+  o.d_max = a.d_max > 0 ? a.d_max : std::max<std::uint32_t>(1, hop_diameter(w.comm, member));
   o.initial_delay = a.initial_delay;
   std::vector<double> skew(n, 0.0);
   rng r(rng::derive(a.seed, 0x5C));

@@ -74,16 +74,11 @@ struct trace_observer : message_counter {
   void on_crash(node_id v) { crashed.push_back(v); }
 };
 
-graph path(std::size_t n) {
-  std::vector<std::pair<node_id, node_id>> e;
-  for (node_id i = 0; i + 1 < n; ++i) e.emplace_back(i, i + 1);
-  return graph::from_edges(n, e);
-}
 
 }  // namespace
 
 TEST(RoundDriver, MessagesOfRoundKArriveInRoundKPlusOne) {
-  const auto g = path(4);
+  const auto g = path_graph(4);
   flood_program p;
   trace_observer obs(4);
   round_driver<flood_program, trace_observer> d(g, p, obs);
@@ -101,7 +96,7 @@ TEST(RoundDriver, MessagesOfRoundKArriveInRoundKPlusOne) {
 }
 
 TEST(RoundDriver, TimersFireAtTheirRoundAndCanBeCancelledOrRearmed) {
-  const auto g = path(2);
+  const auto g = path_graph(2);
   flood_program p{true};
   trace_observer obs(2);
   round_driver<flood_program, trace_observer> d(g, p, obs);
@@ -111,7 +106,7 @@ TEST(RoundDriver, TimersFireAtTheirRoundAndCanBeCancelledOrRearmed) {
 }
 
 TEST(RoundDriver, CrashedNodesStopAndDropTheirMessages) {
-  const auto g = path(4);
+  const auto g = path_graph(4);
   flood_program p;
   trace_observer obs(4);
   round_driver<flood_program, trace_observer> d(g, p, obs);
@@ -123,7 +118,7 @@ TEST(RoundDriver, CrashedNodesStopAndDropTheirMessages) {
 }
 
 TEST(RoundDriver, MaxRoundsStopsARunThatIsNotQuiescent) {
-  const auto g = path(10);
+  const auto g = path_graph(10);
   flood_program p;
   null_observer obs;
   round_driver<flood_program> d(g, p, obs);
@@ -147,7 +142,7 @@ TEST(EventSimulator, FixedDelayTiesAreBrokenBySequence) {
 }
 
 TEST(EventSimulator, TimersMatchTheRoundsDriverUnderFixedDelay) {
-  const auto g = path(2);
+  const auto g = path_graph(2);
   flood_program p{true};
   trace_observer obs(2);
   event_simulator<flood_program, trace_observer> d(g, p, {delay_model::fixed(1), 0, 1}, obs);
@@ -171,7 +166,7 @@ TEST(EventSimulator, IsAPureFunctionOfTheSeed) {
 }
 
 TEST(EventSimulator, DelaysStayInsideTheUniformBounds) {
-  const auto g = path(2);
+  const auto g = path_graph(2);
   flood_program p;
   for (std::uint64_t seed = 1; seed < 50; ++seed) {
     trace_observer obs(2);
@@ -197,7 +192,7 @@ TEST(EventSimulator, LossDropsAboutTheGivenFraction) {
 }
 
 TEST(EventSimulator, CrashAndStartSkew) {
-  const auto g = path(4);
+  const auto g = path_graph(4);
   flood_program p;
   trace_observer obs(4);
   event_simulator<flood_program, trace_observer> d(g, p, {delay_model::fixed(1), 0, 1}, obs);
@@ -211,7 +206,7 @@ TEST(EventSimulator, CrashAndStartSkew) {
 }
 
 TEST(EventSimulator, RejectsImpossibleParameters) {
-  const auto g = path(2);
+  const auto g = path_graph(2);
   flood_program p;
   null_observer obs;
   using sim = event_simulator<flood_program>;
@@ -222,7 +217,7 @@ TEST(EventSimulator, RejectsImpossibleParameters) {
 }
 
 TEST(EventSimulator, RejectsBadTimes) {
-  const auto g = path(2);
+  const auto g = path_graph(2);
   flood_program p;
   null_observer obs;
   event_simulator<flood_program> d(g, p, {delay_model::fixed(1), 0, 1}, obs);

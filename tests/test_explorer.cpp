@@ -15,22 +15,6 @@ namespace {
 
 using edges = std::vector<std::pair<node_id, node_id>>;
 
-graph path_graph(std::size_t n) {
-  edges e;
-  for (node_id i = 0; i + 1 < n; ++i) e.emplace_back(i, i + 1);
-  return graph::from_edges(n, e);
-}
-graph complete_graph(std::size_t n) {
-  edges e;
-  for (node_id i = 0; i < n; ++i)
-    for (node_id j = i + 1; j < n; ++j) e.emplace_back(i, j);
-  return graph::from_edges(n, e);
-}
-graph cycle_graph(std::size_t n) {
-  edges e;
-  for (node_id i = 0; i < n; ++i) e.emplace_back(i, node_id((i + 1) % n));
-  return graph::from_edges(n, e);
-}
 
 using x_t = explorer<level_assignment_program>;
 

@@ -84,33 +84,28 @@ void allocation_holds_in_every_interleaving(const std::vector<small_case>& cases
     EXPECT_TRUE(r.termination_checked) << c.name << ": no livelock";
   }
 }
-graph path(std::size_t n) {
-  std::vector<std::pair<node_id, node_id>> e;
-  for (node_id v = 0; v + 1 < n; ++v) e.emplace_back(v, v + 1);
-  return graph::from_edges(n, e);
-}
 }  // namespace
 
 TEST(Algorithm8Explorer, EveryInterleavingAllocatesDistinctTasksToEveryUgv) {
   allocation_holds_in_every_interleaving({
       // Two UGVs next to the middle of a path, tasks at both ends: two exact ties for the leader.
-      {"3-path, tied UGVs", make(path(3), {0, 2}, {1, 1})},
+      {"3-path, tied UGVs", make(path_graph(3), {0, 2}, {1, 1})},
       // Both UGVs prefer task 0; the farther one must move on to task 3.
-      {"4-path, one preferred task", make(path(4), {0, 3}, {1, 2})},
+      {"4-path, one preferred task", make(path_graph(4), {0, 3}, {1, 2})},
       // Three tasks, two UGVs next to the same node.
-      {"3-path, M > N", make(path(3), {0, 1, 2}, {1, 1})},
+      {"3-path, M > N", make(path_graph(3), {0, 1, 2}, {1, 1})},
   });
 }
 // Larger: 4 516 753 and 419 497 states, both hold with termination; about 35 s.
 TEST(Algorithm8Explorer, DISABLED_LargerInstances) {
   allocation_holds_in_every_interleaving({
-      {"5-path, tied UGVs", make(path(5), {0, 4}, {2, 2})},
-      {"4-path, M > N", make(path(4), {0, 2, 3}, {1, 1})},
+      {"5-path, tied UGVs", make(path_graph(5), {0, 4}, {2, 2})},
+      {"4-path, M > N", make(path_graph(4), {0, 2, 3}, {1, 1})},
   });
 }
 
 TEST(Algorithm8Explorer, WithoutTieResolutionTwoUgvsHoldTheSameTask) {
-  const auto in = make(graph::from_edges(5, std::vector<std::pair<node_id, node_id>>{{0, 1}, {1, 2}, {2, 3}, {3, 4}}), {0, 4}, {2, 2});
+  const auto in = make(path_graph(5), {0, 4}, {2, 2});
   const no_tie_resolution m{greedy_allocation(in.maps, in.ugv_node, in.tasks, in.net)};
   using X = explorer<no_tie_resolution>;
   const auto prop = X::property::at_quiescence("distinct targets, none idle",

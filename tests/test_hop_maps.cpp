@@ -72,8 +72,8 @@ TEST(Algorithm7, MapsEqualBfsDistancesToEveryClusterUnderBothDrivers) {
 TEST(Algorithm7Explorer, EveryInterleavingOfSmallNetworksEndsWithBfsMaps) {
   struct small_case { graph g; std::vector<std::vector<node_id>> clusters; };
   const std::vector<small_case> cases{
-      {graph::from_edges(4, std::vector<std::pair<node_id, node_id>>{{0, 1}, {1, 2}, {2, 3}}), {{0}, {3}}},
-      {graph::from_edges(4, std::vector<std::pair<node_id, node_id>>{{0, 1}, {1, 2}, {2, 3}, {3, 0}}), {{0}, {1}}},
+      {path_graph(4), {{0}, {3}}},
+      {cycle_graph(4), {{0}, {1}}},
       {graph::from_edges(4, std::vector<std::pair<node_id, node_id>>{{0, 1}, {0, 2}, {1, 2}, {2, 3}}), {{0, 1}, {3}}},
   };
   for (const auto& c : cases) {
@@ -106,7 +106,7 @@ TEST(Algorithm4, ElectionThenHopCountGivesEveryNodeItsDistanceToEachTask) {
   const event_framework p(members, {.hop_time = 2, .d_max = 1, .initial_delay = 1});
   const auto want = bfs_expectation(g, {{0, 1, 2}, {6, 7}});
   // The explorer's network: clusters {0,1} and {3,4} joined by relay 2 (the 9-node one has 2.9·10⁶ states).
-  const auto g5 = graph::from_edges(5, std::vector<std::pair<node_id, node_id>>{{0, 1}, {1, 2}, {2, 3}, {3, 4}});
+  const auto g5 = path_graph(5);
   const event_framework p5(std::vector<char>{1, 1, 0, 1, 1}, {.hop_time = 2, .d_max = 1, .initial_delay = 1});
   const auto want5 = bfs_expectation(g5, {{0, 1}, {3, 4}});
   null_observer obs;

@@ -15,15 +15,6 @@
 using namespace wsan;
 
 namespace {
-std::uint32_t diameter(const graph& g) {
-  std::uint32_t d = 0;
-  for (node_id v = 0; v < g.num_nodes(); ++v) {
-    const auto lv = centralized_levels(g, std::vector<node_id>{v});
-    for (level l : lv) d = std::max<std::uint32_t>(d, l);
-  }
-  return d;
-}
-
 std::vector<node_id> all_nodes(std::size_t n) {
   std::vector<node_id> c(n);
   for (node_id v = 0; v < n; ++v) c[v] = v;
@@ -65,7 +56,7 @@ sweep timed_sweep(std::size_t n, std::uint32_t delta, double hop_time, double ma
   for (const auto& g : connected_labelled_graphs(n)) {
     election_options o;
     o.hop_time = hop_time;
-    o.d_max = std::uint32_t(std::max(1, int(diameter(g)) + d_max_error));
+    o.d_max = std::uint32_t(std::max(1, int(hop_diameter(g)) + d_max_error));
     o.initial_delay = 1;
     std::vector<double> skew(n, 0.0);
     skew[n - 1] = max_skew;  // the highest id detects the event last
@@ -84,7 +75,7 @@ sweep timed_sweep(std::size_t n, std::uint32_t delta, double hop_time, double ma
 }  // namespace
 
 TEST(Algorithm6, RoundsElectTheHighestIdOnAPath) {
-  const auto g = graph::from_edges(5, std::vector<std::pair<node_id, node_id>>{{0, 1}, {1, 2}, {2, 3}, {3, 4}});
+  const auto g = path_graph(5);
   const leader_election p(std::vector<char>(5, 1), {.hop_time = 1, .d_max = 4, .initial_delay = 1});
   message_counter count(5);
   round_driver<leader_election, message_counter> d(g, p, count);
@@ -116,7 +107,7 @@ TEST(Algorithm6, AsynchronousRunsOnRandomClustersElectOneLeader) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const auto pts = deploy_uniform_connected(30, 200, 200, 60, seed);
     const auto g = unit_disk_graph(pts, 60);
-    const leader_election p(std::vector<char>(30, 1), {.hop_time = 1.5, .d_max = diameter(g), .initial_delay = 1});
+    const leader_election p(std::vector<char>(30, 1), {.hop_time = 1.5, .d_max = hop_diameter(g), .initial_delay = 1});
     null_observer obs;
     event_simulator<leader_election, null_observer> d(g, p, {.delay = delay_model::uniform(0.5, 1.5), .loss = 0, .seed = seed}, obs);
     ASSERT_TRUE(d.run().quiescent);

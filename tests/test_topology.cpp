@@ -5,6 +5,7 @@
 
 #include "wsan/deployment.hpp"
 #include "wsan/graph6.hpp"
+#include "wsan/level_assignment.hpp"
 #include "wsan/topology.hpp"
 
 using namespace wsan;
@@ -121,4 +122,25 @@ TEST(Graph, WithIsolatedVerticesKeepsEveryEdge) {
   EXPECT_EQ(h.degree(5), 0u);
   EXPECT_TRUE(h.adjacent(3, 0));
   EXPECT_EQ(h, graph::from_edges(6, g.edge_list()));
+}
+
+TEST(Graph, NamedSmallGraphsAndHopDiameter) {
+  EXPECT_EQ(path_graph(5).num_edges(), 4u);
+  EXPECT_EQ(cycle_graph(5).num_edges(), 5u);
+  EXPECT_EQ(complete_graph(5).num_edges(), 10u);
+  EXPECT_THROW(cycle_graph(2), std::invalid_argument);
+  EXPECT_EQ(hop_diameter(path_graph(6)), 5u);
+  EXPECT_EQ(hop_diameter(cycle_graph(7)), 3u);
+  EXPECT_EQ(hop_diameter(complete_graph(4)), 1u);
+  EXPECT_EQ(hop_diameter(path_graph(1)), 0u);
+  // Induced by members: {0,1,2} and {4,5} of a 6-path with node 3 left out.
+  EXPECT_EQ(hop_diameter(path_graph(6), std::vector<char>{1, 1, 1, 0, 1, 1}), 2u);
+  // Against one BFS per node (Algorithm 1) on random unit-disk graphs.
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const auto g = unit_disk_graph(deploy_uniform_connected(60, 300, 300, 70, seed), 70);
+    std::uint32_t ref = 0;
+    for (node_id v = 0; v < g.num_nodes(); ++v)
+      for (level l : centralized_levels(g, std::vector<node_id>{v})) ref = std::max<std::uint32_t>(ref, l);
+    EXPECT_EQ(hop_diameter(g), ref) << "seed " << seed;
+  }
 }

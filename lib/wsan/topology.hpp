@@ -337,6 +337,55 @@ inline std::vector<node_id> spatial_order(std::span<const point> pts, double cel
   return perm;
 }
 
+/// The path 0–1–…–(n−1).
+inline graph path_graph(std::size_t n) {
+  std::vector<std::pair<node_id, node_id>> e;
+  for (node_id i = 0; i + 1 < n; ++i) e.emplace_back(i, i + 1);
+  return graph::from_edges(n, e);
+}
+/// The cycle 0–1–…–(n−1)–0; n >= 3.
+inline graph cycle_graph(std::size_t n) {
+  if (n < 3) throw std::invalid_argument("cycle_graph: a cycle needs at least 3 nodes, got " + std::to_string(n));
+  std::vector<std::pair<node_id, node_id>> e;
+  for (node_id i = 0; i < n; ++i) e.emplace_back(i, node_id((i + 1) % n));
+  return graph::from_edges(n, e);
+}
+/// K_n.
+inline graph complete_graph(std::size_t n) {
+  std::vector<std::pair<node_id, node_id>> e;
+  for (node_id i = 0; i < n; ++i)
+    for (node_id j = i + 1; j < n; ++j) e.emplace_back(i, j);
+  return graph::from_edges(n, e);
+}
+
+/// The largest hop distance between two nodes of the same component of the subgraph induced by
+/// `members` (all nodes when empty): the diameter of a connected graph, or the largest cluster
+/// diameter. O(k·(n + m)) for k members (one BFS per member).
+inline std::uint32_t hop_diameter(const graph& g, std::span<const char> members = {}) {
+  const std::size_t n = g.num_nodes();
+  auto in = [&](node_id v) { return members.empty() || (v < members.size() && members[v]); };
+  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> dist(n, none);
+  std::vector<node_id> queue, touched;
+  std::uint32_t d = 0;
+  for (node_id s = 0; s < n; ++s) {
+    if (!in(s)) continue;
+    for (node_id v : touched) dist[v] = none;
+    touched.assign(1, s);
+    queue.assign(1, s);
+    dist[s] = 0;
+    for (std::size_t i = 0; i < queue.size(); ++i)
+      for (node_id u : g.neighbours(queue[i]))
+        if (in(u) && dist[u] == none) {
+          dist[u] = dist[queue[i]] + 1;
+          d = std::max(d, dist[u]);
+          queue.push_back(u);
+          touched.push_back(u);
+        }
+  }
+  return d;
+}
+
 /// Connected components: comp[v] in 0..k-1, numbered by smallest member. Returns k.
 inline std::size_t connected_components(const graph& g, std::vector<std::uint32_t>& comp) {
   const std::size_t n = g.num_nodes();
