@@ -59,10 +59,8 @@ struct no_tie_resolution {
     std::vector<effect<message>> out;
     context<message> sub(ctx.self(), out);
     real.on_message(s, from, m, sub);
-    for (const auto& e : out) {
-      if (e.kind == effect_kind::broadcast) ctx.broadcast(e.msg);
-      else if (e.kind == effect_kind::send && e.msg.what != claim_message::kind::tie) ctx.send(e.to, e.msg);
-    }
+    std::erase_if(out, [](const effect<message>& e) { return e.kind == effect_kind::send && e.msg.what == claim_message::kind::tie; });
+    forward_effects(out, ctx, [](const message& x) { return x; });
   }
 };
 }  // namespace

@@ -139,17 +139,7 @@ private:
     std::vector<effect<election_message>> out;
     context<election_message> sub(ctx.self(), out);
     handler(sub);
-    for (const auto& e : out) {
-      switch (e.kind) {
-        case effect_kind::broadcast: ctx.broadcast({message::kind::election, e.msg, {}}); break;
-        case effect_kind::send: ctx.send(e.to, {message::kind::election, e.msg, {}}); break;
-        case effect_kind::set_timer: ctx.set_timer(e.timer, e.value); break;
-        case effect_kind::cancel_timer: ctx.cancel_timer(e.timer); break;
-        case effect_kind::actuate_on: ctx.actuate_on(e.freq, e.value); break;
-        case effect_kind::actuate_off: ctx.actuate_off(e.freq); break;
-        case effect_kind::report: ctx.report(e.key, e.value); break;
-      }
-    }
+    forward_effects(out, ctx, [](const election_message& m) { return message{message::kind::election, m, {}}; });
     if (before == no_node && s.election.leader != no_node) detail::activate_hop_count(s.map, s.election.leader, ctx, wrap_hop);
   }
 

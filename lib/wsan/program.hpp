@@ -71,6 +71,23 @@ private:
   std::vector<effect<Msg>>* out_;
 };
 
+/// Program composition: replays the effects a sub-program recorded in its own outbox on the outer
+/// context, its messages mapped by `wrap` (e.g. into the outer program's message variant).
+template <class SubMsg, class Msg, class Wrap>
+void forward_effects(const std::vector<effect<SubMsg>>& out, context<Msg>& ctx, Wrap wrap) {
+  for (const auto& e : out) {
+    switch (e.kind) {
+      case effect_kind::broadcast: ctx.broadcast(wrap(e.msg)); break;
+      case effect_kind::send: ctx.send(e.to, wrap(e.msg)); break;
+      case effect_kind::set_timer: ctx.set_timer(e.timer, e.value); break;
+      case effect_kind::cancel_timer: ctx.cancel_timer(e.timer); break;
+      case effect_kind::actuate_on: ctx.actuate_on(e.freq, e.value); break;
+      case effect_kind::actuate_off: ctx.actuate_off(e.freq); break;
+      case effect_kind::report: ctx.report(e.key, e.value); break;
+    }
+  }
+}
+
 /// Values the explorer can fingerprint: equality plus an ADL `hash_value(const T&) -> uint64`.
 template <class T>
 concept hashable_value = std::equality_comparable<T> && std::copyable<T> && requires(const T& t) {
