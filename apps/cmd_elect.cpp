@@ -45,8 +45,7 @@ int run_elect(const elect_args& a) {
   if (!(a.skew >= 0) || !(a.skew < 1e9)) throw usage_error("--skew: expected a finite value >= 0");
   scenario_options so;
   so.require_targets = !a.all;
-  const scenario sc = load_scenario(a.scenario, so);
-  for (const auto& warn : sc.warnings) std::cerr << "wsan: warning: " << warn << "\n";
+  const scenario sc = load_scenario_warning(a.scenario, so);
   const world& w = sc.w;
   const std::size_t n = w.num_nodes();
   std::vector<char> member(n, a.all ? 1 : 0);

@@ -126,8 +126,7 @@ scenario load(const std::string& file, bool strict) {
   scenario_options so;
   so.strict = strict;
   so.require_targets = true;
-  scenario sc = load_scenario(file, so);
-  for (const auto& warn : sc.warnings) std::cerr << "wsan: warning: " << warn << "\n";
+  scenario sc = load_scenario_warning(file, so);
   return sc;
 }
 

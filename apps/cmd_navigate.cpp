@@ -29,12 +29,9 @@ int run_navigate(const navigate_args& a) {
   if (a.loss != 0 && a.driver != "async") throw usage_error("--loss needs --driver async (the rounds driver is lossless)");
   scenario_options so;
   so.require_targets = true;
-  const scenario sc = load_scenario(a.scenario, so);
-  for (const auto& warn : sc.warnings) std::cerr << "wsan: warning: " << warn << "\n";
+  const scenario sc = load_scenario_warning(a.scenario, so);
   const world& w = sc.w;
-  if (w.positions.empty()) throw usage_error("navigate: the scenario has no node positions (graph-only scenarios cannot be navigated)");
-  if (w.ugvs.empty()) throw usage_error("navigate: the scenario has no UGV");
-  if (a.ugv >= w.ugvs.size()) throw usage_error("--ugv: the scenario has " + std::to_string(w.ugvs.size()) + " UGVs");
+  require_positions_and_ugv(w, a.ugv, "navigate");
   mission_options o;
   o.ring = {a.listeners, a.ring_radius > 0 ? a.ring_radius : w.rc / 20, a.tolerance};
   o.step = a.step > 0 ? a.step : o.ring.radius;

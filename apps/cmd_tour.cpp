@@ -20,12 +20,9 @@ int run_tour(const tour_args& a) {
   if (!(a.p >= 0) || !(a.q >= 0)) throw usage_error("--P and --Q must be >= 0");
   scenario_options so;
   so.require_targets = true;
-  const scenario sc = load_scenario(a.scenario, so);
-  for (const auto& warn : sc.warnings) std::cerr << "wsan: warning: " << warn << "\n";
+  const scenario sc = load_scenario_warning(a.scenario, so);
   const world& w = sc.w;
-  if (w.positions.empty()) throw usage_error("tour: the scenario has no node positions");
-  if (w.ugvs.empty()) throw usage_error("tour: the scenario has no UGV");
-  if (a.ugv >= w.ugvs.size()) throw usage_error("--ugv: the scenario has " + std::to_string(w.ugvs.size()) + " UGVs");
+  require_positions_and_ugv(w, a.ugv, "tour");
   if (m == tour_method::exact && w.targets.size() > 16) throw usage_error("--method exact: at most 16 targets, the scenario has " + std::to_string(w.targets.size()));
   const auto& u = w.ugvs[a.ugv];
   // The UGV's start node: the nearest alive node (it asks that node for its hop map).

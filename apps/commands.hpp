@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wsan/run/event_sim.hpp"  // delay_model
+#include "wsan/scenario.hpp"
 
 namespace wsan::cli {
 
@@ -17,6 +18,12 @@ struct usage_error : std::runtime_error {
 
 /// "fixed:1", "uniform:0.5,1.5", "exponential:1" (or "exp:1"); throws usage_error.
 delay_model parse_delay(const std::string& s);
+
+/// load_scenario, with its warnings printed to stderr as "wsan: warning: ...".
+scenario load_scenario_warning(const std::string& path, const scenario_options& so);
+/// For commands that move a UGV in space: the scenario has node positions and a UGV number `ugv`
+/// (usage_error naming `command` otherwise).
+void require_positions_and_ugv(const world& w, std::size_t ugv, const std::string& command);
 
 struct explore_args {
   std::string program = "levels", scenario, semantics = "unordered", search = "bfs", reduction = "none", counterexample;

@@ -44,6 +44,17 @@ delay_model parse_delay(const std::string& s) {
   try { d.validate(); } catch (const std::invalid_argument& e) { throw usage_error(std::string("--delay: ") + e.what()); }
   return d;
 }
+scenario load_scenario_warning(const std::string& path, const scenario_options& so) {
+  scenario sc = load_scenario(path, so);
+  for (const auto& w : sc.warnings) std::cerr << "wsan: warning: " << w << "\n";
+  return sc;
+}
+
+void require_positions_and_ugv(const world& w, std::size_t ugv, const std::string& command) {
+  if (w.positions.empty()) throw usage_error(command + ": the scenario has no node positions (graph-only scenarios cannot be navigated)");
+  if (w.ugvs.empty()) throw usage_error(command + ": the scenario has no UGV");
+  if (ugv >= w.ugvs.size()) throw usage_error("--ugv: the scenario has " + std::to_string(w.ugvs.size()) + " UGVs");
+}
 }  // namespace wsan::cli
 
 namespace {
@@ -138,8 +149,7 @@ int run_levels(const levels_args& a) {
   scenario_options opt;
   opt.strict = a.strict;
   opt.require_targets = true;
-  const scenario sc = load_scenario(a.scenario, opt);
-  for (const auto& w : sc.warnings) std::cerr << "wsan: warning: " << w << "\n";
+  const scenario sc = cli::load_scenario_warning(a.scenario, opt);
   const world& w = sc.w;
   const std::size_t n = w.num_nodes();
   const auto reference = centralized_levels(w.comm, w.targets, w.dead);
