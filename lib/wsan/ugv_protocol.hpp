@@ -167,7 +167,6 @@ public:
     failure why = failure::none;
     std::uint32_t retries = 0, phases = 0, backtracks = 0;
     std::uint32_t stalls = 0;          ///< consecutive phases that allowed no level progress
-    frequency expected = 0;            ///< bit mask of the frequencies the triplet should sound on
     node_id a = no_node, b = no_node, c = no_node;
     level b_level = unreached;
     bool heard_any = false;            ///< some node answered at this spot (no_reply vs no_lower_level_node)
@@ -263,7 +262,8 @@ private:
     // A triplet that lost an actuator may stop short of B's lower neighbours: then a node of B's own
     // level (not B) is accepted next, as §7 allows ("at least one active node should not have a higher
     // level than node B"), at most max_retries times in a row so that the mission cannot circle.
-    const bool incomplete = (s.heard & s.expected) != s.expected;
+    const unsigned expected = (s.a != no_node ? 1u : 0u) | 2u | (s.c != no_node ? 4u : 0u);  // f_0 A, f_1 B, f_2 C
+    const bool incomplete = (s.heard & expected) != expected;
     if (incomplete && s.stalls < o_.max_retries) {
       ++s.stalls;
       s.here = spot{s.b_level + 1, {s.b}};
@@ -319,7 +319,6 @@ private:
         if (s.phase == ugv_phase::awaiting_triplet && m.round == s.round && from == s.b) {
           ctx.cancel_timer(triplet_timer);
           s.a = m.a, s.c = m.c;
-          s.expected = frequency((m.a != no_node ? 1 : 0) | 2 | (m.c != no_node ? 4 : 0));
           s.phase = ugv_phase::navigating;
           s.retries = 0;
           ++s.phases;
@@ -527,7 +526,7 @@ inline std::uint64_t hash_value(const distributed_navigation::state& s) {
   h = hash_mix(h, (std::uint64_t(s.round) << 32) | s.retries);
   h = hash_mix(h, (std::uint64_t(s.off_round) << 32) | s.on_round);
   h = hash_mix(h, (std::uint64_t(s.query_retries) << 32) | s.ack_retries);
-  h = hash_mix(h, (std::uint64_t(s.stalls) << 16) | (std::uint64_t(s.expected) << 8) | s.heard);
+  h = hash_mix(h, (std::uint64_t(s.stalls) << 16) | s.heard);
   for (node_id v : s.unacked) h = hash_mix(h, v ^ 0xACull);
   h = hash_mix(h, (std::uint64_t(s.phases) << 32) | s.backtracks);
   h = hash_mix(h, (std::uint64_t(s.a) << 32) | s.b);
