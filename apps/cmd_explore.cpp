@@ -30,7 +30,9 @@ explore_options to_options(const explore_args& a) {
   else throw usage_error("--search: expected bfs or dfs, got \"" + a.search + "\"");
   if (a.reduction == "none") o.reduction = explore_reduction::none;
   else if (a.reduction == "noop") o.reduction = explore_reduction::noop;
-  else throw usage_error("--reduction: expected none or noop, got \"" + a.reduction + "\" (sleep sets and DPOR are not implemented yet)");
+  else if (a.reduction == "tick-order") o.reduction = explore_reduction::tick_order;
+  else throw usage_error("--reduction: expected none, noop or tick-order, got \"" + a.reduction + "\" (sleep sets and DPOR are not implemented yet)");
+  if (o.reduction == explore_reduction::tick_order && !a.timed) throw usage_error("--reduction tick-order needs --timed");
   if (a.max_states == 0) throw usage_error("--max-states must be >= 1");
   if (!(a.max_seconds > 0)) throw usage_error("--max-seconds must be > 0");
   if (a.timed && a.delta == 0) throw usage_error("--delta must be >= 1");

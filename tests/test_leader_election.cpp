@@ -50,8 +50,11 @@ x_t::property lemma_4_2(std::size_t n) {
 struct sweep {
   std::size_t cases = 0, violated = 0, states = 0;
   std::string first;
+  std::vector<std::vector<std::uint64_t>> quiescent;  ///< per case, its quiescent fingerprints
+  std::vector<explore_verdict> verdicts;
 };
-sweep timed_sweep(std::size_t n, std::uint32_t delta, double hop_time, double max_skew = 0, int d_max_error = 0) {
+sweep timed_sweep(std::size_t n, std::uint32_t delta, double hop_time, double max_skew = 0, int d_max_error = 0,
+                  explore_reduction reduction = explore_reduction::none) {
   sweep out;
   for (const auto& g : connected_labelled_graphs(n)) {
     election_options o;
@@ -61,8 +64,10 @@ sweep timed_sweep(std::size_t n, std::uint32_t delta, double hop_time, double ma
     std::vector<double> skew(n, 0.0);
     skew[n - 1] = max_skew;  // the highest id detects the event last
     const leader_election p(std::vector<char>(n, 1), o, skew);
-    const auto r = x_t(g, p, {.max_states = 2'000'000, .timed = true, .delta = delta}).run({lemma_4_2(n)});
+    const auto r = x_t(g, p, {.reduction = reduction, .max_states = 2'000'000, .timed = true, .delta = delta}).run({lemma_4_2(n)});
     ++out.cases;
+    out.quiescent.push_back(r.quiescent_fingerprints);
+    out.verdicts.push_back(r.verdict);
     out.states += r.states;
     EXPECT_NE(r.verdict, explore_verdict::bound);
     if (r.verdict == explore_verdict::violated && out.violated++ == 0) {
@@ -157,9 +162,56 @@ TEST(Algorithm6Explorer, TheHighestIdMayDetectTheEventAtMostHopTimeMinusDeltaLat
   }
 }
 
-// 728 labelled graphs on 5 nodes, 10 497 725 states, none violated (Δ = 1, hop_time = 2); about a minute.
-TEST(Algorithm6Explorer, DISABLED_EveryLabelledGraphOnFiveNodes) {
-  const auto s = timed_sweep(5, 1, 2.0);
-  std::cout << "[ explorer ] n=5: " << s.cases << " labelled graphs, " << s.states << " states, " << s.violated << " violated\n";
+// The tick-order reduction keeps every verdict and every reachable quiescent state, on every labelled
+// graph up to 4 nodes, with and without the timing premise, skew and an underestimated diameter (the
+// verdicts differ between these settings, so a reduction that lost runs would show here).
+TEST(Algorithm6Explorer, TickOrderReductionKeepsVerdictsAndQuiescentStates) {
+  struct setting { std::size_t n; std::uint32_t delta; double hop, skew; int d_err; };
+  for (const setting c : {setting{3, 1, 2.0, 0, 0}, setting{4, 1, 2.0, 0, 0}, setting{4, 1, 1.0, 0, 0}, setting{4, 2, 3.0, 0, 0},
+                          setting{3, 2, 2.0, 0, 0}, setting{4, 1, 3.0, 1, 0}, setting{4, 1, 2.0, 1, 0}, setting{4, 1, 2.0, 0, -1}}) {
+    const auto full = timed_sweep(c.n, c.delta, c.hop, c.skew, c.d_err);
+    const auto red = timed_sweep(c.n, c.delta, c.hop, c.skew, c.d_err, explore_reduction::tick_order);
+    std::cout << "[ explorer ] n=" << c.n << " delta=" << c.delta << " hop_time=" << c.hop << " skew=" << c.skew << " d_max_error=" << c.d_err
+              << ": " << full.states << " states without, " << red.states << " with tick-order (" << full.violated << " violated)\n";
+    EXPECT_EQ(full.verdicts, red.verdicts);
+    EXPECT_EQ(full.quiescent, red.quiescent);
+    EXPECT_LE(red.states, full.states);
+  }
+}
+
+TEST(Algorithm6Explorer, TickOrderRefusesWhatItDoesNotPreserve) {
+  const auto g = path_graph(3);
+  const leader_election p(std::vector<char>(3, 1), {.hop_time = 2, .d_max = 2, .initial_delay = 1});
+  EXPECT_THROW(x_t(g, p, {.reduction = explore_reduction::tick_order}), std::invalid_argument);  // untimed
+  const x_t x(g, p, {.reduction = explore_reduction::tick_order, .timed = true});
+  const auto global = x_t::property::always("at most one leader", [](const global_state<leader_election>& s) {
+    std::size_t self_leaders = 0;
+    for (node_id v = 0; v < s.nodes.size(); ++v) self_leaders += s.nodes[v].leader == v;
+    return self_leaders <= 1;
+  });
+  EXPECT_THROW(x.run({global}), std::invalid_argument);
+  EXPECT_THROW(x.run({x_t::property::sometimes("a leader", [](const auto&) { return true; })}), std::invalid_argument);
+  auto local = x_t::property::always("leader ids are nodes", [](const global_state<leader_election>& s) {
+    return std::all_of(s.nodes.begin(), s.nodes.end(), [&](const auto& st) { return st.leader == no_node || st.leader < s.nodes.size(); });
+  });
+  local.node_local = true;
+  EXPECT_EQ(x.run({local, lemma_4_2(3)}).verdict, explore_verdict::holds);
+}
+
+// 728 labelled graphs on 5 nodes, 10 497 725 states without reduction (about a minute), none violated
+// (Δ = 1, hop_time = 2); with tick-order the same verdicts in a fraction of the states.
+TEST(Algorithm6Explorer, EveryLabelledGraphOnFiveNodes) {
+  const auto s = timed_sweep(5, 1, 2.0, 0, 0, explore_reduction::tick_order);
+  std::cout << "[ explorer ] n=5 (tick-order): " << s.cases << " labelled graphs, " << s.states << " states, " << s.violated << " violated\n";
+  EXPECT_EQ(s.cases, 728u);
+  EXPECT_EQ(s.violated, 0u) << s.first;
+}
+
+// 26 704 labelled graphs on 6 nodes (every connected graph with every id order), Δ = 1, hop_time = 2,
+// tick-order reduction. Minutes; run by `wsan prove`'s full campaign and by hand.
+TEST(Algorithm6Explorer, DISABLED_EveryLabelledGraphOnSixNodes) {
+  const auto s = timed_sweep(6, 1, 2.0, 0, 0, explore_reduction::tick_order);
+  std::cout << "[ explorer ] n=6 (tick-order): " << s.cases << " labelled graphs, " << s.states << " states, " << s.violated << " violated\n";
+  EXPECT_EQ(s.cases, 26704u);
   EXPECT_EQ(s.violated, 0u) << s.first;
 }

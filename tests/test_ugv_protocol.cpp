@@ -371,6 +371,29 @@ TEST(Algorithm5Explorer, TimedWaitsAboveTwoDeltaGiveTheSynchronousChoice) {
   }
 }
 
+// The tick-order reduction on a second program (actuators, a mobile node's timers, ties): the same
+// verdicts and the same quiescent states as the full timed search, for the safe waits and the too-short one.
+TEST(Algorithm5Explorer, TickOrderReductionKeepsVerdictsAndQuiescentStates) {
+  const strip s;
+  protocol_options po;
+  po.max_retries = 1;
+  po.reply_wait = po.query_wait = 3;
+  po.triplet_wait = 4 + po.query_wait + 1;
+  protocol_options tight = po;
+  tight.reply_wait = 2;
+  for (const auto& o : {po, tight}) {
+    const prog_t p(s.net, s.lv, s.ugv, o);
+    const auto full = x_t(s.with_ugv, p, {.max_states = 5'000'000, .timed = true, .delta = 1}).run({synchronous_choice()});
+    const auto red = x_t(s.with_ugv, p, {.reduction = explore_reduction::tick_order, .max_states = 5'000'000, .timed = true, .delta = 1})
+                         .run({synchronous_choice()});
+    std::cout << "[ explorer ] reply_wait=" << o.reply_wait << ": " << full.states << " states without, " << red.states << " with tick-order, verdict "
+              << to_string(full.verdict) << "\n";
+    EXPECT_EQ(full.verdict, red.verdict);
+    EXPECT_EQ(full.quiescent_fingerprints, red.quiescent_fingerprints);
+    EXPECT_LE(red.states, full.states);
+  }
+}
+
 TEST(Algorithm5Explorer, LossNeverDeadlocksButALostSwitchOffLeavesStaleActuators) {
   const triangle s;
   protocol_options po;

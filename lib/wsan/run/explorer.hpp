@@ -61,7 +61,16 @@ enum class explore_verdict { holds, violated, bound };
 /// the receiver. Programs declare this with `static constexpr bool ignored_messages_stay_ignored = true`;
 /// tests compare both reductions on many networks. Such a delivery removes a copy and adds none, so it
 /// closes no cycle (the cycle proviso holds).
-enum class explore_reduction { none, noop };
+/// `tick_order` (timed mode only): within one tick, the events of different nodes are taken in node
+/// order — every event of node v before any of node w > v (a cursor in the state; a tick resets it). It is
+/// a persistent-set reduction: in timed mode an event of one node cannot enable or disable an event of
+/// another node in the same tick (copies it sends are delivered at least one tick later, timers it sets
+/// fire at least one tick later), so every interleaving of a tick equals its node-sorted version, node by
+/// node. Exact for `at_quiescence` properties, for `always` properties declared `node_local` (a
+/// conjunction of per-node predicates: each node passes through the same local states) and for message
+/// counts; `sometimes` properties and other `always` properties are refused. Every order of the events of
+/// one node in one tick, and every choice of delay, is still explored.
+enum class explore_reduction { none, noop, tick_order };
 
 template <class P>
 concept declares_ignored_messages_stay_ignored = requires { requires P::ignored_messages_stay_ignored; };
@@ -74,7 +83,9 @@ concept declares_symmetric = requires(const P& p, node_id v) {
 
 inline const char* to_string(network_semantics s) { return s == network_semantics::fifo ? "fifo" : "unordered"; }
 inline const char* to_string(search_order s) { return s == search_order::dfs ? "dfs" : "bfs"; }
-inline const char* to_string(explore_reduction r) { return r == explore_reduction::noop ? "noop" : "none"; }
+inline const char* to_string(explore_reduction r) {
+  return r == explore_reduction::noop ? "noop" : r == explore_reduction::tick_order ? "tick-order" : "none";
+}
 inline const char* to_string(explore_verdict v) {
   return v == explore_verdict::holds ? "holds" : v == explore_verdict::violated ? "violated" : "bound";
 }
@@ -152,6 +163,7 @@ struct global_state {
   std::vector<pending_timer> timers;                        ///< pending, sorted
   std::vector<std::pair<node_id, frequency>> actuators;     ///< active, sorted (amplitude not tracked)
   std::uint32_t crashes = 0, duplicates = 0, drops = 0;
+  node_id cursor = 0;  ///< reduction tick_order: the lowest node that may still act in this tick
 
   bool quiescent() const { return msgs.empty() && timers.empty(); }
 };
@@ -164,6 +176,9 @@ struct explore_property {
   std::function<bool(const global_state<P>&)> holds;
   /// Set when `holds` reads the in-flight copies: such properties are not preserved by reductions.
   bool reads_messages = false;
+  /// Set when `holds` is a conjunction of per-node predicates (needed by reduction tick_order for
+  /// `always` properties).
+  bool node_local = false;
 
   static explore_property always(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::always, std::move(n), std::move(f)}; }
   static explore_property at_quiescence(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::at_quiescence, std::move(n), std::move(f)}; }
@@ -202,6 +217,10 @@ public:
     if (opt_.reduction == explore_reduction::noop && opt_.max_duplicates > 0)
       throw std::invalid_argument("explorer: reduction noop cannot be combined with duplicates (a skipped copy could be duplicated)");
     if (opt_.timed && opt_.delta == 0) throw std::invalid_argument("explorer: timed mode needs delta >= 1");
+    if (opt_.reduction == explore_reduction::tick_order && !opt_.timed)
+      throw std::invalid_argument("explorer: reduction tick-order needs timed mode (untimed, events of one node can enable events of another at once)");
+    if (opt_.reduction == explore_reduction::tick_order && opt_.symmetry)
+      throw std::invalid_argument("explorer: reduction tick-order cannot be combined with symmetry reduction (the cursor names a node)");
     if (opt_.symmetry) {
       if constexpr (declares_symmetric<P>) {
         if (g.num_nodes() > 9) throw std::invalid_argument("explorer: symmetry reduction computes automorphisms by brute force: at most 9 nodes");
@@ -224,6 +243,19 @@ public:
   /// The actions explored from s: all enabled ones, or one no-op delivery under reduction `noop`.
   std::vector<action> expand(const gstate& s) const {
     auto all = actions(s);
+    if (opt_.reduction == explore_reduction::tick_order) {
+      // Nodes the cursor would skip must have no event due in this tick (else the run is not sorted).
+      std::vector<char> urgent(s.nodes.size(), 0);
+      for (const auto& m : s.msgs)
+        if (m.age >= opt_.delta) urgent[m.to] = 1;
+      for (const auto& tm : s.timers)
+        if (tm.remaining == 0) urgent[tm.node] = 1;
+      node_id first_urgent = node_id(s.nodes.size());
+      for (node_id v = s.cursor; v < s.nodes.size(); ++v)
+        if (urgent[v]) { first_urgent = v; break; }
+      std::erase_if(all, [&](const action& a) { return a.what != action::kind::tick && (a.to < s.cursor || a.to > first_urgent); });
+      return all;
+    }
     if (opt_.reduction != explore_reduction::noop) return all;
     for (const auto& a : all) {
       if (a.what != action::kind::deliver) continue;
@@ -351,6 +383,7 @@ public:
         break;
       }
     }
+    if (opt_.reduction == explore_reduction::tick_order) t.cursor = a.what == K::tick || t.quiescent() ? 0 : a.to;  // quiescent: nothing left to order
     canonicalise(t);
     if (sent) *sent = messages_sent_ - before;
     return t;
@@ -379,6 +412,10 @@ public:
       for (const auto& pr : props)
         if (pr.reads_messages)
           throw std::invalid_argument("explorer: property \"" + pr.name + "\" reads in-flight messages, which reductions do not preserve");
+    if (opt_.reduction == explore_reduction::tick_order)
+      for (const auto& pr : props)
+        if (pr.when == property::kind::sometimes || (pr.when == property::kind::always && !pr.node_local))
+          throw std::invalid_argument("explorer: reduction tick-order preserves at-quiescence properties and node-local invariants only; \"" + pr.name + "\" is neither");
     return opt_.search == search_order::dfs ? run_dfs(props) : run_bfs(props);
   }
 
@@ -427,6 +464,7 @@ private:
     for (const auto& [v, f] : s.actuators) add(4, name(v), f);
     add(5, s.crashes, s.duplicates);
     if (opt_.lossy && opt_.max_drops != ~0u) add(6, s.drops, 0);  // only a bounded count tells states apart
+    if (s.cursor != 0) add(7, name(s.cursor), 0);
     return {a, b};
   }
 
