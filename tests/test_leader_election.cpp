@@ -205,11 +205,14 @@ TEST(Algorithm6Explorer, EveryLabelledGraphOnFiveNodes) {
   std::cout << "[ explorer ] n=5 (tick-order): " << s.cases << " labelled graphs, " << s.states << " states, " << s.violated << " violated\n";
   EXPECT_EQ(s.cases, 728u);
   EXPECT_EQ(s.violated, 0u) << s.first;
+  const auto tie = timed_sweep(5, 1, 1.0, 0, 0, explore_reduction::tick_order);  // a hop as long as T_p + T_t
+  std::cout << "[ explorer ] n=5 hop_time=delta (tick-order): " << tie.violated << " of " << tie.cases << " violated, e.g. " << tie.first << "\n";
+  EXPECT_GT(tie.violated, 0u);
 }
 
 // 26 704 labelled graphs on 6 nodes (every connected graph with every id order), Δ = 1, hop_time = 2,
-// tick-order reduction. Minutes; run by `wsan prove`'s full campaign and by hand.
-TEST(Algorithm6Explorer, DISABLED_EveryLabelledGraphOnSixNodes) {
+// tick-order reduction: 3 615 706 states, a few seconds.
+TEST(Algorithm6Explorer, EveryLabelledGraphOnSixNodes) {
   const auto s = timed_sweep(6, 1, 2.0, 0, 0, explore_reduction::tick_order);
   std::cout << "[ explorer ] n=6 (tick-order): " << s.cases << " labelled graphs, " << s.states << " states, " << s.violated << " violated\n";
   EXPECT_EQ(s.cases, 26704u);
