@@ -54,7 +54,7 @@ struct sweep {
   std::vector<explore_verdict> verdicts;
 };
 sweep timed_sweep(std::size_t n, std::uint32_t delta, double hop_time, double max_skew = 0, int d_max_error = 0,
-                  explore_reduction reduction = explore_reduction::none) {
+                  explore_reduction reduction = explore_reduction::none, node_id late = no_node) {
   sweep out;
   for (const auto& g : connected_labelled_graphs(n)) {
     election_options o;
@@ -62,7 +62,7 @@ sweep timed_sweep(std::size_t n, std::uint32_t delta, double hop_time, double ma
     o.d_max = std::uint32_t(std::max(1, int(hop_diameter(g)) + d_max_error));
     o.initial_delay = 1;
     std::vector<double> skew(n, 0.0);
-    skew[n - 1] = max_skew;  // the highest id detects the event last
+    skew[late == no_node ? n - 1 : late] = max_skew;  // by default the highest id detects the event last
     const leader_election p(std::vector<char>(n, 1), o, skew);
     const auto r = x_t(g, p, {.reduction = reduction, .max_states = 2'000'000, .timed = true, .delta = delta}).run({lemma_4_2(n)});
     ++out.cases;
@@ -160,6 +160,17 @@ TEST(Algorithm6Explorer, TheHighestIdMayDetectTheEventAtMostHopTimeMinusDeltaLat
       else EXPECT_GT(violated, 0u);
     }
   }
+}
+
+// A late member that is not the highest id: its own start only delays its alarms, and the highest id's
+// pass reaches it before its decisive alarm; the explorer finds no bound on such a skew in this range.
+TEST(Algorithm6Explorer, ALateMemberOtherThanTheHighestIdIsTolerated) {
+  for (node_id late : {0u, 1u, 2u})
+    for (double skew : {1.0, 2.0, 4.0, 8.0, 16.0}) {
+      const auto s = timed_sweep(4, 1, 2.0, skew, 0, explore_reduction::tick_order, late);
+      std::cout << "[ explorer ] n=4 delta=1 hop_time=2, node " << late << " late by " << skew << ": " << s.violated << " of " << s.cases << " violated\n";
+      EXPECT_EQ(s.violated, 0u) << s.first;
+    }
 }
 
 // The tick-order reduction keeps every verdict and every reachable quiescent state, on every labelled
