@@ -34,6 +34,11 @@ if(NOT PROJECT_IS_TOP_LEVEL)
   return()
 endif()
 
+# --- the comparison baselines (header-only, baselines/include; not installed with the library) ---
+add_library(wsan_baselines INTERFACE)
+target_include_directories(wsan_baselines INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/baselines/include)
+target_link_libraries(wsan_baselines INTERFACE wsan)
+
 # --- wsan's own targets: warnings, sanitizers ---
 add_library(wsan_project_options INTERFACE)
 target_compile_options(wsan_project_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

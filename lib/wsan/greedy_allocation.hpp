@@ -1,6 +1,7 @@
 // wsan/greedy_allocation.hpp — Algorithm 8: WSAN-aided greedy task allocation (dissertation §4.2.3), the
-// claiming protocol between UGV programs and node programs, for one allocation round (UGVs at their
-// start nodes; travel and the claims after a task is served are the next step of issue #5).
+// claiming protocol between UGV programs and node programs, for one allocation round with the UGVs at
+// their current nodes. wsan/allocation_mission.hpp runs one round at the start and one after every
+// served task, with the UGVs travelling in between.
 //
 // The network: nodes 0..n-1 with their hop maps (Algorithm 7's map_t, local knowledge), and UGVs
 // n..n+N-1, each an extra vertex attached to the node it sits next to. A task is named by its cluster's
@@ -8,7 +9,8 @@
 // Protocol, as specified here where the pseudo-code is loose:
 // - A UGV's distance to task T is its node's map_t[T] + 1. It claims the task with the least distance
 //   (ties: the lower task id) among those it does not know to be taken by a better claim, and broadcasts
-//   claim(T, ugv, h).
+//   claim(T, ugv, h). A UGV already travelling to a task (`prefer`) claims that task first, with its
+//   remaining distance: it keeps its task unless a nearer UGV takes it.
 // - A node keeps map_c[T] = the best claim heard (lower h wins). A better claim is stored and
 //   rebroadcast (a flood). An equal-distance claim by another UGV is a tie: the node keeps what it had
 //   and forwards the tie downhill along map_t[T] (to its lowest-id neighbour nearer T; a node that knows a
@@ -66,9 +68,12 @@ public:
   };
 
   /// maps[v]: node v's map_t (nodes 0..n-1); ugv_node[i]: the node UGV n+i sits next to; tasks: the ids.
-  greedy_allocation(std::vector<hop_map> maps, std::vector<node_id> ugv_node, std::vector<task_id> tasks, const graph& network)
-      : maps_(std::move(maps)), ugv_node_(std::move(ugv_node)), tasks_(std::move(tasks)), g_(&network) {
+  /// prefer[i] (optional): the task UGV n+i is travelling to, claimed first (no_node: none).
+  greedy_allocation(std::vector<hop_map> maps, std::vector<node_id> ugv_node, std::vector<task_id> tasks, const graph& network,
+                    std::vector<task_id> prefer = {})
+      : maps_(std::move(maps)), ugv_node_(std::move(ugv_node)), tasks_(std::move(tasks)), prefer_(std::move(prefer)), g_(&network) {
     if (maps_.size() != network.num_nodes()) throw std::invalid_argument("greedy allocation: one hop map per network node expected");
+    if (!prefer_.empty() && prefer_.size() != ugv_node_.size()) throw std::invalid_argument("greedy allocation: one preferred task (or none) per UGV expected");
     for (node_id v : ugv_node_)
       if (v >= network.num_nodes()) throw std::invalid_argument("greedy allocation: a UGV sits next to node " + std::to_string(v) + ", not in the network");
   }
@@ -130,16 +135,19 @@ private:
     return l == unreached ? unreached : l + 1;
   }
 
-  /// Claim the nearest task not taken by a better (or decided equal) claim; idle when there is none.
+  /// Claim the preferred task if it is not taken by a better claim, else the nearest task not taken by
+  /// a better (or decided equal) claim; idle when there is none.
   void choose(state& s, context<message>& ctx) const {
     const node_id me = ctx.self();
     task_id best = no_node;
     level bh = unreached;
+    const task_id pref = prefer_.empty() ? no_node : prefer_[me - maps_.size()];
     for (task_id t : tasks_) {
       const level h = distance_to(me, t);
       if (h == unreached) continue;
       const claim* c = find(s, t);
       if (c && c->ugv != me && (c->h < h || (c->h == h && c->decided && c->ugv != me))) continue;
+      if (t == pref) { best = t, bh = h; break; }
       if (h < bh || (h == bh && t < best)) best = t, bh = h;
     }
     s.target = best;
@@ -170,6 +178,7 @@ private:
   std::vector<hop_map> maps_;
   std::vector<node_id> ugv_node_;
   std::vector<task_id> tasks_;
+  std::vector<task_id> prefer_;
   const graph* g_;
 };
 
