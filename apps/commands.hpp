@@ -68,6 +68,15 @@ struct tour_args {
 /// Exit code 0 when every target was visited, 4 otherwise (the printed Algorithm 9 can forget some).
 int run_tour(const tour_args& a);
 
+struct allocate_args {
+  std::string scenario, method = "greedy", travel = "hops", driver = "rounds", delay = "uniform:0.5,1.5", metric = "euclidean", trace;
+  std::size_t population = 80, generations = 2000;
+  double speed = 1;
+  std::uint64_t seed = 1;
+};
+/// Exit code 0 when every task was served, 4 otherwise (reason printed).
+int run_allocate(const allocate_args& a);
+
 struct navigate_args {
   std::string scenario, control = "centralized", assist = "common", trace, triplets, driver = "async";
   unsigned actuators = 3, listeners = 8, retries = 3;

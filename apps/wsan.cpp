@@ -70,7 +70,7 @@ struct deploy_args {
   std::string layout = "uniform", out;
   std::size_t targets = 1, ugvs = 0;
   std::uint64_t seed = 1;
-  bool connected = false;
+  bool connected = false, ugvs_together = false;
 };
 
 int run_deploy(const deploy_args& a) {
@@ -117,6 +117,7 @@ int run_deploy(const deploy_args& a) {
         point q = base + rad * point(std::cos(ang), std::sin(ang));
         if (w.field.contains(q)) { p = q; break; }
       }
+      if (a.ugvs_together && u > 0) p = w.ugvs[0].position;
       w.ugvs.push_back({"u" + std::to_string(u + 1), p, 0, no_node});
     }
   }
@@ -224,6 +225,7 @@ int main(int argc, char** argv) {
   deploy->add_flag("--connected", da.connected, "Uniform layout: redraw (up to 1000 times) until the unit-disk graph is connected");
   deploy->add_option("--targets", da.targets, "Number of random target (level-0) nodes")->capture_default_str();
   deploy->add_option("--ugvs", da.ugvs, "Number of UGVs, each placed near a node connected to a target")->capture_default_str();
+  deploy->add_flag("--ugvs-together", da.ugvs_together, "Every UGV starts where the first one does (the setting of Fig. 7.8)");
   deploy->add_option("--seed", da.seed, "Random seed")->capture_default_str();
   deploy->add_option("--out", da.out, "Scenario file to write (JSON)")->required();
 
@@ -291,6 +293,21 @@ int main(int argc, char** argv) {
   elect->add_option("--seed", ela.seed, "Seed of the skews and the asynchronous driver")->capture_default_str();
   elect->add_flag("--hop-count", ela.hop_count, "Then run Algorithm 7 and check every node's map against BFS");
 
+  cli::allocate_args aa;
+  auto* allocate = app.add_subcommand("allocate", "Many UGVs serving a scenario's targets: Algorithm 8 (greedy), the simple allocation, the genetic allocator or the exact optimum");
+  allocate->add_option("--scenario", aa.scenario, "Scenario file with positions, targets (the tasks) and UGVs")->required();
+  allocate->add_option("--method", aa.method, "greedy (Algorithm 8) | simple (no coordination) | ga (genetic, the seed's benchmark) | exact (subset DP, <= 16 tasks)")
+      ->capture_default_str()->check(CLI::IsMember({"greedy", "simple", "ga", "exact"}));
+  allocate->add_option("--travel", aa.travel, "greedy/simple: hops (node to node) | controller (Algorithm 3's listener ring)")->capture_default_str()->check(CLI::IsMember({"hops", "controller"}));
+  allocate->add_option("--driver", aa.driver, "greedy: allocation rounds under rounds | async")->capture_default_str()->check(CLI::IsMember({"rounds", "async"}));
+  allocate->add_option("--delay", aa.delay, "Async delay model: fixed:D | uniform:A,B | exponential:MEAN")->capture_default_str();
+  allocate->add_option("--metric", aa.metric, "ga/exact: euclidean (straight lines) | descent (the hop model's paths)")->capture_default_str()->check(CLI::IsMember({"euclidean", "descent"}));
+  allocate->add_option("--population", aa.population, "ga: population size")->capture_default_str();
+  allocate->add_option("--generations", aa.generations, "ga: generations")->capture_default_str();
+  allocate->add_option("--speed", aa.speed, "UGV speed (distance per time unit), for the makespan")->capture_default_str();
+  allocate->add_option("--seed", aa.seed, "Seed of the genetic allocator and the asynchronous driver")->capture_default_str();
+  allocate->add_option("--trace", aa.trace, "greedy/simple: write the rounds and the UGVs' paths as JSON");
+
   cli::tour_args ta;
   auto* tour = app.add_subcommand("tour", "One UGV visiting every target (Algorithm 9, nearest neighbour, or the exact tour for Eq. 4.1)");
   tour->add_option("--scenario", ta.scenario, "Scenario file with positions, targets (the destinations) and a UGV")->required();
@@ -345,6 +362,7 @@ int main(int argc, char** argv) {
     if (*navigate) return cli::run_navigate(na);
     if (*elect) return cli::run_elect(ela);
     if (*tour) return cli::run_tour(ta);
+    if (*allocate) return cli::run_allocate(aa);
   } catch (const usage_error& e) {
     std::cerr << "wsan: error: " << e.what() << "\n";
     return 2;

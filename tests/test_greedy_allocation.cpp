@@ -8,6 +8,7 @@
 #include "wsan/greedy_allocation.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/explorer.hpp"
+#include "wsan/run/rounds.hpp"
 
 using namespace wsan;
 
@@ -100,6 +101,36 @@ TEST(Algorithm8Explorer, DISABLED_LargerInstances) {
       {"5-path, tied UGVs", make(path_graph(5), {0, 4}, {2, 2})},
       {"4-path, M > N", make(path_graph(4), {0, 2, 3}, {1, 1})},
   });
+}
+
+// A round after a served task: UGVs already travelling claim their own task first (`prefer`). Every
+// interleaving still ends with distinct targets and no idle UGV, including when a nearer free UGV takes a
+// travelling UGV's task (4-path: UGV at node 3 travels to task 0, a free UGV at node 1 is nearer).
+TEST(Algorithm8Explorer, PreferredTasksOfTravellingUgvs) {
+  struct pc { const char* name; instance in; std::vector<task_id> prefer; };
+  for (const auto& c : {pc{"4-path, displaced traveller", make(path_graph(4), {0, 3}, {3, 1}), {0, no_node}},
+                        pc{"4-path, traveller keeps its task", make(path_graph(4), {0, 3}, {1, 3}), {0, no_node}},
+                        pc{"3-path, both travelling, swapped", make(path_graph(3), {0, 2}, {0, 2}), {2, 0}}}) {
+    const greedy_allocation p(c.in.maps, c.in.ugv_node, c.in.tasks, c.in.net, c.prefer);
+    using X = explorer<greedy_allocation>;
+    const std::size_t n = c.in.net.num_nodes();
+    const auto prop = X::property::at_quiescence("distinct targets, none idle", [&](const global_state<greedy_allocation>& s) {
+      return allocation_ok(s.nodes, n, 2, 2);
+    });
+    const auto r = X(c.in.full, p, {.search = search_order::dfs, .max_states = 2'000'000}).run({prop});
+    std::cout << "[ explorer ] " << c.name << ": states=" << r.states << " verdict=" << to_string(r.verdict) << "\n";
+    EXPECT_EQ(r.verdict, explore_verdict::holds) << c.name << ": " << r.violated;
+    EXPECT_TRUE(r.termination_checked) << c.name;
+  }
+  // Rounds: the displaced traveller moves on to the other task; the one nearer keeps its own.
+  const auto in = make(path_graph(4), {0, 3}, {3, 1});
+  const greedy_allocation p(in.maps, in.ugv_node, in.tasks, in.net, {0, no_node});
+  null_observer obs;
+  round_driver<greedy_allocation, null_observer> d(in.full, p, obs);
+  ASSERT_TRUE(d.run(1000).quiescent);
+  EXPECT_EQ(d.states()[4].target, 3u);
+  EXPECT_EQ(d.states()[5].target, 0u);
+  EXPECT_THROW(greedy_allocation(in.maps, in.ugv_node, in.tasks, in.net, {0}), std::invalid_argument);
 }
 
 TEST(Algorithm8Explorer, WithoutTieResolutionTwoUgvsHoldTheSameTask) {
