@@ -10,7 +10,8 @@ add_executable(wsan_properties
   level_assignment/broadcast_bounds.cpp
   level_assignment/mutants.cpp
   navigation/lemma_4_1.cpp
-  navigation/monotone_descent.cpp)
+  navigation/monotone_descent.cpp
+  election/unique_leader.cpp)
 target_include_directories(wsan_properties PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wsan_properties PRIVATE wsan::wsan rapidcheck rapidcheck_gtest GTest::gtest_main NLopt::nlopt_cxx wsan_project_options)
 gtest_discover_tests(wsan_properties DISCOVERY_TIMEOUT 60 PROPERTIES LABELS property)

@@ -97,14 +97,11 @@ TEST(Algorithm8Explorer, EveryInterleavingAllocatesDistinctTasksToEveryUgv) {
       {"4-path, 2 UGVs, 4 tasks", make(path_graph(4), {0, 1, 2, 3}, {0, 3})},
   });
 }
-// Larger: 4 516 753, 419 497 and 3 727 815 states, all hold with termination; about 90 s.
+// Larger: 4 516 753 and 419 497 states, both hold with termination; about 35 s.
 TEST(Algorithm8Explorer, DISABLED_LargerInstances) {
   allocation_holds_in_every_interleaving({
       {"5-path, tied UGVs", make(path_graph(5), {0, 4}, {2, 2})},
       {"4-path, M > N", make(path_graph(4), {0, 2, 3}, {1, 1})},
-      // Three UGVs, two tied at one end; three tasks: 3 727 815 states, holds with termination (about a
-      // minute). Two tied at the middle, or four tasks on a star with both UGVs at the hub: over 5·10⁶.
-      {"3-path, 3 UGVs, 3 tasks", make(path_graph(3), {0, 1, 2}, {0, 0, 2})},
   });
 }
 
@@ -136,6 +133,13 @@ TEST(Algorithm8Explorer, PreferredTasksOfTravellingUgvs) {
   EXPECT_EQ(d.states()[4].target, 3u);
   EXPECT_EQ(d.states()[5].target, 0u);
   EXPECT_THROW(greedy_allocation(in.maps, in.ugv_node, in.tasks, in.net, {0}), std::invalid_argument);
+}
+
+// Three UGVs, two tied at one end of a 3-path, three tasks: 3 727 815 states, holds with termination
+// (about a minute; the sanitizer pass of CI skips it). Two tied at the middle, three UGVs on a triangle,
+// or four tasks on a star with both UGVs at the hub: over 5·10⁶ states.
+TEST(Algorithm8ExplorerSlow, ThreeUgvsThreeTasks) {
+  allocation_holds_in_every_interleaving({{"3-path, 3 UGVs, 3 tasks", make(path_graph(3), {0, 1, 2}, {0, 0, 2})}});
 }
 
 TEST(Algorithm8Explorer, WithoutTieResolutionTwoUgvsHoldTheSameTask) {

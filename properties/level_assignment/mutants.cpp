@@ -1,9 +1,8 @@
 // Every property of proofs/level_assignment.md is shown to catch a deliberately broken Algorithm 2.
 // Each mutant differs from level_assignment_program in one line; each test expects RapidCheck to find a
 // counterexample (the check returns false), and for contrast that the real program passes the same check.
-#include <rapidcheck/detail/TestListenerAdapter.h>
-
 #include "level_assignment/level_properties.hpp"
+#include "support/quiet_check.hpp"
 
 using namespace wsan;
 using namespace wsan::props;
@@ -59,20 +58,6 @@ struct stutters {
     }
   }
 };
-
-/// rc::check without the global failure record: a mutant's expected counterexample is printed here,
-/// and RapidCheck's "Some of your RapidCheck properties had failures" footer is not triggered by it.
-template <class Testable>
-bool quiet_check(const std::string& name, Testable&& t) {
-  struct silent : rc::detail::TestListenerAdapter {} listener;
-  rc::detail::TestMetadata meta;
-  meta.id = meta.description = name;
-  const auto result = rc::detail::checkTestable(std::forward<Testable>(t), meta, rc::detail::configuration().testParams, listener);
-  std::cerr << "- " << name << ": ";
-  rc::detail::printResultMessage(result, std::cerr);
-  std::cerr << "\n";
-  return result.template is<rc::detail::SuccessResult>();
-}
 
 template <class P>
 bool check_rounds_levels() { return quiet_check("rounds levels", [](const network_case& c) { rounds_levels_equal_bfs<P>(c); }); }
