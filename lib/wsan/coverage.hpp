@@ -3,7 +3,8 @@
 // (field_notes §2.4). Used to judge hole detection and patching.
 //
 // - A sample (cell centre) is covered when an alive node lies within r_s. Cells of side h form a grid over
-//   the nodes' bounding box grown by r_s + 2h, so its border is uncovered.
+//   the nodes' bounding box grown by r_s + 2h, so its border is uncovered; the grid is aligned to multiples
+//   of h, so that two networks sample the same points where their grids overlap.
 // - Uncovered cells are joined 4-connectedly into components. Which of them are **holes**:
 //   `enclosed_by = union_of_disks`: every bounded uncovered component of the plane.
 //   `enclosed_by = network` (default): the uncovered components inside the network's outer boundary, i.e.
@@ -66,7 +67,8 @@ inline coverage_truth coverage_ground_truth(const world& w, double step = 0, enc
   }
   if (x0 > x1) return t;  // no alive node
   const double pad = w.rs + 2 * t.step;
-  t.x0 = x0 - pad, t.y0 = y0 - pad;
+  // Aligned to the lattice of multiples of h, so that runs on growing networks sample the same points.
+  t.x0 = std::floor((x0 - pad) / t.step) * t.step, t.y0 = std::floor((y0 - pad) / t.step) * t.step;
   t.nx = std::size_t(std::ceil((x1 + pad - t.x0) / t.step)), t.ny = std::size_t(std::ceil((y1 + pad - t.y0) / t.step));
   if (double(t.nx) * double(t.ny) > double(max_cells))
     throw std::invalid_argument("coverage: " + std::to_string(t.nx) + "x" + std::to_string(t.ny) + " cells exceed the limit; use a larger step");
