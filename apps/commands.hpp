@@ -77,6 +77,22 @@ struct allocate_args {
 /// Exit code 0 when every task was served, 4 otherwise (reason printed).
 int run_allocate(const allocate_args& a);
 
+struct holes_args {
+  std::string scenario, out;
+  double step = 0;  ///< ground-truth grid step (0: r_s/20)
+  bool loose = false, allow_small_rs = false;
+};
+int run_holes(const holes_args& a);
+
+struct patch_args {
+  std::string scenario, out;
+  std::size_t ugvs = 1, max_added = 5000;
+  double reach = 0.95;
+  bool allow_small_rs = false, audit = false, reference = false;
+};
+/// Exit code 0 when every hole was patched, 4 otherwise (reason printed).
+int run_patch(const patch_args& a);
+
 struct navigate_args {
   std::string scenario, control = "centralized", assist = "common", trace, triplets, driver = "async";
   unsigned actuators = 3, listeners = 8, retries = 3;

@@ -71,6 +71,8 @@ struct deploy_args {
   std::size_t targets = 1, ugvs = 0;
   std::uint64_t seed = 1;
   bool connected = false, ugvs_together = false;
+  std::size_t holes = 0;
+  double hole_radius = 0;
 };
 
 int run_deploy(const deploy_args& a) {
@@ -96,6 +98,27 @@ int run_deploy(const deploy_args& a) {
       if (spacing <= 0) spacing = spacing_for(l, a.nodes, a.width, a.height);
       pts = deploy_triangular(a.width, a.height, spacing);
       break;
+  }
+  if (a.holes > 0) {  // carve holes: no node within hole_radius of each centre; centres far apart (Assumption 8)
+    const double hr = a.hole_radius > 0 ? a.hole_radius : 1.5 * a.rc;
+    rng r(rng::derive(a.seed, 3));
+    std::vector<point> centres;
+    for (std::size_t tries = 0; centres.size() < a.holes && tries < 100000; ++tries) {
+      const point c(r.uniform(hr + a.rc, a.width - hr - a.rc), r.uniform(hr + a.rc, a.height - hr - a.rc));
+      bool far = true;
+      for (const auto& d : centres) far = far && distance(c, d) >= 2 * hr + 2 * a.rc;
+      if (far) centres.push_back(c);
+    }
+    if (centres.size() < a.holes || !(a.width > 2 * (hr + a.rc) && a.height > 2 * (hr + a.rc)))
+      throw usage_error("--holes " + std::to_string(a.holes) + " of radius " + std::to_string(hr) + " do not fit far apart in the field");
+    std::erase_if(pts, [&](const point& p) {
+      for (const auto& c : centres)
+        if (distance(p, c) < hr) return true;
+      return false;
+    });
+    std::vector<std::uint32_t> comp;
+    if (a.connected && connected_components(unit_disk_graph(pts, a.rc), comp) != 1)
+      throw usage_error("--holes: carving disconnected the network; use a smaller --hole-radius or more nodes");
   }
   if (a.targets > pts.size()) throw usage_error("--targets " + std::to_string(a.targets) + " exceeds the " + std::to_string(pts.size()) + " deployed nodes");
   world w = make_world(std::move(pts), rectangle{0, 0, a.width, a.height}, a.rc,
@@ -225,6 +248,8 @@ int main(int argc, char** argv) {
   deploy->add_flag("--connected", da.connected, "Uniform layout: redraw (up to 1000 times) until the unit-disk graph is connected");
   deploy->add_option("--targets", da.targets, "Number of random target (level-0) nodes")->capture_default_str();
   deploy->add_option("--ugvs", da.ugvs, "Number of UGVs, each placed near a node connected to a target")->capture_default_str();
+  deploy->add_option("--holes", da.holes, "Carve this many coverage holes (no node within --hole-radius of each centre)")->capture_default_str();
+  deploy->add_option("--hole-radius", da.hole_radius, "Radius of each carved hole (default 1.5 r_c)");
   deploy->add_flag("--ugvs-together", da.ugvs_together, "Every UGV starts where the first one does (the setting of Fig. 7.8)");
   deploy->add_option("--seed", da.seed, "Random seed")->capture_default_str();
   deploy->add_option("--out", da.out, "Scenario file to write (JSON)")->required();
@@ -308,6 +333,24 @@ int main(int argc, char** argv) {
   allocate->add_option("--seed", aa.seed, "Seed of the genetic allocator and the asynchronous driver")->capture_default_str();
   allocate->add_option("--trace", aa.trace, "greedy/simple: write the rounds and the UGVs' paths as JSON");
 
+  cli::holes_args ha;
+  auto* holes = app.add_subcommand("holes", "Coverage holes from connectivity alone (Rips complex, H1 over GF(2)), against the ground truth");
+  holes->add_option("--scenario", ha.scenario, "Scenario file (positions for the ground truth)")->required();
+  holes->add_option("--out", ha.out, "Write the hole boundaries and the ground truth as JSON");
+  holes->add_option("--step", ha.step, "Ground-truth grid step (default r_s/20)");
+  holes->add_flag("--loose", ha.loose, "Fundamental cycles instead of tight hole boundaries (faster)");
+  holes->add_flag("--allow-small-rs", ha.allow_small_rs, "Go on when r_s < r_c/sqrt(3) (detection can then miss holes)");
+  cli::patch_args pa2;
+  auto* patch = app.add_subcommand("patch", "Patch every coverage hole with UGVs (Algorithm 10) and write the patched scenario");
+  patch->add_option("--scenario", pa2.scenario, "Scenario file with positions")->required();
+  patch->add_option("--out", pa2.out, "The patched scenario (JSON)")->required();
+  patch->add_option("--ugvs", pa2.ugvs, "UGVs (the scenario's first, then the field's corners)")->capture_default_str();
+  patch->add_option("--reach", pa2.reach, "Placement distance from both ends of the edge, in r_c")->capture_default_str();
+  patch->add_option("--max-added", pa2.max_added, "Stop after this many nodes")->capture_default_str();
+  patch->add_flag("--audit", pa2.audit, "Ground truth after every placement (new_holes, uncovered_splits)");
+  patch->add_flag("--reference", pa2.reference, "Also count the farthest-point reference placement (needs coordinates)");
+  patch->add_flag("--allow-small-rs", pa2.allow_small_rs, "Go on when r_s < r_c/sqrt(3)");
+
   cli::tour_args ta;
   auto* tour = app.add_subcommand("tour", "One UGV visiting every target (Algorithm 9, nearest neighbour, or the exact tour for Eq. 4.1)");
   tour->add_option("--scenario", ta.scenario, "Scenario file with positions, targets (the destinations) and a UGV")->required();
@@ -363,6 +406,8 @@ int main(int argc, char** argv) {
     if (*elect) return cli::run_elect(ela);
     if (*tour) return cli::run_tour(ta);
     if (*allocate) return cli::run_allocate(aa);
+    if (*holes) return cli::run_holes(ha);
+    if (*patch) return cli::run_patch(pa2);
   } catch (const usage_error& e) {
     std::cerr << "wsan: error: " << e.what() << "\n";
     return 2;

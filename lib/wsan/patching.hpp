@@ -13,7 +13,8 @@
 //   of the hole. Coordinate-free: the node is a boundary node iff every node it hears is a boundary node of
 //   the hole or a node added to it (on the covered side it hears the nodes that cover that side). The UGV
 //   then takes the node back and tries the other side. If neither side is valid, the node goes to the side
-//   where it hears strictly fewer other nodes (nearer the hole); on a tie the edge is skipped.
+//   where it hears strictly fewer other nodes (nearer the hole); on a tie the edge is skipped. A point
+//   outside the field is never used (the UGV stays in the field).
 //   (Whether the new node appears on the *shortest* boundary cycle is no test: a node that only hears a
 //   and b makes a longer cycle, and the shortest one skips it.)
 // - Rounds (Fig. 4.10): one placement per boundary edge, then a new round from the newly identified hole —
@@ -194,6 +195,10 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
           if (res.trials >= o.max_trials) { res.reason = "trial limit"; break; }
           if (res.added >= o.max_added) { res.reason = "node limit"; break; }
           const point p = mid + double(side) * t * left;
+          if (w.field.area() > 0 && !w.field.contains(p)) {  // the UGV stays in the field
+            if (k < 2) score[k] = std::numeric_limits<long>::max();
+            continue;
+          }
           move_to(u, p);
           add_node(p);
           ++res.trials;

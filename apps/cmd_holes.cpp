@@ -1,0 +1,116 @@
+// wsan holes / wsan patch — coordinate-free coverage-hole detection (holes.hpp) against the ground truth
+// (coverage.hpp), and Algorithm 10's patching with UGVs (patching.hpp).
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "wsan/coverage.hpp"
+#include "wsan/detail/atomic_file.hpp"
+#include "wsan/holes.hpp"
+#include "wsan/patching.hpp"
+#include "wsan/scenario.hpp"
+
+namespace wsan::cli {
+
+namespace {
+void check_rs(const world& w, bool allow) {
+  if (!(w.rs > 0)) throw usage_error("the scenario's sensing radius rs must be > 0");
+  if (w.rs < w.rc / std::sqrt(3.0) * (1 - 1e-12)) {
+    if (!allow)
+      throw usage_error("rs = " + std::to_string(w.rs) + " < rc/sqrt(3) = " + std::to_string(w.rc / std::sqrt(3.0)) +
+                        ": a Rips triangle can hide an uncovered area, so detection can miss holes (§4.3); pass --allow-small-rs to go on");
+    std::cerr << "wsan: warning: rs < rc/sqrt(3): detection can miss holes hidden inside Rips triangles\n";
+  }
+}
+/// Ground-truth holes that lie in no detected cycle (misses) and cycles that enclose none (false alarms).
+std::pair<std::size_t, std::size_t> compare(const world& w, const hole_report& rep, const coverage_truth& t) {
+  std::vector<std::vector<point>> polys;
+  for (const auto& c : rep.cycles) {
+    std::vector<point> p;
+    for (node_id v : c) p.push_back(w.positions[v]);
+    polys.push_back(std::move(p));
+  }
+  std::size_t missed = 0, false_alarms = 0;
+  for (const auto& h : t.holes) {
+    bool in = false;
+    for (const auto& p : polys) in = in || inside_polygon(p, h.sample);
+    missed += !in;
+  }
+  for (const auto& p : polys) {
+    bool any = false;
+    for (const auto& h : t.holes) any = any || inside_polygon(p, h.sample);
+    false_alarms += !any;
+  }
+  return {missed, false_alarms};
+}
+}  // namespace
+
+int run_holes(const holes_args& a) {
+  scenario_options so;
+  const scenario sc = load_scenario_warning(a.scenario, so);
+  const world& w = sc.w;
+  hole_options ho;
+  ho.tighten = !a.loose;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto rep = detect_holes(w.comm, w.dead, ho);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "holes=" << rep.beta1 << "\nboundary_nodes=" << rep.boundary_nodes.size() << "\nnodes=" << rep.nodes << "\nedges=" << rep.edges
+            << "\ntriangles=" << rep.triangles << "\ncomponents=" << rep.components << "\ndetection_seconds=" << seconds << "\n";
+  nlohmann::json j{{"holes", rep.beta1}, {"cycles", rep.cycles}, {"boundary_nodes", rep.boundary_nodes}};
+  if (w.has_positions() && w.num_nodes() > 0) {
+    check_rs(w, a.allow_small_rs);
+    const auto t = coverage_ground_truth(w, a.step);
+    const auto [missed, false_alarms] = compare(w, rep, t);
+    std::cout << "uncovered_area=" << t.hole_area << "\nground_truth_components=" << t.holes.size() << "\nmissed=" << missed
+              << "\nfalse_alarms=" << false_alarms << "\ngrid_step=" << t.step << "\n";
+    nlohmann::json gt = nlohmann::json::array();
+    for (const auto& h : t.holes) gt.push_back({{"area", h.area}, {"x", h.sample.x()}, {"y", h.sample.y()}});
+    j["ground_truth"] = gt;
+    j["uncovered_area"] = t.hole_area;
+  }
+  if (!a.out.empty()) {
+    detail::write_file_atomically(a.out, [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+    std::cout << "out=" << a.out << "\n";
+  }
+  return 0;
+}
+
+int run_patch(const patch_args& a) {
+  scenario_options so;
+  const scenario sc = load_scenario_warning(a.scenario, so);
+  world w = sc.w;
+  if (!w.has_positions() || w.num_nodes() == 0) throw usage_error("patch: the scenario needs node positions");
+  check_rs(w, a.allow_small_rs);
+  if (a.ugvs == 0) throw usage_error("--ugvs must be >= 1");
+  if (!(a.reach > 0 && a.reach <= 1)) throw usage_error("--reach must be in (0, 1]");
+  std::vector<point> starts;
+  for (const auto& u : w.ugvs) starts.push_back(u.position);
+  for (std::size_t k = starts.size(); k < a.ugvs; ++k)  // more UGVs than the scenario has: at the field's corners
+    starts.push_back(k % 4 == 0 ? point(w.field.x0, w.field.y0) : k % 4 == 1 ? point(w.field.x1, w.field.y1)
+                     : k % 4 == 2 ? point(w.field.x1, w.field.y0) : point(w.field.x0, w.field.y1));
+  starts.resize(a.ugvs);
+  patch_options o;
+  o.reach = a.reach;
+  o.allow_small_rs = a.allow_small_rs;
+  o.max_added = a.max_added;
+  o.audit = a.audit;
+  const auto r = patch_holes(w, starts, o);
+  const std::size_t reference = a.reference ? farthest_point_patching(w, a.max_added) : 0;
+  std::cout << "complete=" << (r.complete ? "true" : "false") << "\nreason=" << r.reason << "\nadded=" << r.added << "\ntrials=" << r.trials
+            << "\nholes_before=" << r.holes_before << "\nholes_after=" << r.holes_after << "\nground_truth_before=" << r.truth_holes_before
+            << "\nground_truth_after=" << r.truth_holes_after << "\nuncovered_area_before=" << r.uncovered_before
+            << "\nuncovered_area_after=" << r.uncovered_after << "\nugv_distance=" << r.ugv_distance << "\nugvs=" << starts.size()
+            << "\nlower_bound=" << std::ceil(r.uncovered_before / (3.14159265358979323846 * w.rs * w.rs)) << "\nstuck=" << r.stuck
+            << "\nrips_splits=" << r.splits << "\n";
+  if (a.audit) std::cout << "new_holes=" << r.new_holes << "\nuncovered_splits=" << r.truth_splits << "\n";
+  if (a.reference) std::cout << "reference_added=" << reference << "\n";
+  nlohmann::json meta{{"generator", "wsan patch"}, {"meta", {{"patched_from", a.scenario}, {"added", r.added}, {"holes_before", r.holes_before}}}};
+  save_scenario(a.out, r.patched, meta);
+  std::cout << "out=" << a.out << "\n";
+  return r.complete ? 0 : 4;
+}
+
+}  // namespace wsan::cli
