@@ -1,0 +1,62 @@
+// The Rips β₁ of holes.hpp against GUDHI's persistent cohomology of the same flag complex (over Z/2), on
+// small shapes and random unit-disk networks of several densities, with dead nodes. GUDHI is the heavy
+// translation unit: it stays alone in this file.
+#include <iostream>  // gudhi/Persistent_cohomology.h uses std::cout without including it
+
+#include <gtest/gtest.h>
+#include <gudhi/Persistent_cohomology.h>
+#include <gudhi/Simplex_tree.h>
+
+#include "wsan/deployment.hpp"
+#include "wsan/holes.hpp"
+#include "wsan/world.hpp"
+
+using namespace wsan;
+
+namespace {
+/// β₀, β₁ of the flag complex of the alive subgraph, by GUDHI.
+std::pair<int, int> gudhi_betti(const graph& g, const std::vector<char>& dead) {
+  using ST = Gudhi::Simplex_tree<>;
+  ST st;
+  for (node_id v = 0; v < g.num_nodes(); ++v)
+    if (dead.empty() || !dead[v]) st.insert_simplex({int(v)}, 0.0);
+  for (const auto& [u, v] : g.edge_list())
+    if (dead.empty() || (!dead[u] && !dead[v])) st.insert_simplex({int(u), int(v)}, 0.0);
+  st.expansion(2);
+  Gudhi::persistent_cohomology::Persistent_cohomology<ST, Gudhi::persistent_cohomology::Field_Zp> pc(st);
+  pc.init_coefficients(2);
+  pc.compute_persistent_cohomology();
+  const auto b = pc.betti_numbers();
+  return {b.size() > 0 ? b[0] : 0, b.size() > 1 ? b[1] : 0};
+}
+}  // namespace
+
+TEST(HolesGudhi, BettiNumbersAgreeOnRandomNetworks) {
+  std::size_t cases = 0, with_holes = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    rng r(seed);
+    const std::size_t n = 20 + r.below(200);
+    const double rc = 10 + double(r.below(25));
+    auto pts = deploy_uniform(n, 100, 100, seed);
+    world w = make_world(std::move(pts), {0, 0, 100, 100}, rc);
+    if (seed % 3 == 0)
+      for (node_id v = 0; v < w.num_nodes(); ++v) w.dead[v] = r.below(10) == 0;
+    const auto mine = detect_holes(w.comm, w.dead, {.tighten = false});
+    const auto [b0, b1] = gudhi_betti(w.comm, w.dead);
+    EXPECT_EQ(int(mine.components), b0) << "seed " << seed;
+    EXPECT_EQ(int(mine.beta1), b1) << "seed " << seed << " n=" << n << " rc=" << rc;
+    ++cases;
+    with_holes += b1 > 0;
+  }
+  std::cout << "[ holes ] " << cases << " networks agree with GUDHI (" << with_holes << " with holes)\n";
+  EXPECT_GE(with_holes, 10u);
+}
+
+TEST(HolesGudhi, TighteningKeepsTheNumberOfHoles) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    world w = make_world(deploy_uniform(300, 200, 200, seed), {0, 0, 200, 200}, 25);
+    const auto tight = detect_holes(w.comm);
+    EXPECT_EQ(int(tight.beta1), gudhi_betti(w.comm, {}).second);
+    EXPECT_EQ(tight.cycles.size(), tight.beta1);
+  }
+}
