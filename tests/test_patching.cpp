@@ -68,6 +68,8 @@ TEST(Patching, RandomNetworksWithThreeHoles) {
     EXPECT_EQ(r.new_holes, 0u) << "seed " << seed;  // no placement opens an uncovered hole
     EXPECT_TRUE(connected(r.patched)) << "seed " << seed;
     EXPECT_GE(r.truth_holes_before, 3u) << "seed " << seed;
+    EXPECT_GT(r.allocation_messages, 0u);  // the holes were allocated with Algorithm 8 ...
+    for (const auto& p : r.paths) EXPECT_GT(p.size(), 1u) << "seed " << seed;  // ... and both UGVs worked
     const std::size_t ref = farthest_point_patching(w);
     std::cout << "[ patch ] seed " << seed << ": Rips holes " << r.holes_before << ", ground-truth holes " << r.truth_holes_before << " ("
               << r.uncovered_before << " area); added " << r.added << " in " << r.trials << " trials, farthest-point reference " << ref

@@ -3,9 +3,13 @@
 // placement with coordinate-free hole detection (wsan/holes.hpp).
 //
 // Decisions, where the seed is loose (tested in tests/test_patching.cpp):
-// - Holes are handled one at a time. Each goes to the UGV nearest to its boundary in hops (ties: the
-//   lower id). The UGV navigates to the boundary with Algorithm 3 (the listener-ring controller, the
-//   boundary nodes as level-0 targets), then moves in straight lines along the bisectors.
+// - Holes are tasks (the seed's multi-destination case): each hole is named by its leader, the highest
+//   id on its boundary (Algorithm 6 elects it), and the holes found at the start are allocated to the UGVs
+//   with Algorithm 8 (wsan/allocation_mission.hpp; `assignment = greedy`), which gives each UGV its holes in
+//   order. Holes are patched one at a time, taking the UGVs in turn. Holes that appear later, or all of
+//   them with `assignment = nearest`, go to the UGV nearest to the boundary in hops (ties: the lower id).
+//   The UGV navigates to the boundary with Algorithm 3 (the listener-ring controller, the boundary nodes
+//   as level-0 targets), then moves in straight lines along the bisectors.
 // - For boundary edge ab, the UGV stops at the point p of the bisector with |ap| = |bp| = reach · r_c (within
 //   r_c of both ends, as line 6 requires). It tries one side first (the left of a→b in the cycle's order;
 //   coordinate-free this is an arbitrary but fixed choice), then the other.
@@ -34,6 +38,7 @@
 #include <string>     // std::string
 #include <vector>     // std::vector
 
+#include "wsan/allocation_mission.hpp"
 #include "wsan/coverage.hpp"
 #include "wsan/holes.hpp"
 #include "wsan/level_assignment.hpp"
@@ -50,6 +55,7 @@ struct patch_options {
   mission_options motion{};        ///< ring and step: 0 → r_c/20 each
   hole_options detection{};
   bool allow_small_rs = false;     ///< r_s < r_c/√3: refused unless set (placements may then open holes)
+ enum class assignment_rule { greedy, nearest } assignment = assignment_rule::greedy;
   bool audit = false;              ///< ground truth after every kept placement (`truth_splits`, `new_holes`; slow)
 };
 
@@ -73,6 +79,7 @@ struct patch_result {
   std::size_t new_holes = 0;         ///< audit: ground-truth holes that did not overlap any earlier hole
   std::size_t stuck = 0;             ///< holes given up after a pass without progress
   double ugv_distance = 0;
+  std::uint64_t allocation_messages = 0;  ///< Algorithm 8 over the holes' leaders (assignment = greedy)
   std::vector<std::vector<point>> paths;  ///< per UGV
   std::vector<patch_step> steps;
   world patched;
@@ -132,9 +139,38 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
   res.truth_holes_before = truth.holes.size();
   res.uncovered_before = truth.hole_area;
   std::set<std::vector<node_id>> given_up;  // boundaries of holes that could not be patched
+  // Algorithm 8 on the holes' leaders: each UGV's holes, in order.
+  std::vector<std::vector<node_id>> plan(pos.size());
+  if (o.assignment == patch_options::assignment_rule::greedy && rep.beta1 > 0) {
+    std::vector<node_id> leaders;
+    for (const auto& c : rep.cycles) leaders.push_back(*std::max_element(c.begin(), c.end()));
+    std::sort(leaders.begin(), leaders.end());
+    leaders.erase(std::unique(leaders.begin(), leaders.end()), leaders.end());
+    bool in_range = true;
+    for (const auto& p : pos) in_range = in_range && detail::nearest_alive(w, p, w.rc) != no_node;
+    if (in_range && w.dead.end() == std::find(w.dead.begin(), w.dead.end(), 1)) {
+      const auto alloc = run_allocation_mission(w, leaders, pos);
+      for (std::size_t k = 0; k < pos.size(); ++k) plan[k] = alloc.served[k];
+      res.allocation_messages = alloc.messages();
+    }
+  }
+  std::size_t turn = 0;
   while (rep.beta1 > 0 && res.reason.empty()) {
-    // The next hole: the first cycle not given up; its UGV: the nearest in hops to its boundary.
+    // The next hole: the next UGV's next planned hole (the cycle through its leader), else the first
+    // cycle not given up and the UGV nearest to it in hops.
     long hi = -1;
+    std::size_t u = 0;
+    bool planned = false;
+    for (std::size_t k = 0; k < pos.size() && !planned; ++k) {
+      const std::size_t cand = (turn + k) % pos.size();
+      while (!plan[cand].empty() && !planned) {
+        const node_id leader = plan[cand].front();
+        plan[cand].erase(plan[cand].begin());
+        for (std::size_t i = 0; i < rep.cycles.size() && hi < 0; ++i)
+          if (std::count(rep.cycles[i].begin(), rep.cycles[i].end(), leader) > 0) hi = long(i);
+        if (hi >= 0) planned = true, u = cand, turn = cand + 1;
+      }
+    }
     for (std::size_t i = 0; i < rep.cycles.size() && hi < 0; ++i) {
       auto key = rep.cycles[i];
       std::sort(key.begin(), key.end());
@@ -143,12 +179,11 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
     if (hi < 0) break;
     std::vector<node_id> cycle = rep.cycles[std::size_t(hi)];
     const auto lv = centralized_levels(w.comm, cycle, w.dead);
-    std::size_t u = 0;
     level best = unreached;
     for (std::size_t k = 0; k < pos.size(); ++k) {
       const auto near = w.nodes_within(pos[k], w.rc);
       for (node_id v : near)
-        if (lv[v] < best) best = lv[v], u = k;
+        if (lv[v] < best && (!planned || k == u)) best = lv[v], u = planned ? u : k;
     }
     // Reach the hole: Algorithm 3 toward the boundary nodes, else straight to the nearest one.
     node_id entry = cycle[0];
