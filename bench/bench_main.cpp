@@ -13,6 +13,9 @@
 //   nav_levels/N       the level assignment a mission needs (Algorithm 1) on the navigation network
 //   nav_centralized/N  one Algorithm 3 mission (plan + listener-ring descent), items = UGV steps
 //   nav_distributed/N  one Algorithm 5 mission (the protocol under the event simulator), items = steps
+//   holes_betti/N      coverage holes: the Rips complex and β₁ with the fundamental-cycle basis (holes.hpp)
+//   holes_tight/N      the same plus tight boundary cycles (items = holes)
+//     on the alg1 network (mean degree ~10), against alg1/N as the baseline;
 //     N = 400: §7's network (800×600, r_c = 48, σ ≈ 6.0), from the highest-level node;
 //     N = 10^6: the unit-density network above (σ ≈ 10), from a node 100 levels from the targets.
 // Before the benchmarks, a child process forked at start-up deploys 10^6 nodes, builds the graph and runs
@@ -32,6 +35,7 @@
 
 #include "wsan/boost_graph.hpp"
 #include "wsan/deployment.hpp"
+#include "wsan/holes.hpp"
 #include "wsan/level_assignment.hpp"
 #include "wsan/ugv_mission.hpp"
 #include "wsan/run/event_sim.hpp"
@@ -242,6 +246,21 @@ void nav_distributed(benchmark::State& st) {
   st.SetItemsProcessed(std::int64_t(st.iterations() * steps));
 }
 
+void holes_bench(benchmark::State& st, bool tight) {
+  const auto& in = cached(std::size_t(st.range(0)));
+  hole_options o;
+  o.tighten = tight;
+  std::size_t b1 = 0, tri = 0;
+  for (auto _ : st) {
+    const auto r = detect_holes(in.g, {}, o);
+    b1 = r.beta1, tri = r.triangles;
+    benchmark::DoNotOptimize(r.cycles.data());
+  }
+  st.counters["beta1"] = double(b1);
+  st.counters["triangles"] = double(tri);
+  st.SetItemsProcessed(std::int64_t(st.iterations() * b1));
+}
+
 /// Records each run's time per iteration and items/s so that ratios can be printed at the end; with
 /// --benchmark_repetitions=R the summary uses the median of the R repetitions.
 class ratio_reporter : public benchmark::ConsoleReporter {
@@ -283,6 +302,8 @@ double peak_memory_mib(std::size_t n) {
 
 }  // namespace
 
+BENCHMARK_CAPTURE(holes_bench, betti, false)->Name("holes_betti")->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(holes_bench, tight, true)->Name("holes_tight")->Arg(10'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(graph_build)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(alg1, spatial_ids, true)->Name("alg1")->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(alg1, scalar_kernel, true, detail::bfs_kernel::scalar)->Name("alg1_scalar")->Arg(1'000'000)->Unit(benchmark::kMillisecond);
@@ -327,6 +348,8 @@ int main(int argc, char** argv) {
     for (const char* c : {"nav_centralized/", "nav_distributed/"})
       if (rep.rate.count(std::string(c) + n)) std::printf("steps_per_second %-26s = %.3g\n", (std::string(c) + n).c_str(), rep.rate[std::string(c) + n]);
   }
+  for (const char* n : {"10000", "100000"}) ratio(std::string("holes_betti/") + n, std::string("alg1/") + n);
+  ratio("holes_tight/10000", "holes_betti/10000");
   if (rep.seconds.count("graph_build/1000000")) std::printf("graph_build_1e6_seconds=%.3f\n", rep.seconds["graph_build/1000000"]);
   return 0;
 }

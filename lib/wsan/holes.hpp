@@ -239,23 +239,33 @@ private:
   std::vector<std::vector<std::uint32_t>> cols_;
 };
 
-/// Splits off chords until the cycle is chordless, keeping the part that stays independent.
+/// Splits off chords until the cycle is chordless, keeping the part that stays independent (preferring
+/// the shorter part). A chord is found through the neighbour lists and each node's place on the cycle.
 template <class Independent>
 std::vector<node_id> drop_chords(const rips_homology& h, std::vector<node_id> cyc, Independent independent) {
+  const graph& g = h.g();
+  std::vector<std::uint32_t> at;  // at[v]: 1 + v's place on the cycle (0: not on it), sized lazily
   bool changed = true;
   while (changed && cyc.size() > 3) {
     changed = false;
     const std::size_t k = cyc.size();
+    node_id top = 0;
+    for (node_id v : cyc) top = std::max(top, v);
+    at.assign(std::size_t(top) + 1, 0);
+    for (std::size_t i = 0; i < k; ++i) at[cyc[i]] = std::uint32_t(i + 1);
     for (std::size_t i = 0; i < k && !changed; ++i)
-      for (std::size_t j = i + 2; j < k && !changed; ++j) {
-        if (i == 0 && j == k - 1) continue;  // consecutive around the cycle
-        if (h.find_edge(cyc[i], cyc[j]) == rips_homology::none) continue;
-        std::vector<node_id> a(cyc.begin() + std::ptrdiff_t(i), cyc.begin() + std::ptrdiff_t(j + 1));
-        std::vector<node_id> b(cyc.begin() + std::ptrdiff_t(j), cyc.end());
-        b.insert(b.end(), cyc.begin(), cyc.begin() + std::ptrdiff_t(i + 1));
-        if (a.size() > b.size()) std::swap(a, b);  // prefer the shorter part
+      for (node_id y : g.neighbours(cyc[i])) {
+        if (y > top || at[y] == 0 || !h.alive(y)) continue;
+        std::size_t lo = i, hi = at[y] - 1;
+        if (lo > hi) std::swap(lo, hi);
+        if (hi - lo < 2 || (lo == 0 && hi == k - 1)) continue;  // consecutive around the cycle
+        std::vector<node_id> a(cyc.begin() + std::ptrdiff_t(lo), cyc.begin() + std::ptrdiff_t(hi + 1));
+        std::vector<node_id> b(cyc.begin() + std::ptrdiff_t(hi), cyc.end());
+        b.insert(b.end(), cyc.begin(), cyc.begin() + std::ptrdiff_t(lo + 1));
+        if (a.size() > b.size()) std::swap(a, b);
         if (independent(a)) cyc = std::move(a), changed = true;
         else if (independent(b)) cyc = std::move(b), changed = true;
+        if (changed) break;
       }
   }
   return cyc;
@@ -371,14 +381,26 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
     for (std::size_t i = 0; i < b1; ++i) shorten(i);
     const graph& gg = h.g();
     const std::size_t n = gg.num_nodes();
-    auto degree = [&](node_id v) {
-      std::size_t d = 0;
-      for (node_id y : gg.neighbours(v)) d += h.alive(y);
-      return d;
-    };
+    std::vector<std::size_t> deg_of(n, 0);
+    for (node_id v = 0; v < n; ++v)
+      for (node_id y : gg.neighbours(v)) deg_of[v] += h.alive(y);
+    auto degree = [&](node_id v) { return deg_of[v]; };
     std::vector<std::uint32_t> dist(n, ~0u), near(n, ~0u);
     std::vector<node_id> par(n, no_node), branch(n, no_node), seen, q;
-    std::vector<std::uint64_t> pann(n * words, 0);
+    // The cocycle of the cycle being improved: cob(e) = dual[i]·ann(e), memoised per edge for one cycle.
+    std::vector<std::uint32_t> cob_epoch(h.edges(), 0);
+    std::vector<char> cob_val(h.edges(), 0), ppar(n, 0);
+    std::uint32_t epoch = 0;
+    const cls* cur_dual = nullptr;
+    auto cob = [&](std::uint32_t e) -> char {
+      if (cob_epoch[e] != epoch) {
+        std::uint64_t x = 0;
+        for (std::size_t w = 0; w < words; ++w) x ^= ann[std::size_t(e) * words + w] & (*cur_dual)[w];
+        cob_val[e] = char(__builtin_parityll(x));
+        cob_epoch[e] = epoch;
+      }
+      return cob_val[e];
+    };
     std::vector<std::size_t> pdeg(n, 0);
     auto bfs = [&](node_id r, std::uint32_t max_depth) {
       for (node_id v : seen) dist[v] = ~0u, par[v] = no_node;
@@ -386,7 +408,7 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
       dist[r] = 0;
       branch[r] = r;
       pdeg[r] = degree(r);
-      std::fill(pann.begin() + std::ptrdiff_t(r * words), pann.begin() + std::ptrdiff_t((r + 1) * words), 0);
+      ppar[r] = 0;
       for (std::size_t k = 0; k < seen.size(); ++k) {
         const node_id x = seen[k];
         if (dist[x] >= max_depth) continue;
@@ -396,8 +418,7 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
           par[y] = x;
           branch[y] = x == r ? y : branch[x];
           pdeg[y] = pdeg[x] + degree(y);
-          const std::uint32_t e = h.edge_id(x, y);
-          for (std::size_t w = 0; w < words; ++w) pann[y * words + w] = pann[x * words + w] ^ ann[std::size_t(e) * words + w];
+          ppar[y] = char(ppar[x] ^ cob(h.edge_id(x, y)));
           seen.push_back(y);
         }
       }
@@ -405,6 +426,8 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
     for (std::size_t round = 0; round < o.max_rounds; ++round) {
       bool improved = false;
       for (std::size_t i = 0; i < b1; ++i) {
+        ++epoch;
+        cur_dual = &dual[i];
         // Roots within root_radius hops of cycle i; candidates (two BFS paths + one edge) shorter than it
         // (or as long, with fewer neighbours) that can replace it.
         std::size_t best_len = basis[i].size(), best_deg = 0;
@@ -413,8 +436,9 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
         for (node_id v : q) near[v] = ~0u;
         q.clear();
         for (node_id v : basis[i]) near[v] = 0, q.push_back(v);
+        const std::size_t radius = basis[i].size() > 24 ? 0 : o.root_radius;  // long cycles: their own nodes suffice
         for (std::size_t k = 0; k < q.size(); ++k)
-          if (near[q[k]] < o.root_radius)
+          if (near[q[k]] < radius)
             for (node_id y : gg.neighbours(q[k]))
               if (h.alive(y) && near[y] == ~0u) near[y] = near[q[k]] + 1, q.push_back(y);
         for (node_id r : q) {
@@ -427,10 +451,7 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
               if (len > best_len) continue;
               const std::size_t dg = pdeg[x] + pdeg[y] - pdeg[r];
               if (len == best_len && dg >= best_deg) continue;
-              const std::uint32_t e = h.edge_id(x, y);
-              std::uint64_t parity = 0;
-              for (std::size_t w = 0; w < words; ++w) parity ^= (pann[x * words + w] ^ pann[y * words + w] ^ ann[std::size_t(e) * words + w]) & dual[i][w];
-              if (!__builtin_parityll(parity)) continue;
+              if (!(ppar[x] ^ ppar[y] ^ cob(h.edge_id(x, y)))) continue;  // cannot replace cycle i
               best_len = len, best_deg = dg, br = r, bx = x, by = y;
             }
         }
