@@ -18,6 +18,10 @@ if(TARGET wsan_cli)
   set_tests_properties(cli PROPERTIES LABELS cli)
 endif()
 
+# The claim dossier's quick subset (proofs/check.sh): bounded proofs, SMT certificates, property runs.
+add_test(NAME proofs_quick COMMAND ${PROJECT_SOURCE_DIR}/proofs/check.sh --quick)
+set_tests_properties(proofs_quick PROPERTIES LABELS proofs ENVIRONMENT "WSAN_BUILD_DIR=${PROJECT_BINARY_DIR}")
+
 # Consumer projects: the library must work both through add_subdirectory and through find_package after install.
 add_test(NAME consumer_add_subdirectory
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh subdirectory ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer_subdir ${CMAKE_CXX_COMPILER})
