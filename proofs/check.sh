@@ -43,7 +43,7 @@ claim() {
 
 claim 1 "proved for n <= $nmax (explorer), tested beyond" "explorer on every connected graph (geng) + RapidCheck + mutants" \
   "'$wsan' prove levels --max-nodes $nmax | grep -qx verdict=holds; rcheck 'Algorithm2*:BroadcastBound*:Mutants*'; gtest 'Algorithm2*:ExplorerZoo*:*Mutant*'"
-claim 2 "proved (m = 2, SMT); tested (m in [1, 4])" "z3 certificate + RapidCheck with two minimum locators + mutant" \
+claim 2 "proved (every m >= 1 by hand; m = 2 by SMT); tested (m in [1, 4])" "z3 certificate + RapidCheck with two minimum locators + mutant" \
   "smt lemma41_m2.smt2 unsat unsat unsat; rcheck 'Lemma41*'"
 claim 3 "refuted (counterexample); proved when all sides <= r_c (m = 2)" "z3 (sat model; unsat x 4) + unit tests" \
   "smt amplitudes_m2_refuted.smt2 sat; smt amplitudes_m2_all_sides.smt2 unsat unsat unsat; smt amplitudes_m2_collinear.smt2 unsat; gtest 'PotentialField.Unequal*:PotentialField.*Admissible*'"
