@@ -39,6 +39,11 @@ add_library(wsan_baselines INTERFACE)
 target_include_directories(wsan_baselines INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/baselines/include)
 target_link_libraries(wsan_baselines INTERFACE wsan)
 
+# --- the hardware adapter (header-only protocols, hw_adapter/include) ---
+add_library(wsan_hw INTERFACE)
+target_include_directories(wsan_hw INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/hw_adapter/include)
+target_compile_features(wsan_hw INTERFACE cxx_std_20)
+
 # --- wsan's own targets: warnings, sanitizers ---
 add_library(wsan_project_options INTERFACE)
 target_compile_options(wsan_project_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

@@ -256,10 +256,10 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
           if (o.audit) {  // a new node only adds coverage: a hole after it is a piece of one before, or new
             coverage_truth now = coverage_ground_truth(w, truth.step);
             std::vector<char> old(now.holes.size(), 0);
-            for (std::size_t k = 0; k < now.label.size(); ++k)
-              if (now.label[k] >= 0 && !old[std::size_t(now.label[k])]) {
-                const point q(now.x0 + (double(k % now.nx) + 0.5) * now.step, now.y0 + (double(k / now.nx) + 0.5) * now.step);
-                old[std::size_t(now.label[k])] = truth.hole_at(q) >= 0;
+            for (std::size_t cell = 0; cell < now.label.size(); ++cell)
+              if (now.label[cell] >= 0 && !old[std::size_t(now.label[cell])]) {
+                const point q(now.x0 + (double(cell % now.nx) + 0.5) * now.step, now.y0 + (double(cell / now.nx) + 0.5) * now.step);
+                old[std::size_t(now.label[cell])] = truth.hole_at(q) >= 0;
               }
             for (char x : old) res.new_holes += !x;
             if (now.holes.size() > truth.holes.size()) ++res.truth_splits;
