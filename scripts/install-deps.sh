@@ -9,6 +9,7 @@ packages=(
   librapidcheck-dev libgtest-dev libgmock-dev libbenchmark-dev
   libnlopt-cxx-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgudhi-dev libglpk-dev gnuplot-nox nauty spin bc z3
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

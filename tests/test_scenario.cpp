@@ -83,6 +83,9 @@ TEST(Scenario, ErrorsNameTheField) {
       {R"({"nodes":2,"edges":[[0,2]]})", "edges[0][1]: node id 2 out of range"},
       {R"({"nodes":[{"id":0,"x":1,"y":1}],"edges":[]})", "positions are not allowed together with \"edges\""},
       {R"({"nodes":2,"edges":[[0,1]],"ugvs":[{"id":"a","x":1,"y":1}]})", "UGV positions are not allowed in a graph-only scenario"},
+      // Found by tests/fuzz/fuzz_scenario (a const operator[] on the missing key read past a buffer):
+      {R"({"nodes":2,"edges":[[0,1]],"width":10})", "height: missing (width and height go together)"},
+      {R"({"nodes":2,"edges":[[0,1]],"height":10})", "width: missing (width and height go together)"},
   };
   for (const auto& c : cases) {
     const auto e = error_of(c.text);

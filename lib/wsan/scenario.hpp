@@ -135,8 +135,9 @@ public:
       w.rc = number(root["rc"], "rc", true);
       w.positions.resize(n);
     } else {
-      for (const char* k : {"width", "height"})
-        if (root.contains(k)) w.field = rectangle{0, 0, number(root["width"], "width", true), number(root["height"], "height", true)};
+      if (root.contains("width") != root.contains("height"))  // (found by fuzzing: a const operator[] on the missing one)
+        fail(root.contains("width") ? "height" : "width", "missing (width and height go together)");
+      if (root.contains("width")) w.field = rectangle{0, 0, number(root["width"], "width", true), number(root["height"], "height", true)};
       if (root.contains("rc")) w.rc = number(root["rc"], "rc", true);
     }
     w.ra = root.contains("ra") ? number(root["ra"], "ra", true) : 2 * w.rc;
