@@ -33,6 +33,7 @@ struct hole_options {
   bool tighten = true;            ///< shorten the basis into hole boundaries (else fundamental cycles)
   std::size_t root_radius = 2;    ///< tightening: roots within this many hops of the current cycles
   std::size_t max_rounds = 6;     ///< tightening rounds
+  std::size_t max_search_depth = 12;  ///< tightening: BFS depth of the candidate search (replacements of <= 2·depth+1 nodes)
 };
 
 struct hole_report {
@@ -423,6 +424,7 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
         }
       }
     };
+    std::vector<char> widen(b1, 0);
     for (std::size_t round = 0; round < o.max_rounds; ++round) {
       bool improved = false;
       for (std::size_t i = 0; i < b1; ++i) {
@@ -430,19 +432,25 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
         cur_dual = &dual[i];
         // Roots within root_radius hops of cycle i; candidates (two BFS paths + one edge) shorter than it
         // (or as long, with fewer neighbours) that can replace it.
+        // A non-bounding cycle of a flag complex has at least 4 nodes (triangles are filled), so a 4-cycle
+        // cannot be shortened; pull_in already moved it to the fewest neighbours.
+        if (basis[i].size() <= 4) continue;
         std::size_t best_len = basis[i].size(), best_deg = 0;
         for (node_id v : basis[i]) best_deg += degree(v);
         node_id br = no_node, bx = no_node, by = no_node;
+        std::uint32_t bdepth = 0;  // the BFS depth the best candidate was found with (to rebuild it)
         for (node_id v : q) near[v] = ~0u;
         q.clear();
         for (node_id v : basis[i]) near[v] = 0, q.push_back(v);
-        const std::size_t radius = basis[i].size() > 24 ? 0 : o.root_radius;  // long cycles: their own nodes suffice
+        // Roots: the cycle's own nodes first; the ring around them only when those find nothing.
+        const std::size_t radius = widen[i] ? o.root_radius : 0;
         for (std::size_t k = 0; k < q.size(); ++k)
           if (near[q[k]] < radius)
             for (node_id y : gg.neighbours(q[k]))
               if (h.alive(y) && near[y] == ~0u) near[y] = near[q[k]] + 1, q.push_back(y);
         for (node_id r : q) {
-          bfs(r, std::uint32_t(best_len / 2));
+          const std::uint32_t depth = std::uint32_t(std::min(best_len / 2, o.max_search_depth));
+          bfs(r, depth);
           for (node_id x : seen)
             for (node_id y : gg.neighbours(x)) {
               if (y <= x || dist[y] == ~0u || par[y] == x || par[x] == y) continue;
@@ -452,11 +460,14 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
               const std::size_t dg = pdeg[x] + pdeg[y] - pdeg[r];
               if (len == best_len && dg >= best_deg) continue;
               if (!(ppar[x] ^ ppar[y] ^ cob(h.edge_id(x, y)))) continue;  // cannot replace cycle i
-              best_len = len, best_deg = dg, br = r, bx = x, by = y;
+              best_len = len, best_deg = dg, br = r, bx = x, by = y, bdepth = depth;
             }
         }
-        if (br == no_node) continue;
-        bfs(br, std::uint32_t(best_len / 2));
+        if (br == no_node) {
+          if (!widen[i] && o.root_radius > 0 && basis[i].size() <= 24) widen[i] = 1, improved = true;  // retry wider next round
+          continue;
+        }
+        bfs(br, bdepth);
         std::vector<node_id> cyc;
         for (node_id v = bx; v != br; v = par[v]) cyc.push_back(v);
         cyc.push_back(br);
