@@ -15,22 +15,6 @@
 namespace wsan::cli {
 
 namespace {
-/// Connected components of the subgraph induced by the members.
-std::vector<std::vector<node_id>> member_clusters(const graph& g, const std::vector<char>& member) {
-  std::vector<std::vector<node_id>> out;
-  std::vector<char> seen(g.num_nodes(), 0);
-  for (node_id s = 0; s < g.num_nodes(); ++s) {
-    if (!member[s] || seen[s]) continue;
-    std::vector<node_id> c{s};
-    seen[s] = 1;
-    for (std::size_t i = 0; i < c.size(); ++i)
-      for (node_id u : g.neighbours(c[i]))
-        if (member[u] && !seen[u]) { seen[u] = 1; c.push_back(u); }
-    std::sort(c.begin(), c.end());
-    out.push_back(std::move(c));
-  }
-  return out;
-}
 /// Messages sent, split into the election's (Algorithm 6) and the hop count's (Algorithm 7).
 struct split_counter : null_observer {
   std::uint64_t election = 0, hop = 0;
@@ -52,7 +36,7 @@ int run_elect(const elect_args& a) {
   for (node_id t : w.targets) member[t] = 1;
   for (node_id v = 0; v < n; ++v)
     if (w.is_dead(v)) member[v] = 0;
-  const auto clusters = member_clusters(w.comm, member);
+  const auto clusters = member_components(w.comm, member);
   election_options o;
   o.hop_time = a.hop_time > 0 ? a.hop_time : (a.driver == "rounds" ? 1.0 : std::max(delay.a, delay.b));
   o.d_max = a.d_max > 0 ? a.d_max : std::max<std::uint32_t>(1, hop_diameter(w.comm, member));

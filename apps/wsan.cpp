@@ -111,11 +111,7 @@ int run_deploy(const deploy_args& a) {
     }
     if (centres.size() < a.holes || !(a.width > 2 * (hr + a.rc) && a.height > 2 * (hr + a.rc)))
       throw usage_error("--holes " + std::to_string(a.holes) + " of radius " + std::to_string(hr) + " do not fit far apart in the field");
-    std::erase_if(pts, [&](const point& p) {
-      for (const auto& c : centres)
-        if (distance(p, c) < hr) return true;
-      return false;
-    });
+    carve_holes(pts, centres, hr);
     std::vector<std::uint32_t> comp;
     if (a.connected && connected_components(unit_disk_graph(pts, a.rc), comp) != 1)
       throw usage_error("--holes: carving disconnected the network; use a smaller --hole-radius or more nodes");

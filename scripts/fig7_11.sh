@@ -5,21 +5,13 @@
 # area lower bound ⌈hole area / π r_s²⌉, UGV distance, and whether β₁ and the ground truth end at 0.
 # Writes results/fig7_11.csv and prints it with the means.
 #   scripts/fig7_11.sh [SEEDS]   (default 10; needs a built wsan)
-set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-wsan=${WSAN_BIN:-${WSAN_BUILD_DIR:-$root/build}/bin/wsan}
+source "$(dirname "${BASH_SOURCE[0]}")/figure_common.sh"
 seeds=${1:-10}
-out=$root/results/fig7_11.csv
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-val() { grep "^$1=" "$2" | cut -d= -f2; }
 echo "seed,rips_holes,ground_truth_holes,hole_area,added,reference_added,lower_bound,trials,ugv_distance,holes_after,ground_truth_after,new_holes" > "$tmp/fig.csv"
 for seed in $(seq 1 "$seeds"); do
   "$wsan" deploy --nodes 800 --width 600 --height 450 --rc 45 --connected --holes 3 --hole-radius 50 --targets 1 --ugvs 1 --seed "$seed" --out "$tmp/s.json" >/dev/null
   "$wsan" patch --scenario "$tmp/s.json" --ugvs 2 --reference --audit --out "$tmp/p.json" > "$tmp/p.txt" || true
   echo "$seed,$(val holes_before "$tmp/p.txt"),$(val ground_truth_before "$tmp/p.txt"),$(val uncovered_area_before "$tmp/p.txt"),$(val added "$tmp/p.txt"),$(val reference_added "$tmp/p.txt"),$(val lower_bound "$tmp/p.txt"),$(val trials "$tmp/p.txt"),$(val ugv_distance "$tmp/p.txt"),$(val holes_after "$tmp/p.txt"),$(val ground_truth_after "$tmp/p.txt"),$(val new_holes "$tmp/p.txt")" >> "$tmp/fig.csv"
 done
-mkdir -p "$(dirname "$out")"
-mv "$tmp/fig.csv" "$out"
-cat "$out"
-awk -F, 'NR > 1 { n++; for (i = 2; i <= NF; i++) s[i] += $i } END { printf "mean"; for (i = 2; i <= NF; i++) printf ",%.2f", s[i] / n; printf "\n" }' "$out"
+publish fig7_11
+awk -F, 'NR > 1 { n++; for (i = 2; i <= NF; i++) s[i] += $i } END { printf "mean"; for (i = 2; i <= NF; i++) printf ",%.2f", s[i] / n; printf "\n" }' "$root/results/fig7_11.csv"

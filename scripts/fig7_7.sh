@@ -2,13 +2,8 @@
 # Fig. 7.7: leader-election messages per node against network density, 100 nodes uniform in 800×600
 # (every node in the cluster, as in §7), seeds 1..SEEDS per density. Writes results/fig7_7.csv and prints it.
 #   scripts/fig7_7.sh [SEEDS]   (default 10; needs a built wsan: ./scripts/build.sh)
-set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-wsan=${WSAN_BIN:-${WSAN_BUILD_DIR:-$root/build}/bin/wsan}
+source "$(dirname "${BASH_SOURCE[0]}")/figure_common.sh"
 seeds=${1:-10}
-out=$root/results/fig7_7.csv
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 echo "sigma,rc,seeds,mean_messages_per_node,min,max,all_agreed" > "$tmp/fig.csv"
 for sigma in 6 8 10 12 15 20; do
   rc=$(awk -v s="$sigma" 'BEGIN { printf "%.3f", sqrt(s * 800 * 600 / (100 * 3.14159265358979)) }')
@@ -21,6 +16,4 @@ for sigma in 6 8 10 12 15 20; do
   printf '%s\n' "${vals[@]}" | awk -v s="$sigma" -v rc="$rc" -v n="$seeds" -v ok="$agreed" \
     '{ t += $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 } END { printf "%s,%s,%d,%.3f,%.3f,%.3f,%s\n", s, rc, n, t / NR, lo, hi, ok }' >> "$tmp/fig.csv"
 done
-mkdir -p "$(dirname "$out")"
-mv "$tmp/fig.csv" "$out"
-cat "$out"
+publish fig7_7

@@ -7,14 +7,8 @@
 # without the cost of travelling node to node). Hop-model travel, synchronous allocation rounds. Writes
 # results/fig7_8.csv and prints it.
 #   scripts/fig7_8.sh [SEEDS]   (default 10; needs a built wsan)
-set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-wsan=${WSAN_BIN:-${WSAN_BUILD_DIR:-$root/build}/bin/wsan}
+source "$(dirname "${BASH_SOURCE[0]}")/figure_common.sh"
 seeds=${1:-10}
-out=$root/results/fig7_8.csv
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-val() { grep "^$1=" "$2" | cut -d= -f2; }
 echo "ugvs,destinations,networks,greedy_over_ga,simple_over_ga,ga_over_exact,greedy_over_exact,greedy_over_exact_descent,greedy_messages_per_node" > "$tmp/fig.csv"
 for nm in 1/2 1/4 2/4 2/6 2/8 3/6 3/9 3/12; do
   n=${nm%/*} m=${nm#*/}
@@ -28,6 +22,4 @@ for nm in 1/2 1/4 2/4 2/6 2/8 3/6 3/9 3/12; do
   awk -v n="$n" -v m="$m" '{ k++; g += $1 / $3; s += $2 / $3; e += $3 / $4; ge += $1 / $4; gd += $1 / $6; msg += $5 / 300 }
     END { printf "%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f\n", n, m, k, g / k, s / k, e / k, ge / k, gd / k, msg / k }' "$tmp/rows" >> "$tmp/fig.csv"
 done
-mkdir -p "$(dirname "$out")"
-mv "$tmp/fig.csv" "$out"
-cat "$out"
+publish fig7_8

@@ -5,14 +5,8 @@
 # / in turning; ratio2: mean J(wsan-nn) / J(nn) for Eq. 4.1 with P = 0.35, Q = 0.65; exact_gap: mean
 # J(wsan-nn) / J(exact) (K <= 12). Writes results/fig7_9.csv and prints it.
 #   scripts/fig7_9.sh [SEEDS]   (default 20; needs a built wsan)
-set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-wsan=${WSAN_BIN:-${WSAN_BUILD_DIR:-$root/build}/bin/wsan}
+source "$(dirname "${BASH_SOURCE[0]}")/figure_common.sh"
 seeds=${1:-20}
-out=$root/results/fig7_9.csv
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-val() { grep "^$1=" "$2" | cut -d= -f2; }
 echo "destinations,networks,ratio1_distance,ratio1_turning,ratio2,exact_gap" > "$tmp/fig.csv"
 for k in 3 5 8 10 12; do
   : > "$tmp/rows"
@@ -24,6 +18,4 @@ for k in 3 5 8 10 12; do
   awk -v k="$k" '{ n++; if ($1 <= $2 + 1e-9) d++; if ($3 <= $4 + 1e-9) t++; r += $5 / $6; g += $5 / $7 }
     END { printf "%d,%d,%.3f,%.3f,%.3f,%.3f\n", k, n, d / n, t / n, r / n, g / n }' "$tmp/rows" >> "$tmp/fig.csv"
 done
-mkdir -p "$(dirname "$out")"
-mv "$tmp/fig.csv" "$out"
-cat "$out"
+publish fig7_9

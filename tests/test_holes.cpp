@@ -9,8 +9,10 @@
 #include "wsan/coverage.hpp"
 #include "wsan/deployment.hpp"
 #include "wsan/holes.hpp"
+#include "support/hole_worlds.hpp"
 
 using namespace wsan;
+using wsan::test::carved;
 
 namespace {
 graph edges(std::size_t n, std::vector<std::pair<node_id, node_id>> e) { return graph::from_edges(n, e); }
@@ -26,16 +28,6 @@ bool is_cycle(const graph& g, const std::vector<node_id>& c) {
   std::vector<node_id> s = c;
   std::sort(s.begin(), s.end());
   return std::adjacent_find(s.begin(), s.end()) == s.end();
-}
-/// A uniform network of n nodes in w×h with disks of radius `hole_r` around `centres` emptied.
-world carved(std::size_t n, double w, double h, double rc, std::vector<point> centres, double hole_r, std::uint64_t seed) {
-  auto pts = deploy_uniform(n, w, h, seed);
-  std::erase_if(pts, [&](const point& p) {
-    for (const auto& c : centres)
-      if (distance(p, c) < hole_r) return true;
-    return false;
-  });
-  return make_world(std::move(pts), {0, 0, w, h}, rc);
 }
 }  // namespace
 
@@ -60,13 +52,8 @@ TEST(Holes, SmallShapes) {
 }
 
 TEST(Holes, TightBoundaryAroundARemovedBlock) {
-  // A 9×9 grid (spacing 10, r_c 15: diagonals connected, so the complex is a triangulated disk) without
-  // its central 3×3 block: one hole, bounded by a chordless cycle of nodes next to the block.
-  std::vector<point> pts;
-  for (int y = 0; y < 9; ++y)
-    for (int x = 0; x < 9; ++x)
-      if (!(x >= 3 && x <= 5 && y >= 3 && y <= 5)) pts.emplace_back(10.0 * x, 10.0 * y);
-  const world w = make_world(pts, {0, 0, 80, 80}, 15);
+  // One hole, bounded by a chordless cycle of nodes next to the removed block.
+  const world w = test::grid_without_central_block();
   hole_options loose;
   loose.tighten = false;
   const auto raw = detect_holes(w.comm, {}, loose);

@@ -52,11 +52,23 @@ TEST(HolesGudhi, BettiNumbersAgreeOnRandomNetworks) {
   EXPECT_GE(with_holes, 10u);
 }
 
-TEST(HolesGudhi, TighteningKeepsTheNumberOfHoles) {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+// Tightening (dual-basis exchanges, chords, pull-in) must keep a basis of H₁: checked by reducing the
+// cycles modulo the boundaries, independently of the annotations; the broken variant (one cycle
+// replaced by a copy of another) is caught by the same check.
+TEST(HolesGudhi, TightCyclesStayABasisOfH1) {
+  std::size_t checked = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     world w = make_world(deploy_uniform(300, 200, 200, seed), {0, 0, 200, 200}, 25);
     const auto tight = detect_holes(w.comm);
     EXPECT_EQ(int(tight.beta1), gudhi_betti(w.comm, {}).second);
-    EXPECT_EQ(tight.cycles.size(), tight.beta1);
+    EXPECT_TRUE(is_homology_basis(w.comm, {}, tight.cycles)) << "seed " << seed;
+    EXPECT_TRUE(is_homology_basis(w.comm, {}, detect_holes(w.comm, {}, {.tighten = false}).cycles)) << "seed " << seed;
+    if (tight.cycles.size() >= 2) {
+      auto broken = tight.cycles;
+      broken[1] = broken[0];
+      EXPECT_FALSE(is_homology_basis(w.comm, {}, broken)) << "seed " << seed;
+      ++checked;
+    }
   }
+  EXPECT_GE(checked, 4u);
 }

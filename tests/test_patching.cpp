@@ -9,20 +9,12 @@
 
 #include "wsan/deployment.hpp"
 #include "wsan/patching.hpp"
+#include "support/hole_worlds.hpp"
 
 using namespace wsan;
+using wsan::test::carved;
 
 namespace {
-world carved(std::size_t n, double w, double h, double rc, std::vector<point> centres, double hole_r, std::uint64_t seed,
-             std::optional<double> rs = std::nullopt) {
-  auto pts = deploy_uniform(n, w, h, seed);
-  std::erase_if(pts, [&](const point& p) {
-    for (const auto& c : centres)
-      if (distance(p, c) < hole_r) return true;
-    return false;
-  });
-  return make_world(std::move(pts), {0, 0, w, h}, rc, std::nullopt, rs);
-}
 bool connected(const world& w) {
   std::vector<std::uint32_t> comp;
   return connected_components(w.comm, comp) == 1;
@@ -30,11 +22,7 @@ bool connected(const world& w) {
 }  // namespace
 
 TEST(Patching, TheRemovedBlockOfAGridIsPatched) {
-  std::vector<point> pts;
-  for (int y = 0; y < 9; ++y)
-    for (int x = 0; x < 9; ++x)
-      if (!(x >= 3 && x <= 5 && y >= 3 && y <= 5)) pts.emplace_back(10.0 * x, 10.0 * y);
-  const world w = make_world(pts, {0, 0, 80, 80}, 15);
+  const world w = test::grid_without_central_block();
   const std::vector<point> ugv{point(0, 0)};
   patch_options o;
   o.audit = true;

@@ -144,3 +144,13 @@ TEST(Graph, NamedSmallGraphsAndHopDiameter) {
     EXPECT_EQ(hop_diameter(g), ref) << "seed " << seed;
   }
 }
+
+TEST(Topology, MemberComponentsAreTheInducedSubgraphsComponents) {
+  // Path 0-1-2-3-4 with members {0, 1, 3, 4}: node 2 is not a member, so two clusters.
+  const auto g = path_graph(5);
+  const std::vector<char> m{1, 1, 0, 1, 1};
+  EXPECT_EQ(member_components(g, m), (std::vector<std::vector<node_id>>{{0, 1}, {3, 4}}));
+  const std::vector<char> all(5, 1);
+  EXPECT_EQ(member_components(g, all).size(), 1u);
+  EXPECT_TRUE(member_components(g, std::vector<char>(5, 0)).empty());
+}

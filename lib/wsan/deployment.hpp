@@ -8,6 +8,7 @@
 #include <stdexcept>  // std::invalid_argument
 #include <string>     // std::string
 #include <utility>    // std::swap
+#include <span>       // std::span
 #include <vector>     // std::vector
 
 #include "wsan/geometry.hpp"
@@ -136,6 +137,16 @@ inline std::vector<point> deploy_uniform_connected(std::size_t n, double w, doub
                            std::to_string(h) + " with rc=" + std::to_string(rc) + " in " + std::to_string(max_attempts) +
                            " attempts: raise rc or the number of nodes (density n*pi*rc^2/area = " +
                            std::to_string(double(n) * 3.14159265358979323846 * rc * rc / (w * h)) + ")");
+}
+
+/// Carves coverage holes: removes every point closer than `radius` to one of the centres (the
+/// generator behind `wsan deploy --holes` and the hole tests).
+inline void carve_holes(std::vector<point>& pts, std::span<const point> centres, double radius) {
+  std::erase_if(pts, [&](const point& p) {
+    for (const auto& c : centres)
+      if (distance(p, c) < radius) return true;
+    return false;
+  });
 }
 
 /// `k` distinct node ids chosen uniformly from 0..n-1 (partial Fisher–Yates), in ascending order.

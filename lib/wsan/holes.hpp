@@ -302,6 +302,26 @@ inline std::vector<node_id> pull_in(const rips_homology& h, std::vector<node_id>
 
 }  // namespace detail
 
+/// Whether `cycles` (closed walks of alive nodes) form a basis of H₁ of the Rips complex: β₁ of them,
+/// independent modulo boundaries. Independent of the annotations detect_holes uses, to check it.
+inline bool is_homology_basis(const graph& g, std::span<const char> dead, const std::vector<std::vector<node_id>>& cycles) {
+  const detail::rips_homology h(g, dead);
+  if (cycles.size() != h.beta1()) return false;
+  std::vector<std::int32_t> owner(h.edges(), -1);
+  std::vector<std::vector<std::uint32_t>> acc;
+  std::vector<std::uint32_t> scratch;
+  for (const auto& c : cycles) {
+    for (std::size_t i = 0; i < c.size(); ++i)
+      if (h.find_edge(c[i], c[(i + 1) % c.size()]) == detail::rips_homology::none) return false;
+    auto x = h.chain(c);
+    h.reduce(x, scratch, &owner, &acc);
+    if (x.empty()) return false;  // a boundary, or in the span of the earlier ones
+    owner[x.back()] = std::int32_t(acc.size());
+    acc.push_back(std::move(x));
+  }
+  return true;
+}
+
 /// Detects the holes of the Rips complex of the alive part of g (see the header comment).
 inline hole_report detect_holes(const graph& g, std::span<const char> dead = {}, const hole_options& o = {}) {
   const detail::rips_homology h(g, dead);
@@ -359,8 +379,7 @@ inline hole_report detect_holes(const graph& g, std::span<const char> dead = {},
           if (r != col && bit(m[r], col))
             for (std::size_t w = 0; w < words; ++w) m[r][w] ^= m[col][w], inv[r][w] ^= inv[col][w];
       }
-      // Now inv · M = I, i.e. Σ_j inv[k][j] M[j] = e_k; so dual[i][j] = inv[j][i]... as a functional
-      // on coordinates y, dual_i(y) = Σ_j (M⁻¹)_{j i} y_j: the i-th column of M⁻¹.
+      // Now inv = M⁻¹. dual_i · M[k] = δ_ik asks for D Mᵀ = I, so dual_i is column i of M⁻¹.
       dual.assign(b1, cls(words, 0));
       for (std::size_t j = 0; j < b1; ++j)
         for (std::size_t i = 0; i < b1; ++i)

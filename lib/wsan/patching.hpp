@@ -52,7 +52,8 @@ struct patch_options {
   std::size_t max_added = 5000;    ///< nodes deployed (kept)
   std::size_t max_trials = 50000;  ///< placements tried (kept or taken back)
   bool navigate = true;            ///< reach each hole with Algorithm 3 (else a straight line)
-  mission_options motion{};        ///< ring and step: 0 → r_c/20 each
+  mission_options motion{};        ///< the controller (its ring radius and step are set from `step`)
+  double step = 0;                 ///< the controller's step and ring radius; 0: r_c/20 (as `wsan navigate`)
   hole_options detection{};
   bool allow_small_rs = false;     ///< r_s < r_c/√3: refused unless set (placements may then open holes)
  enum class assignment_rule { greedy, nearest } assignment = assignment_rule::greedy;
@@ -86,17 +87,14 @@ struct patch_result {
 };
 
 namespace detail {
-inline std::size_t overlap(const std::vector<node_id>& a, const std::vector<node_id>& b) {
-  std::size_t k = 0;
-  for (node_id v : a) k += std::count(b.begin(), b.end(), v) > 0;
-  return k;
-}
-/// The cycle of `rep` that continues `prev` (most shared nodes, counting `extra`), or -1.
-inline long follow_hole(const hole_report& rep, const std::vector<node_id>& prev, node_id extra) {
+/// The cycle of `rep` that continues a hole whose known nodes are `known` (sorted): the one sharing the
+/// most of them, or -1 when none shares any.
+inline long follow_hole(const hole_report& rep, const std::vector<node_id>& known) {
   long best = -1;
   std::size_t bo = 0;
   for (std::size_t i = 0; i < rep.cycles.size(); ++i) {
-    std::size_t o = overlap(rep.cycles[i], prev) + (extra != no_node && std::count(rep.cycles[i].begin(), rep.cycles[i].end(), extra) > 0);
+    std::size_t o = 0;
+    for (node_id v : rep.cycles[i]) o += std::binary_search(known.begin(), known.end(), v);
     if (o > bo) bo = o, best = long(i);
   }
   return best;
@@ -114,7 +112,8 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
                                 ": a Rips triangle can hide an uncovered area and a placement can open a hole (§4.3); allow it explicitly to proceed");
   patch_result res;
   mission_options mo = o.motion;
-  if (mo.ring.radius == 1.0 && mo.step == 1.0) mo.ring.radius = mo.step = w.rc / 20;  // the defaults, scaled
+  if (!(o.step >= 0) || !(o.step < 1e300)) throw std::invalid_argument("patching: step must be >= 0 and finite");
+  mo.ring.radius = mo.step = o.step > 0 ? o.step : w.rc / 20;
   mo.rc = w.rc;
   std::vector<point> pos(starts.begin(), starts.end());
   res.paths.assign(pos.size(), {});
@@ -266,7 +265,7 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
             truth = std::move(now);
           }
           st.beta1_after = next.beta1;
-          gone = detail::follow_hole(next, known, no_node) < 0;  // no cycle left around these nodes
+          gone = detail::follow_hole(next, known) < 0;  // no cycle left around these nodes
           rep = std::move(next);
           res.steps.push_back(st);
         }
@@ -280,7 +279,7 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
         break;
       }
       // A new round from the newly identified hole.
-      const long f = detail::follow_hole(rep, known, no_node);
+      const long f = detail::follow_hole(rep, known);
       if (f < 0) break;
       cycle = rep.cycles[std::size_t(f)];
       for (node_id v : cycle)

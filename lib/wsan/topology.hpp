@@ -407,4 +407,23 @@ inline std::size_t connected_components(const graph& g, std::vector<std::uint32_
   return k;
 }
 
+/// The connected components of the subgraph induced by the members (member[v] != 0), each sorted,
+/// listed by smallest member: the event clusters of Algorithm 6.
+inline std::vector<std::vector<node_id>> member_components(const graph& g, std::span<const char> member) {
+  std::vector<std::vector<node_id>> out;
+  std::vector<char> seen(g.num_nodes(), 0);
+  auto in = [&](node_id v) { return v < member.size() && member[v]; };
+  for (node_id s = 0; s < g.num_nodes(); ++s) {
+    if (!in(s) || seen[s]) continue;
+    std::vector<node_id> c{s};
+    seen[s] = 1;
+    for (std::size_t i = 0; i < c.size(); ++i)
+      for (node_id u : g.neighbours(c[i]))
+        if (in(u) && !seen[u]) seen[u] = 1, c.push_back(u);
+    std::sort(c.begin(), c.end());
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 }  // namespace wsan

@@ -16,22 +16,6 @@ using namespace wsan::props;
 
 namespace {
 
-/// Components of the subgraph induced by the members.
-std::vector<std::vector<node_id>> clusters_of(const graph& g, const std::vector<char>& member) {
-  std::vector<std::vector<node_id>> out;
-  std::vector<char> seen(g.num_nodes(), 0);
-  for (node_id s = 0; s < g.num_nodes(); ++s) {
-    if (!member[s] || seen[s]) continue;
-    std::vector<node_id> c{s};
-    seen[s] = 1;
-    for (std::size_t i = 0; i < c.size(); ++i)
-      for (node_id u : g.neighbours(c[i]))
-        if (member[u] && !seen[u]) seen[u] = 1, c.push_back(u);
-    out.push_back(std::move(c));
-  }
-  return out;
-}
-
 struct election_case {
   network_case net;
   std::uint64_t member_seed = 0, run_seed = 0;
@@ -62,7 +46,7 @@ bool elects_one_leader_per_cluster(const election_case& c, double hop_factor, in
   rng r(c.member_seed);
   std::vector<char> member(n, 0);
   for (node_id v = 0; v < n; ++v) member[v] = r.below(100) < c.member_percent;
-  const auto clusters = clusters_of(w.comm, member);
+  const auto clusters = member_components(w.comm, member);
   election_options o;
   o.hop_time = c.max_delay * hop_factor;
   o.d_max = std::uint32_t(std::max(1, int(hop_diameter(w.comm, member)) + d_error));
