@@ -27,19 +27,19 @@ std::string routes_text(const std::vector<std::vector<node_id>>& routes) {
 }
 }  // namespace
 
-int run_allocate(const allocate_args& a) {
+int run_allocate(const allocate_args& a, const world* given, std::ostream& out) {
   if (a.method != "greedy" && a.method != "simple" && a.method != "ga" && a.method != "exact")
     throw usage_error("--method: expected greedy, simple, ga or exact, got \"" + a.method + "\"");
   if (!(a.speed > 0) || !(a.speed < 1e300)) throw usage_error("--speed must be > 0 and finite");
   scenario_options so;
   so.require_targets = true;
-  const scenario sc = load_scenario_warning(a.scenario, so);
-  const world& w = sc.w;
+  const scenario sc = given ? checked_given(*given, so) : load_scenario_warning(a.scenario, so);
+  const world& w = given ? *given : sc.w;
   require_positions_and_ugv(w, 0, "allocate");
   std::vector<point> starts;
   for (const auto& u : w.ugvs) starts.push_back(u.position);
   const std::vector<node_id>& tasks = w.targets;
-  std::cout << std::setprecision(10) << "method=" << a.method << "\nugvs=" << starts.size() << "\ntasks=" << tasks.size() << "\n";
+  out << std::setprecision(10) << "method=" << a.method << "\nugvs=" << starts.size() << "\ntasks=" << tasks.size() << "\n";
   if (a.method == "ga" || a.method == "exact") {
     if (a.metric != "euclidean" && a.metric != "descent") throw usage_error("--metric: expected euclidean or descent");
     if (a.method == "exact" && tasks.size() > 16) throw usage_error("--method exact: at most 16 tasks, the scenario has " + std::to_string(tasks.size()));
@@ -63,8 +63,8 @@ int run_allocate(const allocate_args& a) {
     std::vector<std::vector<node_id>> named(routes.size());
     for (std::size_t r = 0; r < routes.size(); ++r)
       for (std::size_t j : routes[r]) named[r].push_back(tasks[j]);
-    std::cout << "metric=" << a.metric << "\ncomplete=true\ntotal_distance=" << total << "\nassignment=" << routes_text(named) << "\nmessages=0\n";
-    if (a.method == "ga") std::cout << "population=" << a.population << "\ngenerations=" << a.generations << "\nseed=" << a.seed << "\n";
+    out << "metric=" << a.metric << "\ncomplete=true\ntotal_distance=" << total << "\nassignment=" << routes_text(named) << "\nmessages=0\n";
+    if (a.method == "ga") out << "population=" << a.population << "\ngenerations=" << a.generations << "\nseed=" << a.seed << "\n";
     return 0;
   }
   allocation_mission_options o;
@@ -82,7 +82,7 @@ int run_allocate(const allocate_args& a) {
   o.motion.rc = w.rc;
   o.motion.seed = a.seed;
   const auto r = run_allocation_mission(w, tasks, starts, o);
-  std::cout << "travel=" << a.travel << "\ndriver=" << a.driver << "\ncomplete=" << (r.complete ? "true" : "false") << "\nreason=" << r.reason
+  out << "travel=" << a.travel << "\ndriver=" << a.driver << "\ncomplete=" << (r.complete ? "true" : "false") << "\nreason=" << r.reason
             << "\ntotal_distance=" << r.total_distance << "\nmakespan=" << r.makespan << "\nassignment=" << routes_text(r.served)
             << "\nmessages=" << r.messages() << "\nhop_map_messages=" << r.hop_map_messages << "\nclaim_messages=" << r.claim_messages
             << "\nserved_messages=" << r.served_messages << "\nrounds=" << r.rounds.size() << "\nretargets=" << r.retargets << "\n";
@@ -104,8 +104,8 @@ int run_allocate(const allocate_args& a) {
       for (const auto& p : r.paths[i]) path.push_back({p.x(), p.y()});
       j["ugvs"].push_back({{"served", r.served[i]}, {"distance", r.distance[i]}, {"path", path}});
     }
-    detail::write_file_atomically(a.trace, [&](std::ostream& out) { out << j.dump(1) << "\n"; });
-    std::cout << "trace=" << a.trace << "\n";
+    detail::write_file_atomically(a.trace, [&](std::ostream& f) { f << j.dump(1) << "\n"; });
+    out << "trace=" << a.trace << "\n";
   }
   return r.complete ? 0 : 4;
 }

@@ -24,13 +24,13 @@ struct split_counter : null_observer {
 };
 }  // namespace
 
-int run_elect(const elect_args& a) {
+int run_elect(const elect_args& a, const world* given, std::ostream& out) {
   const delay_model delay = parse_delay(a.delay);
   if (!(a.skew >= 0) || !(a.skew < 1e9)) throw usage_error("--skew: expected a finite value >= 0");
   scenario_options so;
   so.require_targets = !a.all;
-  const scenario sc = load_scenario_warning(a.scenario, so);
-  const world& w = sc.w;
+  const scenario sc = given ? checked_given(*given, so) : load_scenario_warning(a.scenario, so);
+  const world& w = given ? *given : sc.w;
   const std::size_t n = w.num_nodes();
   std::vector<char> member(n, a.all ? 1 : 0);
   for (node_id t : w.targets) member[t] = 1;
@@ -74,7 +74,7 @@ int run_elect(const elect_args& a) {
   }
   std::size_t members = 0;
   for (char m : member) members += m != 0;
-  std::cout << "nodes=" << n << "\nmembers=" << members << "\nclusters=" << clusters.size() << "\nleaders=" << ids.str()
+  out << "nodes=" << n << "\nmembers=" << members << "\nclusters=" << clusters.size() << "\nleaders=" << ids.str()
             << "\nagreed=" << (agreed ? "true" : "false") << "\nhop_time=" << o.hop_time << "\nd_max=" << o.d_max
             << "\nskew=" << a.skew << "\ndriver=" << a.driver << "\nmessages=" << count.election
             << "\nmessages_per_node=" << (n ? double(count.election) / double(n) : 0.0);
@@ -87,9 +87,9 @@ int run_elect(const elect_args& a) {
       for (node_id v = 0; v < n; ++v)
         if (!w.is_dead(v) && states[v].map.get(task) != lv[v]) maps_ok = false;
     }
-    std::cout << "\nhop_count_messages=" << count.hop << "\nmaps_match_bfs=" << (maps_ok ? "true" : "false");
+    out << "\nhop_count_messages=" << count.hop << "\nmaps_match_bfs=" << (maps_ok ? "true" : "false");
   }
-  std::cout << "\nseed=" << a.seed << "\n";
+  out << "\nseed=" << a.seed << "\n";
   return agreed ? 0 : 4;
 }
 

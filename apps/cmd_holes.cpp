@@ -48,23 +48,23 @@ std::pair<std::size_t, std::size_t> compare(const world& w, const hole_report& r
 }
 }  // namespace
 
-int run_holes(const holes_args& a) {
+int run_holes(const holes_args& a, const world* given, std::ostream& out) {
   scenario_options so;
-  const scenario sc = load_scenario_warning(a.scenario, so);
-  const world& w = sc.w;
+  const scenario sc = given ? checked_given(*given, so) : load_scenario_warning(a.scenario, so);
+  const world& w = given ? *given : sc.w;
   hole_options ho;
   ho.tighten = !a.loose;
   const auto t0 = std::chrono::steady_clock::now();
   const auto rep = detect_holes(w.comm, w.dead, ho);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "holes=" << rep.beta1 << "\nboundary_nodes=" << rep.boundary_nodes.size() << "\nnodes=" << rep.nodes << "\nedges=" << rep.edges
+  out << "holes=" << rep.beta1 << "\nboundary_nodes=" << rep.boundary_nodes.size() << "\nnodes=" << rep.nodes << "\nedges=" << rep.edges
             << "\ntriangles=" << rep.triangles << "\ncomponents=" << rep.components << "\ndetection_seconds=" << seconds << "\n";
   nlohmann::json j{{"holes", rep.beta1}, {"cycles", rep.cycles}, {"boundary_nodes", rep.boundary_nodes}};
   if (w.has_positions() && w.num_nodes() > 0) {
     check_rs(w, a.allow_small_rs);
     const auto t = coverage_ground_truth(w, a.step);
     const auto [missed, false_alarms] = compare(w, rep, t);
-    std::cout << "uncovered_area=" << t.hole_area << "\nground_truth_components=" << t.holes.size() << "\nmissed=" << missed
+    out << "uncovered_area=" << t.hole_area << "\nground_truth_components=" << t.holes.size() << "\nmissed=" << missed
               << "\nfalse_alarms=" << false_alarms << "\ngrid_step=" << t.step << "\n";
     nlohmann::json gt = nlohmann::json::array();
     for (const auto& h : t.holes) gt.push_back({{"area", h.area}, {"x", h.sample.x()}, {"y", h.sample.y()}});
@@ -73,15 +73,15 @@ int run_holes(const holes_args& a) {
   }
   if (!a.out.empty()) {
     detail::write_file_atomically(a.out, [&](std::ostream& o) { o << j.dump(1) << "\n"; });
-    std::cout << "out=" << a.out << "\n";
+    out << "out=" << a.out << "\n";
   }
   return 0;
 }
 
-int run_patch(const patch_args& a) {
+int run_patch(const patch_args& a, const world* given, std::ostream& out) {
   scenario_options so;
-  const scenario sc = load_scenario_warning(a.scenario, so);
-  world w = sc.w;
+  const scenario sc = given ? checked_given(*given, so) : load_scenario_warning(a.scenario, so);
+  world w = given ? *given : sc.w;
   if (!w.has_positions() || w.num_nodes() == 0) throw usage_error("patch: the scenario needs node positions");
   check_rs(w, a.allow_small_rs);
   if (a.ugvs == 0) throw usage_error("--ugvs must be >= 1");
@@ -99,17 +99,17 @@ int run_patch(const patch_args& a) {
   o.audit = a.audit;
   const auto r = patch_holes(w, starts, o);
   const std::size_t reference = a.reference ? farthest_point_patching(w, a.max_added) : 0;
-  std::cout << "complete=" << (r.complete ? "true" : "false") << "\nreason=" << r.reason << "\nadded=" << r.added << "\ntrials=" << r.trials
+  out << "complete=" << (r.complete ? "true" : "false") << "\nreason=" << r.reason << "\nadded=" << r.added << "\ntrials=" << r.trials
             << "\nholes_before=" << r.holes_before << "\nholes_after=" << r.holes_after << "\nground_truth_before=" << r.truth_holes_before
             << "\nground_truth_after=" << r.truth_holes_after << "\nuncovered_area_before=" << r.uncovered_before
             << "\nuncovered_area_after=" << r.uncovered_after << "\nugv_distance=" << r.ugv_distance << "\nugvs=" << starts.size()
             << "\nlower_bound=" << std::ceil(r.uncovered_before / (3.14159265358979323846 * w.rs * w.rs)) << "\nstuck=" << r.stuck
             << "\nrips_splits=" << r.splits << "\n";
-  if (a.audit) std::cout << "new_holes=" << r.new_holes << "\nuncovered_splits=" << r.truth_splits << "\n";
-  if (a.reference) std::cout << "reference_added=" << reference << "\n";
+  if (a.audit) out << "new_holes=" << r.new_holes << "\nuncovered_splits=" << r.truth_splits << "\n";
+  if (a.reference) out << "reference_added=" << reference << "\n";
   nlohmann::json meta{{"generator", "wsan patch"}, {"meta", {{"patched_from", a.scenario}, {"added", r.added}, {"holes_before", r.holes_before}}}};
   save_scenario(a.out, r.patched, meta);
-  std::cout << "out=" << a.out << "\n";
+  out << "out=" << a.out << "\n";
   return r.complete ? 0 : 4;
 }
 

@@ -17,7 +17,7 @@ std::string id_or_none(node_id v) { return v == no_node ? std::string("none") : 
 std::string level_or_none(const std::vector<level>& lv, node_id v) { return v == no_node ? std::string("none") : std::to_string(lv[v]); }
 }  // namespace
 
-int run_navigate(const navigate_args& a) {
+int run_navigate(const navigate_args& a, const world* given, std::ostream& out) {
   const bool distributed = a.control == "distributed";
   if (!distributed && a.control != "centralized") throw usage_error("--control: expected centralized or distributed");
   if (a.actuators != 3 && a.actuators != 1) throw usage_error("--actuators: expected 3 (triplets) or 1 (the one-actuator variant)");
@@ -29,8 +29,8 @@ int run_navigate(const navigate_args& a) {
   if (a.loss != 0 && a.driver != "async") throw usage_error("--loss needs --driver async (the rounds driver is lossless)");
   scenario_options so;
   so.require_targets = true;
-  const scenario sc = load_scenario_warning(a.scenario, so);
-  const world& w = sc.w;
+  const scenario sc = given ? checked_given(*given, so) : load_scenario_warning(a.scenario, so);
+  const world& w = given ? *given : sc.w;
   require_positions_and_ugv(w, a.ugv, "navigate");
   mission_options o;
   o.ring = {a.listeners, a.ring_radius > 0 ? a.ring_radius : w.rc / 20, a.tolerance};
@@ -87,35 +87,35 @@ int run_navigate(const navigate_args& a) {
     r = run_mission(w.positions, centralized_plan(w.comm, lv, p, rule), start, o);
   }
   if (!a.trace.empty()) {
-    detail::write_file_atomically(a.trace, [&](std::ostream& out) {
-      out << "step,x,y\n";
-      for (std::size_t i = 0; i < r.trajectory.size(); ++i) out << i << ',' << r.trajectory[i].x() << ',' << r.trajectory[i].y() << '\n';
+    detail::write_file_atomically(a.trace, [&](std::ostream& f) {
+      f << "step,x,y\n";
+      for (std::size_t i = 0; i < r.trajectory.size(); ++i) f << i << ',' << r.trajectory[i].x() << ',' << r.trajectory[i].y() << '\n';
     });
   }
   if (!a.triplets.empty()) {
-    detail::write_file_atomically(a.triplets, [&](std::ostream& out) {
-      out << "phase,A,B,C,level_A,level_B,level_C,stop_x,stop_y\n";
+    detail::write_file_atomically(a.triplets, [&](std::ostream& f) {
+      f << "phase,A,B,C,level_A,level_B,level_C,stop_x,stop_y\n";
       for (std::size_t i = 0; i < r.triplets.size(); ++i) {
         const triplet& t = r.triplets[i];
-        out << i + 1 << ',' << id_or_none(t.a) << ',' << t.b << ',' << id_or_none(t.c) << ',' << level_or_none(lv, t.a) << ','
+        f << i + 1 << ',' << id_or_none(t.a) << ',' << t.b << ',' << id_or_none(t.c) << ',' << level_or_none(lv, t.a) << ','
             << lv[t.b] << ',' << level_or_none(lv, t.c) << ',';
-        if (i < r.minima.size()) out << r.minima[i].x() << ',' << r.minima[i].y();
-        else out << ',';
-        out << '\n';
+        if (i < r.minima.size()) f << r.minima[i].x() << ',' << r.minima[i].y();
+        else f << ',';
+        f << '\n';
       }
     });
   }
-  std::cout << "control=" << a.control << "\nactuators=" << a.actuators << "\nassist=" << a.assist << "\nreached=" << (r.reached ? "true" : "false")
+  out << "control=" << a.control << "\nactuators=" << a.actuators << "\nassist=" << a.assist << "\nreached=" << (r.reached ? "true" : "false")
             << "\nreason=" << r.reason << "\nstart_level=" << lv[p] << "\nphases=" << r.phases << "\nsteps=" << r.steps << "\ndistance=" << r.distance
             << "\nstraight=" << r.straight << "\nR1=" << r.r1() << "\nR2=" << r.r2() << "\nmessages=" << r.messages;
   if (distributed)
-    std::cout << "\ndriver=" << a.driver << "\ndead_fraction=" << a.dead_fraction << "\nloss=" << a.loss << "\nfailures=" << r.failures
+    out << "\ndriver=" << a.driver << "\ndead_fraction=" << a.dead_fraction << "\nloss=" << a.loss << "\nfailures=" << r.failures
               << "\nbacktracking=" << (a.backtracking ? "true" : "false") << "\nbacktracks=" << r.backtracks;
-  std::cout << "\nlisteners=" << o.ring.count << "\nring_radius=" << o.ring.radius << "\nstep=" << o.step << "\nexponent=" << o.signal.exponent
+  out << "\nlisteners=" << o.ring.count << "\nring_radius=" << o.ring.radius << "\nstep=" << o.step << "\nexponent=" << o.signal.exponent
             << "\nnoise=" << o.reading.noise_sigma << "\nseed=" << a.seed;
-  if (!a.trace.empty()) std::cout << "\ntrace=" << a.trace;
-  if (!a.triplets.empty()) std::cout << "\ntriplets=" << a.triplets;
-  std::cout << "\n";
+  if (!a.trace.empty()) out << "\ntrace=" << a.trace;
+  if (!a.triplets.empty()) out << "\ntriplets=" << a.triplets;
+  out << "\n";
   return r.reached ? 0 : 4;
 }
 

@@ -10,7 +10,7 @@
 
 namespace wsan::cli {
 
-int run_tour(const tour_args& a) {
+int run_tour(const tour_args& a, const world* given, std::ostream& out) {
   tour_method m;
   if (a.method == "wsan-nn") m = tour_method::wsan_nn;
   else if (a.method == "wsan-nn-literal") m = tour_method::wsan_nn_literal;
@@ -20,8 +20,8 @@ int run_tour(const tour_args& a) {
   if (!(a.p >= 0) || !(a.q >= 0)) throw usage_error("--P and --Q must be >= 0");
   scenario_options so;
   so.require_targets = true;
-  const scenario sc = load_scenario_warning(a.scenario, so);
-  const world& w = sc.w;
+  const scenario sc = given ? checked_given(*given, so) : load_scenario_warning(a.scenario, so);
+  const world& w = given ? *given : sc.w;
   require_positions_and_ugv(w, a.ugv, "tour");
   if (m == tour_method::exact && w.targets.size() > 16) throw usage_error("--method exact: at most 16 targets, the scenario has " + std::to_string(w.targets.size()));
   const auto& u = w.ugvs[a.ugv];
@@ -48,7 +48,7 @@ int run_tour(const tour_args& a) {
   const auto r = plan_tour(in, m, {a.p, a.q});
   std::ostringstream order;
   for (std::size_t i = 0; i < r.order.size(); ++i) order << (i ? "," : "") << w.targets[r.order[i]];
-  std::cout << "method=" << a.method << "\ndestinations=" << w.targets.size() << "\norder=" << order.str() << "\ncomplete=" << (r.complete ? "true" : "false")
+  out << "method=" << a.method << "\ndestinations=" << w.targets.size() << "\norder=" << order.str() << "\ncomplete=" << (r.complete ? "true" : "false")
             << "\ndistance=" << r.distance << "\nturning=" << r.turning_degrees << "\ncost=" << r.cost << "\nP=" << a.p << "\nQ=" << a.q
             << "\nstart_node=" << start << "\n";
   return r.complete ? 0 : 4;

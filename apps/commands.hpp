@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iostream>  // std::cout, the default output of every command
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,7 +24,34 @@ delay_model parse_delay(const std::string& s);
 scenario load_scenario_warning(const std::string& path, const scenario_options& so);
 /// For commands that move a UGV in space: the scenario has node positions and a UGV number `ugv`
 /// (usage_error naming `command` otherwise).
+/// For a command run on an in-memory world (`given`, as the report does) instead of a file: the checks
+/// the loader would make with `so`; returns an empty scenario to hold nothing.
+scenario checked_given(const world& w, const scenario_options& so);
+
 void require_positions_and_ugv(const world& w, std::size_t ugv, const std::string& command);
+
+struct deploy_args {
+  std::size_t nodes = 400;
+  double width = 800, height = 600, rc = 35, ra = 0, rs = 0, spacing = 0;
+  std::string layout = "uniform", out;
+  std::size_t targets = 1, ugvs = 0;
+  std::uint64_t seed = 1;
+  bool connected = false, ugvs_together = false;
+  std::size_t holes = 0;
+  double hole_radius = 0;
+};
+/// The world `wsan deploy` writes (usage_error on impossible parameters); `attempts` gets the number of
+/// uniform draws a --connected deployment took.
+world deploy_world(const deploy_args& a, std::size_t* attempts = nullptr);
+int run_deploy(const deploy_args& a, std::ostream& out = std::cout);
+
+struct levels_args {
+  std::string scenario, driver = "rounds", out, delay = "uniform:0.5,1.5";
+  std::uint64_t seed = 1;
+  double loss = 0;
+  bool strict = false;
+};
+int run_levels(const levels_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 
 struct explore_args {
   std::string program = "levels", scenario, semantics = "unordered", search = "bfs", reduction = "none", counterexample;
@@ -58,7 +86,7 @@ struct elect_args {
   std::uint64_t seed = 1;
 };
 /// Exit code 0 when every cluster has exactly one leader that every member knows, 4 otherwise.
-int run_elect(const elect_args& a);
+int run_elect(const elect_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 
 struct tour_args {
   std::string scenario, method = "wsan-nn";
@@ -66,7 +94,7 @@ struct tour_args {
   std::size_t ugv = 0;
 };
 /// Exit code 0 when every target was visited, 4 otherwise (the printed Algorithm 9 can forget some).
-int run_tour(const tour_args& a);
+int run_tour(const tour_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 
 struct allocate_args {
   std::string scenario, method = "greedy", travel = "hops", driver = "rounds", delay = "uniform:0.5,1.5", metric = "euclidean", trace;
@@ -75,14 +103,14 @@ struct allocate_args {
   std::uint64_t seed = 1;
 };
 /// Exit code 0 when every task was served, 4 otherwise (reason printed).
-int run_allocate(const allocate_args& a);
+int run_allocate(const allocate_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 
 struct holes_args {
   std::string scenario, out;
   double step = 0;  ///< ground-truth grid step (0: r_s/20)
   bool loose = false, allow_small_rs = false;
 };
-int run_holes(const holes_args& a);
+int run_holes(const holes_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 
 struct patch_args {
   std::string scenario, out;
@@ -91,7 +119,7 @@ struct patch_args {
   bool allow_small_rs = false, audit = false, reference = false;
 };
 /// Exit code 0 when every hole was patched, 4 otherwise (reason printed).
-int run_patch(const patch_args& a);
+int run_patch(const patch_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 
 struct navigate_args {
   std::string scenario, control = "centralized", assist = "common", trace, triplets, driver = "async";
@@ -106,7 +134,7 @@ struct navigate_args {
   std::uint64_t seed = 1;
 };
 /// Exit code 0 when the UGV reached a level-0 node, 4 when the mission failed (reason printed).
-int run_navigate(const navigate_args& a);
+int run_navigate(const navigate_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 
 struct replay_args {
   std::string file, scenario;  ///< scenario: overrides the path saved in the file

@@ -50,6 +50,11 @@ scenario load_scenario_warning(const std::string& path, const scenario_options& 
   return sc;
 }
 
+scenario checked_given(const world& w, const scenario_options& so) {
+  if (so.require_targets && w.targets.empty()) throw scenario_error("<in-memory world>: the scenario has no targets (expected at least one level-0 node)");
+  return scenario{};
+}
+
 void require_positions_and_ugv(const world& w, std::size_t ugv, const std::string& command) {
   if (w.positions.empty()) throw usage_error(command + ": the scenario has no node positions (graph-only scenarios cannot be navigated)");
   if (w.ugvs.empty()) throw usage_error(command + ": the scenario has no UGV");
@@ -57,25 +62,10 @@ void require_positions_and_ugv(const world& w, std::size_t ugv, const std::strin
 }
 }  // namespace wsan::cli
 
-namespace {
-
-using namespace wsan;
-using cli::usage_error;
-using cli::parse_delay;
+namespace wsan::cli {
 
 // ----------------------------------------------------------------------------------------- deploy
-struct deploy_args {
-  std::size_t nodes = 400;
-  double width = 800, height = 600, rc = 35, ra = 0, rs = 0, spacing = 0;
-  std::string layout = "uniform", out;
-  std::size_t targets = 1, ugvs = 0;
-  std::uint64_t seed = 1;
-  bool connected = false, ugvs_together = false;
-  std::size_t holes = 0;
-  double hole_radius = 0;
-};
-
-int run_deploy(const deploy_args& a) {
+world deploy_world(const deploy_args& a, std::size_t* attempts_out) {
   const layout l = parse_layout(a.layout);
   if (a.rc <= 0) throw usage_error("--rc must be > 0");
   if (a.ra != 0 && a.ra < 2 * a.rc) throw usage_error("--ra must be >= 2*rc (Assumption 4)");
@@ -140,28 +130,31 @@ int run_deploy(const deploy_args& a) {
       w.ugvs.push_back({"u" + std::to_string(u + 1), p, 0, no_node});
     }
   }
+  if (attempts_out) *attempts_out = attempts;
+  return w;
+}
+
+int run_deploy(const deploy_args& a, std::ostream& out) {
+  const layout l = parse_layout(a.layout);
+  std::size_t attempts = 1;
+  const world w = deploy_world(a, &attempts);
+  const bool lattice = l == layout::grid || l == layout::triangular;
+  const double spacing = lattice && a.spacing <= 0 ? spacing_for(l, a.nodes, a.width, a.height) : a.spacing;
   nlohmann::json meta{{"generator", "wsan deploy"}, {"layout", a.layout}, {"seed", a.seed},
                       {"meta", {{"wsan_version", WSAN_VERSION}, {"nodes_requested", a.nodes}, {"connected", a.connected},
                                 {"attempts", attempts}, {"spacing", spacing}}}};
   save_scenario(a.out, w, meta);
   std::vector<std::uint32_t> comp;
-  std::cout << "nodes=" << w.num_nodes() << "\nedges=" << w.comm.num_edges() << "\nmean_degree=" << w.comm.mean_degree()
+  out << "nodes=" << w.num_nodes() << "\nedges=" << w.comm.num_edges() << "\nmean_degree=" << w.comm.mean_degree()
             << "\ndensity=" << w.density() << "\ncomponents=" << connected_components(w.comm, comp)
             << "\ntargets=" << w.targets.size() << "\nugvs=" << w.ugvs.size() << "\nlayout=" << a.layout << "\nattempts=" << attempts;
-  if (l == layout::grid || l == layout::triangular) std::cout << "\nspacing=" << spacing;
-  std::cout << "\nseed=" << a.seed << "\nout=" << a.out << "\n";
+  if (lattice) out << "\nspacing=" << spacing;
+  out << "\nseed=" << a.seed << "\nout=" << a.out << "\n";
   return 0;
 }
 
 // ----------------------------------------------------------------------------------------- levels
-struct levels_args {
-  std::string scenario, driver = "rounds", out, delay = "uniform:0.5,1.5";
-  std::uint64_t seed = 1;
-  double loss = 0;
-  bool strict = false;
-};
-
-int run_levels(const levels_args& a) {
+int run_levels(const levels_args& a, const world* given, std::ostream& out) {
   if (a.driver != "rounds" && a.driver != "async" && a.driver != "centralized")
     throw usage_error("--driver: expected rounds, async or centralized, got \"" + a.driver + "\"");
   if (!(a.loss >= 0 && a.loss < 1)) throw usage_error("--loss must be in [0, 1)");
@@ -169,8 +162,8 @@ int run_levels(const levels_args& a) {
   scenario_options opt;
   opt.strict = a.strict;
   opt.require_targets = true;
-  const scenario sc = cli::load_scenario_warning(a.scenario, opt);
-  const world& w = sc.w;
+  const scenario sc = given ? checked_given(*given, opt) : load_scenario_warning(a.scenario, opt);
+  const world& w = given ? *given : sc.w;
   const std::size_t n = w.num_nodes();
   const auto reference = centralized_levels(w.comm, w.targets, w.dead);
   std::vector<level> lv;
@@ -211,27 +204,30 @@ int run_levels(const levels_args& a) {
       }
     });
   }
-  std::cout << "nodes=" << n << "\nedges=" << w.comm.num_edges() << "\ntargets=" << w.targets.size() << "\ndead=" << dead_count
+  out << "nodes=" << n << "\nedges=" << w.comm.num_edges() << "\ntargets=" << w.targets.size() << "\ndead=" << dead_count
             << "\nmax_level=" << max_level << "\nunreached=" << unreached_count << "\nmessages=" << counter.messages()
             << "\nmessages_per_node=" << counter.messages_per_node() << "\ndeliveries=" << counter.deliveries
             << "\ndropped=" << counter.drops << "\ndriver=" << a.driver;
-  if (a.driver == "rounds") std::cout << "\nrounds=" << rr.end_time;
-  if (a.driver == "async") std::cout << "\ntime=" << rr.end_time << "\ndelay=" << delay.describe() << "\nloss=" << a.loss;
-  std::cout << "\nquiescent=" << (a.driver == "centralized" || rr.quiescent ? "true" : "false")
+  if (a.driver == "rounds") out << "\nrounds=" << rr.end_time;
+  if (a.driver == "async") out << "\ntime=" << rr.end_time << "\ndelay=" << delay.describe() << "\nloss=" << a.loss;
+  out << "\nquiescent=" << (a.driver == "centralized" || rr.quiescent ? "true" : "false")
             << "\nmatches_centralized=" << (lv == reference ? "true" : "false") << "\nseed=" << a.seed;
-  if (!a.out.empty()) std::cout << "\nout=" << a.out;
-  std::cout << "\n";
+  if (!a.out.empty()) out << "\nout=" << a.out;
+  out << "\n";
   return 0;
 }
 
-}  // namespace
+}  // namespace wsan::cli
+
+namespace cli = wsan::cli;
+using cli::usage_error;
 
 int main(int argc, char** argv) {
   CLI::App app{"wsan: UGV navigation and coverage-hole patching in coordinate-free wireless sensor and actuator networks"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Help for every command");
 
-  deploy_args da;
+  cli::deploy_args da;
   auto* deploy = app.add_subcommand("deploy", "Write a seeded scenario: uniform, grid or triangular-lattice deployment");
   deploy->add_option("--nodes", da.nodes, "Number of nodes (grid/triangular: approximate, sets the spacing)")->capture_default_str()->check(CLI::PositiveNumber);
   deploy->add_option("--width", da.width, "Field width")->capture_default_str()->check(CLI::PositiveNumber);
@@ -250,7 +246,7 @@ int main(int argc, char** argv) {
   deploy->add_option("--seed", da.seed, "Random seed")->capture_default_str();
   deploy->add_option("--out", da.out, "Scenario file to write (JSON)")->required();
 
-  levels_args la;
+  cli::levels_args la;
   auto* levels = app.add_subcommand("levels", "Hop levels to the targets: Algorithm 2 under a driver, or Algorithm 1");
   levels->add_option("--scenario", la.scenario, "Scenario file (JSON)")->required();
   levels->add_option("--driver", la.driver, "rounds | async | centralized")->capture_default_str()->check(CLI::IsMember({"rounds", "async", "centralized"}));
@@ -392,8 +388,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (*deploy) return run_deploy(da);
-    if (*levels) return run_levels(la);
+    if (*deploy) return cli::run_deploy(da);
+    if (*levels) return cli::run_levels(la);
     if (*explore) return cli::run_explore(ea);
     if (*replay) return cli::run_replay(ra);
     if (*prove) return cli::run_prove(pa);
