@@ -9,6 +9,7 @@
 #include "wsan/scenario.hpp"
 #include "wsan/ugv_control.hpp"
 #include "wsan/ugv_mission.hpp"
+#include "wsan_baselines/one_beacon.hpp"
 
 namespace wsan::cli {
 
@@ -19,7 +20,9 @@ std::string level_or_none(const std::vector<level>& lv, node_id v) { return v ==
 
 int run_navigate(const navigate_args& a, const world* given, std::ostream& out) {
   const bool distributed = a.control == "distributed";
-  if (!distributed && a.control != "centralized") throw usage_error("--control: expected centralized or distributed");
+  const bool one_beacon = a.control == "one-beacon" || a.control == "one-beacon-early";
+  if (!distributed && !one_beacon && a.control != "centralized")
+    throw usage_error("--control: expected centralized, distributed, one-beacon or one-beacon-early");
   if (a.actuators != 3 && a.actuators != 1) throw usage_error("--actuators: expected 3 (triplets) or 1 (the one-actuator variant)");
   if (a.assist != "common" && a.assist != "any") throw usage_error("--assist: expected common or any");
   if (!distributed && (a.dead_fraction != 0 || a.loss != 0 || a.backtracking))
@@ -83,6 +86,11 @@ int run_navigate(const navigate_args& a, const world* given, std::ostream& out) 
       throw usage_error(e.what());
     }
     r = run_distributed_mission(w, lv, start, d);
+  } else if (one_beacon) {
+    baselines::one_beacon_options b;
+    b.early_switch = a.control == "one-beacon-early";
+    b.step = o.step;
+    r = baselines::one_beacon_navigation(w, lv, start, b);
   } else {
     r = run_mission(w.positions, centralized_plan(w.comm, lv, p, rule), start, o);
   }

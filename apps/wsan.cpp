@@ -354,7 +354,7 @@ int main(int argc, char** argv) {
   cli::navigate_args na;
   auto* navigate = app.add_subcommand("navigate", "One UGV mission through actuator-triplet potential fields (Algorithm 3 or 5)");
   navigate->add_option("--scenario", na.scenario, "Scenario file with positions and a UGV (JSON)")->required();
-  navigate->add_option("--control", na.control, "centralized (Algorithm 3) | distributed (Algorithm 5, a message protocol)")->capture_default_str()->check(CLI::IsMember({"centralized", "distributed"}));
+  navigate->add_option("--control", na.control, "centralized (Algorithm 3) | distributed (Algorithm 5, a message protocol) | one-beacon (baseline: node to node down the levels, O'Hara et al.) | one-beacon-early (baseline: switch as soon as a lower level is heard, Li et al.)")->capture_default_str()->check(CLI::IsMember({"centralized", "distributed", "one-beacon", "one-beacon-early"}));
   navigate->add_option("--driver", na.driver, "distributed: async (event simulator, delays 0.5..1.5) | rounds")->capture_default_str()->check(CLI::IsMember({"async", "rounds"}));
   navigate->add_option("--dead-fraction", na.dead_fraction, "distributed: probability that a node fails when switched on as an actuator (§7)")->capture_default_str();
   navigate->add_option("--loss", na.loss, "distributed, async: per-copy message loss probability")->capture_default_str();
