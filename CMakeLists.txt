@@ -54,6 +54,14 @@ if(WSAN_SANITIZE)
   target_compile_options(wsan_project_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(wsan_project_options INTERFACE -fsanitize=address,undefined)
 endif()
+# --- the OMPL optimal-path baseline: OMPL in one translation unit (baselines/src/ompl_path.cpp) ---
+find_package(ompl REQUIRED)  # lower case; no imported target is shipped
+add_library(wsan_ompl_imported INTERFACE IMPORTED)
+target_include_directories(wsan_ompl_imported SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(wsan_ompl_imported INTERFACE ${OMPL_LIBRARIES})
+add_library(wsan_baselines_ompl STATIC baselines/src/ompl_path.cpp)
+target_link_libraries(wsan_baselines_ompl PUBLIC wsan_baselines PRIVATE wsan_ompl_imported wsan_project_options)
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

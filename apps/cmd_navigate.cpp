@@ -9,7 +9,9 @@
 #include "wsan/scenario.hpp"
 #include "wsan/ugv_control.hpp"
 #include "wsan/ugv_mission.hpp"
+#include "wsan/obstacles.hpp"
 #include "wsan_baselines/one_beacon.hpp"
+#include "wsan_baselines/ompl_path.hpp"
 
 namespace wsan::cli {
 
@@ -119,6 +121,19 @@ int run_navigate(const navigate_args& a, const world* given, std::ostream& out) 
   if (distributed)
     out << "\ndriver=" << a.driver << "\ndead_fraction=" << a.dead_fraction << "\nloss=" << a.loss << "\nfailures=" << r.failures
               << "\nbacktracking=" << (a.backtracking ? "true" : "false") << "\nbacktracks=" << r.backtracks;
+  // The reference path: the straight line without obstacles, else the exact shortest path around them.
+  const point end = r.trajectory.empty() ? start : r.trajectory.back();
+  const auto best = visibility_shortest_path(w.obstacles, start, end);
+  out << "\nobstacles=" << w.obstacles.size() << "\ncollisions=" << collisions(w.obstacles, r.trajectory) << "\noptimal=" << best.length
+      << "\nR_opt=" << (best.found && best.length > 0 ? r.distance / best.length : 0.0);
+  if (a.ompl_iterations > 0) {
+    baselines::ompl_path_options po;
+    po.iterations = a.ompl_iterations;
+    const auto op = baselines::ompl_shortest_path(w.field, w.obstacles, start, end, po);
+    out << "\nompl_solved=" << (op.solved ? "true" : "false") << "\nompl_length=" << op.length
+        << "\nR_ompl=" << (op.solved && op.length > 0 ? r.distance / op.length : 0.0)
+        << "\nompl_over_optimal=" << (op.solved && best.length > 0 ? op.length / best.length : 0.0);
+  }
   out << "\nlisteners=" << o.ring.count << "\nring_radius=" << o.ring.radius << "\nstep=" << o.step << "\nexponent=" << o.signal.exponent
             << "\nnoise=" << o.reading.noise_sigma << "\nseed=" << a.seed;
   if (!a.trace.empty()) out << "\ntrace=" << a.trace;

@@ -37,8 +37,8 @@ struct deploy_args {
   std::size_t targets = 1, ugvs = 0;
   std::uint64_t seed = 1;
   bool connected = false, ugvs_together = false;
-  std::size_t holes = 0;
-  double hole_radius = 0;
+  std::size_t holes = 0, obstacles = 0;
+  double hole_radius = 0, obstacle_size = 0;
 };
 /// The world `wsan deploy` writes (usage_error on impossible parameters); `attempts` gets the number of
 /// uniform draws a --connected deployment took.
@@ -131,6 +131,7 @@ struct navigate_args {
   std::vector<double> amplitudes{1, 1, 1};  ///< a_A, a_B, a_C
   std::string amplitude_policy = "clamp";
   bool drop_node = false;
+  unsigned ompl_iterations = 0;  ///< > 0: also plan the OMPL optimal path (RRT*) with this many iterations
   std::uint64_t seed = 1;
 };
 /// Exit code 0 when the UGV reached a level-0 node, 4 when the mission failed (reason printed).

@@ -69,12 +69,21 @@ world deploy_world(const deploy_args& a, std::size_t* attempts_out) {
   const layout l = parse_layout(a.layout);
   if (a.rc <= 0) throw usage_error("--rc must be > 0");
   if (a.ra != 0 && a.ra < 2 * a.rc) throw usage_error("--ra must be >= 2*rc (Assumption 4)");
+  std::vector<convex_polygon> obstacles;
+  if (a.obstacles > 0) {
+    try {
+      obstacles = deploy_obstacles(rectangle{0, 0, a.width, a.height}, a.obstacles, a.obstacle_size > 0 ? a.obstacle_size : 2 * a.rc, a.rc,
+                                   rng::derive(a.seed, 4));
+    } catch (const std::invalid_argument& e) {
+      throw usage_error(std::string("--obstacles: ") + e.what());
+    }
+  }
   std::vector<point> pts;
   std::size_t attempts = 1;
   double spacing = a.spacing;
   switch (l) {
     case layout::uniform:
-      pts = a.connected ? deploy_uniform_connected(a.nodes, a.width, a.height, a.rc, rng::derive(a.seed, 0), 1000, &attempts)
+      pts = a.connected ? deploy_uniform_connected(a.nodes, a.width, a.height, a.rc, rng::derive(a.seed, 0), 1000, &attempts, obstacles)
                         : deploy_uniform(a.nodes, a.width, a.height, rng::derive(a.seed, 0));
       break;
     case layout::grown:
@@ -106,9 +115,16 @@ world deploy_world(const deploy_args& a, std::size_t* attempts_out) {
     if (a.connected && connected_components(unit_disk_graph(pts, a.rc), comp) != 1)
       throw usage_error("--holes: carving disconnected the network; use a smaller --hole-radius or more nodes");
   }
+  if (!obstacles.empty()) {  // the other layouts: clear them afterwards (the uniform --connected draw already has)
+    clear_obstacles(pts, obstacles);
+    std::vector<std::uint32_t> comp;
+    if (a.connected && connected_components(unit_disk_graph(pts, a.rc), comp) != 1)
+      throw usage_error("--obstacles: removing the nodes inside them disconnected the network; use a smaller --obstacle-size or more nodes");
+  }
   if (a.targets > pts.size()) throw usage_error("--targets " + std::to_string(a.targets) + " exceeds the " + std::to_string(pts.size()) + " deployed nodes");
   world w = make_world(std::move(pts), rectangle{0, 0, a.width, a.height}, a.rc,
                        a.ra > 0 ? std::optional<double>(a.ra) : std::nullopt, a.rs > 0 ? std::optional<double>(a.rs) : std::nullopt);
+  w.obstacles = std::move(obstacles);
   w.targets = choose_nodes(w.num_nodes(), a.targets, rng::derive(a.seed, 1));
   // UGVs: each next to a random node that is connected to a target (Assumption 7 by construction).
   if (a.ugvs > 0) {
@@ -124,7 +140,7 @@ world deploy_world(const deploy_args& a, std::size_t* attempts_out) {
       for (int tries = 0; tries < 64; ++tries) {
         const double ang = r.uniform(0, 6.283185307179586), rad = 0.5 * a.rc * std::sqrt(r.uniform01());
         point q = base + rad * point(std::cos(ang), std::sin(ang));
-        if (w.field.contains(q)) { p = q; break; }
+        if (w.field.contains(q) && !inside_any(w.obstacles, q)) { p = q; break; }
       }
       if (a.ugvs_together && u > 0) p = w.ugvs[0].position;
       w.ugvs.push_back({"u" + std::to_string(u + 1), p, 0, no_node});
@@ -147,7 +163,7 @@ int run_deploy(const deploy_args& a, std::ostream& out) {
   std::vector<std::uint32_t> comp;
   out << "nodes=" << w.num_nodes() << "\nedges=" << w.comm.num_edges() << "\nmean_degree=" << w.comm.mean_degree()
             << "\ndensity=" << w.density() << "\ncomponents=" << connected_components(w.comm, comp)
-            << "\ntargets=" << w.targets.size() << "\nugvs=" << w.ugvs.size() << "\nlayout=" << a.layout << "\nattempts=" << attempts;
+            << "\ntargets=" << w.targets.size() << "\nugvs=" << w.ugvs.size() << "\nobstacles=" << w.obstacles.size() << "\nlayout=" << a.layout << "\nattempts=" << attempts;
   if (lattice) out << "\nspacing=" << spacing;
   out << "\nseed=" << a.seed << "\nout=" << a.out << "\n";
   return 0;
@@ -242,6 +258,8 @@ int main(int argc, char** argv) {
   deploy->add_option("--ugvs", da.ugvs, "Number of UGVs, each placed near a node connected to a target")->capture_default_str();
   deploy->add_option("--holes", da.holes, "Carve this many coverage holes (no node within --hole-radius of each centre)")->capture_default_str();
   deploy->add_option("--hole-radius", da.hole_radius, "Radius of each carved hole (default 1.5 r_c)");
+  deploy->add_option("--obstacles", da.obstacles, "Place this many random convex obstacles (Ch. 8; no node inside, the UGV cannot enter)")->capture_default_str();
+  deploy->add_option("--obstacle-size", da.obstacle_size, "Largest half-extent of each obstacle (default 2 r_c)");
   deploy->add_flag("--ugvs-together", da.ugvs_together, "Every UGV starts where the first one does (the setting of Fig. 7.8)");
   deploy->add_option("--seed", da.seed, "Random seed")->capture_default_str();
   deploy->add_option("--out", da.out, "Scenario file to write (JSON)")->required();
@@ -373,6 +391,7 @@ int main(int argc, char** argv) {
   navigate->add_option("--noise", na.noise, "Gaussian ranging noise sigma")->capture_default_str();
   navigate->add_option("--miss", na.miss, "Probability that a listener misses a reading")->capture_default_str();
   navigate->add_option("--tolerance", na.tolerance, "Relative local-minimum tolerance")->capture_default_str();
+  navigate->add_option("--ompl", na.ompl_iterations, "Also plan OMPL's optimal path (RRT*, this many iterations) from the start to where the UGV ended: R_ompl = d / d_OMPL");
   navigate->add_option("--seed", na.seed, "Seed of the reading noise, the failures and the radio")->capture_default_str();
   navigate->add_option("--trace", na.trace, "Write the trajectory (CSV)");
   navigate->add_option("--triplets", na.triplets, "Write the (A, B, C) triplets, their levels and the stops (CSV)");

@@ -12,6 +12,7 @@
 #include <vector>     // std::vector
 
 #include "wsan/geometry.hpp"
+#include "wsan/obstacles.hpp"
 #include "wsan/random.hpp"
 #include "wsan/topology.hpp"
 
@@ -120,15 +121,18 @@ inline std::vector<point> deploy_connected(std::size_t n, double w, double h, do
 /// uses seed rng::derive(seed, k). Decision: rejection rather than growth, because the seed's random
 /// networks are uniform deployments and conditioning keeps that distribution (growth clumps the nodes).
 /// Throws std::runtime_error naming the parameters when no attempt out of `max_attempts` is connected.
-/// `attempts` (optional) receives the number of deployments drawn.
+/// `attempts` (optional) receives the number of deployments drawn. Points inside `obstacles` are removed
+/// before the connectivity check (so the result can have fewer than n points).
 inline std::vector<point> deploy_uniform_connected(std::size_t n, double w, double h, double rc, std::uint64_t seed,
-                                                   std::size_t max_attempts = 1000, std::size_t* attempts = nullptr) {
+                                                   std::size_t max_attempts = 1000, std::size_t* attempts = nullptr,
+                                                   std::span<const convex_polygon> obstacles = {}) {
   if (!(rc > 0) || !std::isfinite(rc)) throw std::invalid_argument("rc must be finite and > 0");
   if (max_attempts == 0) throw std::invalid_argument("max_attempts must be >= 1");
   std::vector<std::uint32_t> comp;
   for (std::size_t k = 0; k < max_attempts; ++k) {
     auto pts = deploy_uniform(n, w, h, rng::derive(seed, k));
-    if (n <= 1 || connected_components(unit_disk_graph(pts, rc), comp) == 1) {
+    std::erase_if(pts, [&](const point& p) { return inside_any(obstacles, p); });
+    if (pts.size() <= 1 || connected_components(unit_disk_graph(pts, rc), comp) == 1) {
       if (attempts) *attempts = k + 1;
       return pts;
     }
@@ -147,6 +151,44 @@ inline void carve_holes(std::vector<point>& pts, std::span<const point> centres,
       if (distance(p, c) < radius) return true;
     return false;
   });
+}
+
+/// `count` random convex obstacles (Ch. 8 setting), each the convex hull of 4–7 points on an ellipse with
+/// semi-axes `size` and 0.5–1 × `size`, randomly turned; centres at least 2·size + gap apart and size + gap
+/// inside the field. Throws std::invalid_argument when they do not fit (after 10⁵ tries).
+inline std::vector<convex_polygon> deploy_obstacles(rectangle field, std::size_t count, double size, double gap, std::uint64_t seed) {
+  if (!(size > 0) || !std::isfinite(size) || !(gap >= 0)) throw std::invalid_argument("obstacles: size must be finite and > 0, gap >= 0");
+  rng r(seed);
+  std::vector<point> centres;
+  const double m = size + gap;
+  if (count > 0 && !(field.width() > 2 * m && field.height() > 2 * m))
+    throw std::invalid_argument("obstacles of size " + std::to_string(size) + " do not fit in the field");
+  for (std::size_t tries = 0; centres.size() < count && tries < 100000; ++tries) {
+    const point c(r.uniform(field.x0 + m, field.x1 - m), r.uniform(field.y0 + m, field.y1 - m));
+    bool far = true;
+    for (const auto& d : centres) far = far && distance(c, d) >= 2 * size + gap;
+    if (far) centres.push_back(c);
+  }
+  if (centres.size() < count) throw std::invalid_argument(std::to_string(count) + " obstacles of size " + std::to_string(size) + " do not fit far apart in the field");
+  std::vector<convex_polygon> out;
+  for (const auto& c : centres) {
+    const std::size_t k = 4 + r.below(4);
+    const double b = size * r.uniform(0.5, 1.0), turn = r.uniform(0, 6.283185307179586);
+    std::vector<double> ang(k);
+    for (std::size_t i = 0; i < k; ++i) ang[i] = (6.283185307179586 * (double(i) + r.uniform(0.1, 0.9))) / double(k);
+    convex_polygon poly;
+    for (double t : ang) {
+      const point e(size * std::cos(t), b * std::sin(t));
+      poly.push_back(c + point(e.x() * std::cos(turn) - e.y() * std::sin(turn), e.x() * std::sin(turn) + e.y() * std::cos(turn)));
+    }
+    out.push_back(make_convex_obstacle(std::move(poly)));
+  }
+  return out;
+}
+
+/// Removes every point inside an obstacle (no node is deployed inside one).
+inline void clear_obstacles(std::vector<point>& pts, std::span<const convex_polygon> obstacles) {
+  std::erase_if(pts, [&](const point& p) { return inside_any(obstacles, p); });
 }
 
 /// `k` distinct node ids chosen uniformly from 0..n-1 (partial Fisher–Yates), in ascending order.

@@ -4,7 +4,8 @@
 //   {"width":800,"height":600,"rc":35,"ra":70,"rs":21,
 //    "nodes":[{"id":0,"x":1.5,"y":2}, ...], "targets":[0], "ugvs":[{"id":"u1","x":10,"y":10}]}
 // Graph-only form: "edges":[[0,1],[1,2],...] with "nodes":[{"id":0},...] or "nodes":N, and UGVs given
-// as {"id":"u1","node":3} (the node the UGV starts next to). Optional: "dead":[ids], "ugvs[].heading".
+// as {"id":"u1","node":3} (the node the UGV starts next to). Optional: "dead":[ids], "ugvs[].heading",
+// "obstacles":[[[x,y],[x,y],[x,y],...], ...] (convex polygons, wsan/obstacles.hpp; no node or UGV inside).
 //
 // Decisions: node ids must be exactly 0..n-1 (in any order), because the id is also the node's ordinal
 // for leader election and the index everywhere else; ra defaults to 2·rc and rs to rc/√3 (the smallest
@@ -54,7 +55,7 @@ using json = nlohmann::json;
 
 inline const std::set<std::string>& scenario_top_keys() {
   static const std::set<std::string> k{"width", "height", "rc", "ra", "rs", "nodes", "edges", "targets", "ugvs", "dead",
-                                       "name", "description", "seed", "layout", "meta", "generator"};
+                                       "obstacles", "name", "description", "seed", "layout", "meta", "generator"};
   return k;
 }
 
@@ -188,10 +189,43 @@ public:
     w.targets = id_list(root, "targets", n);
     for (node_id v : id_list(root, "dead", n)) w.dead[v] = 1;
     if (opt_.require_targets && w.targets.empty()) fail("targets", "at least one target node is required");
+    read_obstacles(root, w, graph_only);
     read_ugvs(root, w, graph_only);
+    for (std::size_t u = 0; u < w.ugvs.size(); ++u)
+      for (std::size_t i = 0; i < w.obstacles.size(); ++i)
+        if (!graph_only && strictly_inside(w.obstacles[i], w.ugvs[u].position))
+          fail("ugvs[" + std::to_string(u) + "]", "the UGV starts inside obstacles[" + std::to_string(i) + "]");
     check_reachability(w);
     sc.warnings = warnings;
     return sc;
+  }
+
+  void read_obstacles(const json& root, world& w, bool graph_only) {
+    if (!root.contains("obstacles")) return;
+    const json& a = root["obstacles"];
+    if (!a.is_array()) fail("obstacles", "expected an array of polygons (each an array of [x, y] vertices)");
+    if (graph_only && !a.empty()) fail("obstacles", "obstacles need node positions (not allowed in a graph-only scenario)");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string f = "obstacles[" + std::to_string(i) + "]";
+      if (!a[i].is_array()) fail(f, "expected an array of [x, y] vertices");
+      convex_polygon poly;
+      for (std::size_t k = 0; k < a[i].size(); ++k) {
+        const std::string fk = f + "[" + std::to_string(k) + "]";
+        const json& p = a[i][k];
+        if (!p.is_array() || p.size() != 2) fail(fk, "expected a vertex [x, y]");
+        poly.emplace_back(number(p[0], fk + "[0]", false), number(p[1], fk + "[1]", false));
+      }
+      try {
+        poly = make_convex_obstacle(std::move(poly));
+      } catch (const std::invalid_argument& e) {
+        fail(f, e.what());
+      }
+      for (node_id v = 0; v < w.positions.size(); ++v)
+        if (strictly_inside(poly, w.positions[v])) fail(f, "node " + std::to_string(v) + " lies inside the obstacle (no node is deployed inside one)");
+      for (std::size_t j = 0; j < w.obstacles.size(); ++j)
+        if (overlap(w.obstacles[j], poly)) fail(f, "overlaps obstacles[" + std::to_string(j) + "] (obstacles must be disjoint)");
+      w.obstacles.push_back(std::move(poly));
+    }
   }
 
   void read_ugvs(const json& root, world& w, bool graph_only) {
@@ -322,6 +356,15 @@ inline nlohmann::json to_json(const world& w, const nlohmann::json& extra = nloh
     ugvs.push_back(std::move(o));
   }
   if (!ugvs.empty()) j["ugvs"] = std::move(ugvs);
+  if (!w.obstacles.empty()) {
+    nlohmann::json obs = nlohmann::json::array();
+    for (const auto& o : w.obstacles) {
+      nlohmann::json poly = nlohmann::json::array();
+      for (const auto& p : o) poly.push_back({p.x(), p.y()});
+      obs.push_back(std::move(poly));
+    }
+    j["obstacles"] = std::move(obs);
+  }
   return j;
 }
 

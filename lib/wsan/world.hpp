@@ -10,6 +10,7 @@
 #include <vector>     // std::vector
 
 #include "wsan/geometry.hpp"
+#include "wsan/obstacles.hpp"
 #include "wsan/topology.hpp"
 
 namespace wsan {
@@ -33,6 +34,7 @@ struct world {
   std::vector<char> dead;         ///< dead[v] != 0: node v performs no function (Ch. 7)
   std::vector<node_id> targets;   ///< level-0 nodes (hole boundary nodes), ascending
   std::vector<ugv_pose> ugvs;
+  std::vector<convex_polygon> obstacles;  ///< convex, counter-clockwise; the UGV cannot enter them (Ch. 8)
 
   std::size_t num_nodes() const { return comm.num_nodes(); }
   bool has_positions() const { return !positions.empty() || comm.num_nodes() == 0; }
