@@ -108,8 +108,10 @@ int run_patch(const patch_args& a, const world* given, std::ostream& out) {
   if (a.audit) out << "new_holes=" << r.new_holes << "\nuncovered_splits=" << r.truth_splits << "\n";
   if (a.reference) out << "reference_added=" << reference << "\n";
   nlohmann::json meta{{"generator", "wsan patch"}, {"meta", {{"patched_from", a.scenario}, {"added", r.added}, {"holes_before", r.holes_before}}}};
-  save_scenario(a.out, r.patched, meta);
-  out << "out=" << a.out << "\n";
+  if (!a.out.empty()) {  // the CLI requires --out; the report may skip the file
+    save_scenario(a.out, r.patched, meta);
+    out << "out=" << a.out << "\n";
+  }
   return r.complete ? 0 : 4;
 }
 

@@ -31,7 +31,7 @@ std::vector<std::string> geng_graphs(const std::string& geng, std::size_t n) {
 }
 }  // namespace
 
-int run_prove(const prove_args& a) {
+int run_prove(const prove_args& a, std::ostream& out) {
   if (a.program != "levels") throw usage_error("prove: unknown program \"" + a.program + "\" (available: levels)");
   if (a.max_nodes < 1 || a.max_nodes > 8) throw usage_error("--max-nodes must be in 1..8");
   if (a.min_nodes < 1 || a.min_nodes > a.max_nodes) throw usage_error("--min-nodes must be in 1..max-nodes");
@@ -95,24 +95,24 @@ int run_prove(const prove_args& a) {
       }
     }
   }
-  if (!a.out.empty()) detail::write_file_atomically(a.out, [&](std::ostream& out) { out << csv.str(); });
-  std::cout << "program=levels\nmin_nodes=" << a.min_nodes << "\nmax_nodes=" << a.max_nodes << "\nsemantics=" << a.semantics << "\nreduction=" << a.reduction
+  if (!a.out.empty()) detail::write_file_atomically(a.out, [&](std::ostream& f) { f << csv.str(); });
+  out << "program=levels\nmin_nodes=" << a.min_nodes << "\nmax_nodes=" << a.max_nodes << "\nsemantics=" << a.semantics << "\nreduction=" << a.reduction
             << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nmax_states_per_case=" << a.max_states_per_case << "\n";
-  std::cout << "# per (n, k): graphs, cases, verdicts, states, the exact worst-case broadcasts over all of them, the seed's\n"
+  out << "# per (n, k): graphs, cases, verdicts, states, the exact worst-case broadcasts over all of them, the seed's\n"
                "# bound k+(n-k)^2 and the bound k+(n-k)(n-k+1)/2 of proofs/level_assignment.md (Claim 5), and whether it is attained\n";
   std::uint64_t cases = 0;
   for (const auto& [key, t] : table) {
     cases += t.cases;
-    std::cout << "row n=" << key.first << " k=" << key.second << " graphs=" << t.graphs << " cases=" << t.cases << " holds=" << t.holds
+    out << "row n=" << key.first << " k=" << key.second << " graphs=" << t.graphs << " cases=" << t.cases << " holds=" << t.holds
               << " violated=" << t.violated << " bound=" << t.bounded << " states=" << t.states << " seconds=" << t.seconds
               << " worst_broadcasts=" << t.worst << " seed_bound=" << t.bound
               << " exact_bound=" << level_assignment_exact_broadcast_bound(key.first, key.second)
               << " attained=" << (t.worst == level_assignment_exact_broadcast_bound(key.first, key.second) ? "true" : "false")
               << " worst_graph6=" << t.worst_case << "\n";
   }
-  std::cout << "cases=" << cases << "\nviolated=" << total_violated << "\nbounded=" << total_bounded
+  out << "cases=" << cases << "\nviolated=" << total_violated << "\nbounded=" << total_bounded
             << "\nverdict=" << (total_violated ? "violated" : total_bounded ? "bound" : "holds") << "\n";
-  if (!a.out.empty()) std::cout << "out=" << a.out << "\n";
+  if (!a.out.empty()) out << "out=" << a.out << "\n";
   return total_violated ? 4 : total_bounded ? 3 : 0;
 }
 

@@ -71,7 +71,7 @@ struct prove_args {
   std::uint64_t max_states_per_case = 2'000'000;
 };
 /// Exit code as for run_explore, over all cases.
-int run_prove(const prove_args& a);
+int run_prove(const prove_args& a, std::ostream& out = std::cout);
 
 struct promela_args {
   std::string program = "levels", scenario, semantics = "unordered", out;
@@ -136,6 +136,16 @@ struct navigate_args {
 };
 /// Exit code 0 when the UGV reached a level-0 node, 4 when the mission failed (reason printed).
 int run_navigate(const navigate_args& a, const world* given = nullptr, std::ostream& out = std::cout);
+
+struct report_args {
+  std::string out, only;
+  bool quick = false, resume = false;
+  std::size_t trials = 0;  ///< per point; 0: each figure's default
+  std::uint64_t seed = 1;
+  unsigned threads = 0;
+};
+/// Exit code 0, 4 when some trial threw (its error is in the trials CSV), 130 when interrupted.
+int run_report(const report_args& a);
 
 struct replay_args {
   std::string file, scenario;  ///< scenario: overrides the path saved in the file

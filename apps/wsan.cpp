@@ -396,6 +396,16 @@ int main(int argc, char** argv) {
   navigate->add_option("--trace", na.trace, "Write the trajectory (CSV)");
   navigate->add_option("--triplets", na.triplets, "Write the (A, B, C) triplets, their levels and the stops (CSV)");
 
+  cli::report_args rpa;
+  auto* report = app.add_subcommand("report", "Every experiment of Chapter 7 with every baseline: DIR/index.html, DIR/report.md, plots and data");
+  report->add_option("--out", rpa.out, "Output directory")->required();
+  report->add_flag("--quick", rpa.quick, "Fewer points and trials (under a minute)");
+  report->add_option("--trials", rpa.trials, "Trials per point (default: each figure's own; 20–40 full, 1–4 quick)");
+  report->add_option("--seed", rpa.seed, "Report seed: trial t of every point uses network seed S + t")->capture_default_str();
+  report->add_option("--only", rpa.only, "Run one figure: fig7.1 … fig7.9, fig7.10/fig7.11, obstacles, proofs");
+  report->add_flag("--resume", rpa.resume, "Skip every figure already written to DIR with the same parameters");
+  report->add_option("--threads", rpa.threads, "Worker threads (default: all cores)");
+
   cli::replay_args ra;
   auto* replay = app.add_subcommand("replay", "Replay a counterexample saved by wsan explore and check it reaches the same state");
   replay->add_option("file", ra.file, "Counterexample file (JSON)")->required();
@@ -411,6 +421,7 @@ int main(int argc, char** argv) {
     if (*levels) return cli::run_levels(la);
     if (*explore) return cli::run_explore(ea);
     if (*replay) return cli::run_replay(ra);
+    if (*report) return cli::run_report(rpa);
     if (*prove) return cli::run_prove(pa);
     if (*promela) return cli::run_promela(ma);
     if (*navigate) return cli::run_navigate(na);
