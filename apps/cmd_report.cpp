@@ -188,10 +188,11 @@ navigate_args navigation(const std::string& control) {
 
 /// One navigation mission's summary. Decision: a UGV that starts within r_c of the target (start level 0)
 /// has nothing to navigate (Algorithm 3 plans no phase; Algorithm 5 drives onto the target), so its ratios
-/// are left out (NaN) of the R means, though not of the failure rates.
+/// are left out (NaN) of the R means, though not of the failure rates; so are failed missions, whose
+/// ratios measure where the UGV got stuck rather than how well it navigated.
 record navigate_on(const navigate_args& a, const world& w) {
   record x = summary_of([&](std::ostream& o) { return run_navigate(a, &w, o); });
-  if (x.has("start_level") && x.num("start_level") == 0)
+  if ((x.has("start_level") && x.num("start_level") == 0) || !(x.has("reached") && x.num("reached") == 1))
     for (const char* k : {"R1", "R2", "R_opt", "R_ompl", "ompl_over_optimal"})
       if (x.has(k)) x.set(k, NAN);
   return x;
@@ -254,7 +255,7 @@ const std::vector<double>& navigation_densities(const context& ctx) {
 world navigation_world(double sigma, std::uint64_t seed, std::size_t obstacles = 0) {
   deploy_args d;
   d.nodes = 400, d.rc = rc_for_density(sigma, 400, 800, 600), d.connected = true, d.ugvs = 1, d.targets = 1, d.seed = seed;
-  d.obstacles = obstacles, d.obstacle_size = 1.5 * d.rc;
+  d.obstacles = obstacles, d.obstacle_size = 1.2 * d.rc;
   return deploy_world(d);
 }
 
@@ -300,10 +301,13 @@ figure_output fig7_3(const context& ctx) {
   c.lines.push_back(line_of(f.table, "sigma", "R1 distributed", "distributed (Alg. 5)", "sd d"));
   c.lines.push_back(line_of(f.table, "sigma", "d / d_OMPL (centralized)", "d / d_OMPL", "", true));
   f.svgs.emplace_back("fig7_3.svg", plot::to_svg(c));
-  f.finding = "The largest mean difference R₁(distributed) − R₁(centralized) over the densities is " + fixed(worst_gap) +
+  std::size_t significant = 0;
+  for (const auto& r : f.table) significant += r.num("difference significant (> 2 se)") == 1;
+  f.finding = "The largest mean difference R₁(distributed) − R₁(centralized) over the densities is " + fixed(worst_gap) + "; it exceeds two "
+              "standard errors at " + std::to_string(significant) + " of " + std::to_string(f.table.size()) + " densities (paired, same networks)"
               ". In the open field OMPL's path is within " + fixed(100 * (worst_ompl - 1), 2) +
               " % of the straight line in every trial (stated tolerance 1 %), so d / d_OMPL ≈ R₁.";
-  f.verdict = worst_gap <= 0.05 && worst_ompl <= 1.01 ? "reproduced" : "differs";
+  f.verdict = worst_ompl > 1.01 ? "OMPL outside its tolerance" : significant == 0 ? "reproduced" : worst_gap <= 0.05 ? "reproduced in size (≤ 0.05), though the small gap is systematic" : "differs";
   f.reproduce = "wsan deploy --nodes 400 --rc 48.9 --connected --ugvs 1 --seed 1 --out s.json && wsan navigate --scenario s.json --control distributed && "
                 "wsan navigate --scenario s.json --control centralized --ompl 1500";
   return f;
@@ -383,12 +387,16 @@ figure_output fig7_5(const context& ctx) {
   f.svgs.emplace_back("fig7_5.svg", plot::to_svg(c));
   std::size_t better = 0, beaten = 0;
   for (std::size_t i = 0; i < three.size(); ++i) better += three[i] < one[i], beaten += beacon[i] < three[i];
-  f.finding = "Three actuators give a smaller mean R₁ than one at " + std::to_string(better) + " of " + std::to_string(three.size()) +
+  const stats reach_one = experiment::summarize(f.trials, "reached_one"), reach_three = experiment::summarize(f.trials, "reached_three");
+  f.finding = "Without any failure, three actuators reach the target in " + fixed(100 * reach_three.mean, 1) + " % of the missions and one actuator in " +
+              fixed(100 * reach_one.mean, 1) + " % (its stop lies up to ρ/(2cos(π/k)) from B, and B's lower neighbours can be almost r_c away). Over "
+              "the missions that arrive, three actuators give a smaller mean R₁ than one at " + std::to_string(better) + " of " + std::to_string(three.size()) +
               " densities. The early-switch one-beacon baseline is shorter than the three-actuator field at " + std::to_string(beaten) + " of " +
               std::to_string(three.size()) + " densities: the straight drive to the lowest node heard cuts the corners that the field's minima "
               "(inside each triangle ABC) add.";
-  f.verdict = better == three.size() ? (beaten > 0 ? "differs because the one-beacon baseline (not in the seed's figure) is shorter" : "reproduced")
-                                     : "not reproduced";
+  f.verdict = better == three.size() ? (beaten > 0 ? "reproduced against one actuator; the one-beacon baselines are shorter still" : "reproduced")
+              : reach_three.mean > reach_one.mean ? "differs: three actuators reach more often, but R₁ over arrived missions is not lower"
+                                                  : "not reproduced";
   f.reproduce = "wsan navigate --scenario s.json --control distributed --actuators 1 && wsan navigate --scenario s.json --control one-beacon-early";
   return f;
 }
@@ -486,9 +494,12 @@ figure_output fig7_7(const context& ctx) {
   plot::chart c{"Fig. 7.7: leader election, messages per node", "density σ", "messages per node", {}, {}, true};
   c.lines.push_back(line_of(f.table, "sigma", "messages per node", "Algorithm 6", "sd"));
   f.svgs.emplace_back("fig7_7.svg", plot::to_svg(c));
-  f.finding = "Mean messages per node range from " + fixed(lo, 2) + " to " + fixed(hi, 2) + " across the densities; every cluster " +
+  f.finding = "Mean messages per node go from " + fixed(f.table.front().num("messages per node"), 2) + " at σ = " + fixed(sigmas.front(), 0) + " to " +
+              fixed(f.table.back().num("messages per node"), 2) + " at σ = " + fixed(sigmas.back(), 0) + " (range " + fixed(lo, 2) + "–" + fixed(hi, 2) +
+              "): small, as the seed says, but falling with density, because a denser cluster has a smaller hop diameter and a candidate is "
+              "outbid after fewer relays; every cluster " +
               (agreed ? "elected exactly one leader known to all members." : "did NOT always elect a unique leader.");
-  f.verdict = agreed && hi <= 1.5 * lo ? "reproduced" : "differs";
+  f.verdict = !agreed ? "not reproduced (a cluster without a unique leader)" : hi <= 1.25 * lo ? "reproduced" : "partly reproduced: small, but decreasing with density";
   f.reproduce = "wsan deploy --nodes 100 --rc 110 --connected --seed 1 --out s.json && wsan elect --scenario s.json --all";
   return f;
 }
@@ -722,7 +733,7 @@ figure_output fig7_1(const context& ctx) {
 figure_output obstacles(const context& ctx) {
   const std::size_t per = ctx.per_point(100, 3);
   figure_output f;
-  f.setting = "Beyond the seed (its Ch. 8): 400 nodes in 800×600 (σ = 10), 3 random convex obstacles of half-extent 1.5 r_c (no node inside; radio passes "
+  f.setting = "Beyond the seed (its Ch. 8): 400 nodes in 800×600 (σ = 10), 3 random convex obstacles of half-extent 1.2 r_c (no node inside; radio passes "
               "through), connected; d_opt = the exact shortest path around the obstacles (visibility graph), d_OMPL = RRT* (1500 iterations); " +
               std::to_string(per) + " networks.";
   f.seed_finding = "Not evaluated in the seed (future work).";

@@ -112,6 +112,27 @@ check "bad driver" expect_exit 105 "driver" "$wsan" levels --scenario s.json --d
 check "bad layout" expect_exit 105 "layout" "$wsan" deploy --layout hex --out x.json
 check "too many targets" expect_exit 2 "exceeds" "$wsan" deploy --nodes 5 --targets 6 --out x.json
 check "deploy ra < 2rc" expect_exit 2 "Assumption 4" "$wsan" deploy --rc 10 --ra 15 --out x.json
+# The comparison report: every figure, self-contained HTML, valid SVG, data with metadata, --only, --resume, SIGINT.
+check "report --quick writes every figure" bash -c "'$wsan' report --quick --out rq >rq.txt 2>rq.err && grep -qx figures=12 rq.txt && grep -qx failed_trials=0 rq.txt && test -s rq/index.html && test -s rq/report.md && test -s rq/metadata.json && for f in fig7_1 fig7_2 fig7_3 fig7_4 fig7_5 fig7_6 fig7_7 fig7_8 fig7_9 fig7_11 obstacles proofs; do test -s rq/data/\$f.csv && test -s rq/data/\$f.json && grep -q \"id=\\\"\$f\\\"\" rq/index.html || { echo missing \$f; exit 1; }; done && grep -q '^verdict.fig7.8=' rq.txt"
+check "report: SVGs are valid XML with their layers, HTML has no external resources" python3 -c "
+import glob, json, re, sys, xml.dom.minidom as m
+svgs = glob.glob('rq/*.svg')
+assert len(svgs) >= 12, svgs
+for f in svgs: m.parse(f)
+d = open('rq/fig7_11.svg').read()
+assert 'class=\"holes\"' in d and 'class=\"patch\"' in d and '<rect data-id=' in d, 'patch layer'
+assert 'class=\"trajectory\"' in open('rq/fig7_1.svg').read()
+h = open('rq/index.html').read()
+assert h.count('<svg') == len(svgs), (h.count('<svg'), len(svgs))
+assert not re.search(r'<script|<link|src=\"http|href=\"http', h), 'external resource'
+meta = json.load(open('rq/metadata.json'))
+assert meta['seed'] == 1 and meta['quick'] is True and meta['git_revision'] and len(meta['figures']) == 12
+"
+check "report --resume reuses every figure" bash -c "'$wsan' report --quick --resume --out rq >rr.txt 2>/dev/null && grep -qx resumed=12 rr.txt && cmp <(grep ^verdict rq.txt) <(grep ^verdict rr.txt)"
+check "report --only runs one figure" bash -c "'$wsan' report --quick --only fig7.8 --out ro >ro.txt 2>/dev/null && grep -qx figures=1 ro.txt && test -s ro/data/fig7_8.csv && test ! -e ro/data/fig7_2.csv"
+check "report --only refuses an unknown figure" expect_exit 2 "unknown figure" "$wsan" report --only fig9.9 --out rbad
+check "report: another seed gives other networks, the same seed the same table" bash -c "'$wsan' report --quick --only fig7.5 --seed 7 --out rs1 >/dev/null 2>&1 && '$wsan' report --quick --only fig7.5 --seed 7 --threads 1 --out rs2 >/dev/null 2>&1 && cmp rs1/data/fig7_5.csv rs2/data/fig7_5.csv && ! cmp -s rs1/data/fig7_5.csv rq/data/fig7_5.csv"
+check "report: SIGINT leaves only complete files, --resume continues" bash -c "'$wsan' report --trials 300 --out ri >/dev/null 2>ri.err & pid=\$!; sleep 2; kill -INT \$pid; wait \$pid; code=\$?; [[ \$code == 130 ]] || { echo exit \$code; exit 1; }; grep -q 'rerun with --resume' ri.err && ! find ri -name '*.tmp.*' | grep -q . && test ! -e ri/index.html && for j in ri/data/*.json; do python3 -c 'import json,sys,os; j=json.load(open(sys.argv[1])); sys.exit(0 if all(os.path.getsize(\"ri/\"+s) > 0 for s in j[\"svgs\"]) else 1)' \$j || exit 1; done && '$wsan' report --trials 300 --resume --only fig7.1 --out ri >rir.txt 2>/dev/null && grep -qx resumed=1 rir.txt"
 check "no stray files" bash -c "! ls | grep -q '\.tmp\.'"
 
 echo "failures=$fails"

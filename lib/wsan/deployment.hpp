@@ -168,6 +168,7 @@ inline std::vector<convex_polygon> deploy_obstacles(rectangle field, std::size_t
     bool far = true;
     for (const auto& d : centres) far = far && distance(c, d) >= 2 * size + gap;
     if (far) centres.push_back(c);
+    if (tries % 1000 == 999 && centres.size() < count) centres.clear();  // a bad start can leave no room: start again
   }
   if (centres.size() < count) throw std::invalid_argument(std::to_string(count) + " obstacles of size " + std::to_string(size) + " do not fit far apart in the field");
   std::vector<convex_polygon> out;
