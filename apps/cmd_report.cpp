@@ -763,9 +763,12 @@ figure_output obstacles(const context& ctx) {
   c.lines.push_back(line_of(f.table, "method", "d / d_opt", "d / d_opt", "sd"));
   c.lines.push_back(line_of(f.table, "method", "missions entering an obstacle (share)", "share entering an obstacle", "", true));
   f.svgs.emplace_back("obstacles.svg", plot::to_svg(c));
+  std::string shares;
+  for (const auto& r : f.table)
+    shares += (shares.empty() ? "" : ", ") + r.text("name") + " " + fixed(100 * r.num("missions entering an obstacle (share)"), 0) + " %";
   f.finding = "OMPL's RRT* path is on average " + fixed(100 * (og.mean - 1), 2) + " % (at most " + fixed(100 * (og.max - 1), 2) +
-              " %) longer than the exact optimum. The potential field keeps the UGV inside triangles of nodes, which avoid obstacles more often "
-              "than the one-beacon straight drives between nodes that hear each other across an obstacle's corner.";
+              " %) longer than the exact optimum. Missions whose path enters an obstacle: " + shares + ". No method knows the obstacles: "
+              "the radio passes through them, so a field or a straight drive between nodes that hear each other can cut an obstacle's corner.";
   f.verdict = "new measurement";
   f.reproduce = "wsan deploy --nodes 400 --rc 48.9 --connected --obstacles 3 --ugvs 1 --seed 1 --out s.json && wsan navigate --scenario s.json --ompl 1500";
   return f;
@@ -809,8 +812,15 @@ figure_output proofs(const context& ctx) {
     f.table.push_back(r);
   }
   const record s = parse_summary(o.str());
+  std::size_t within = 0, attained = 0;
+  for (const auto& r : f.table) {
+    within += r.has("worst_broadcasts") && r.has("seed_bound") && r.num("worst_broadcasts") <= r.num("seed_bound");
+    attained += r.text("attained") == "true";
+  }
   f.finding = "Verdict over " + s.text("cases") + " (graph, target set) cases: " + s.text("verdict") + " (violated: " + s.text("violated") +
-              ", bound hit: " + s.text("bounded") + "). The exact worst-case broadcast counts stay below the seed's bound in every size.";
+              ", bound hit: " + s.text("bounded") + "). The exact worst-case broadcast count over all interleavings is within the seed's "
+              "bound in " + std::to_string(within) + " of " + std::to_string(f.table.size()) + " (n, k) classes, and the exact bound is attained in " +
+              std::to_string(attained) + ".";
   f.verdict = code == 0 ? "proved for these sizes" : "violated or bounded";
   f.reproduce = "wsan prove levels --max-nodes " + std::to_string(max_nodes);
   // The dossier's claim table, as written (proofs/README.md).
