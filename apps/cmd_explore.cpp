@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "replay.hpp"
 #include "wsan/detail/atomic_file.hpp"
 #include "wsan/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
@@ -186,22 +187,22 @@ int run_explore(const explore_args& a) {
   return r.verdict == explore_verdict::holds ? 0 : r.verdict == explore_verdict::bound ? 3 : 4;
 }
 
-int run_replay(const replay_args& a) {
-  std::ifstream in(a.file);
-  if (!in) throw std::runtime_error(a.file + ": cannot open");
+replayed_counterexample replay_counterexample(const std::string& file, const world* given, const std::string& scenario_override) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file + ": cannot open");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(a.file + ": not valid JSON: " + e.what());
+    throw std::runtime_error(file + ": not valid JSON: " + e.what());
   }
   auto field = [&](const char* key) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(key)) throw std::runtime_error(a.file + ": missing \"" + key + "\"");
+    if (!j.is_object() || !j.contains(key)) throw std::runtime_error(file + ": missing \"" + key + "\"");
     return j[key];
   };
-  if (field("program") != "levels") throw std::runtime_error(a.file + ": program: only \"levels\" can be replayed");
+  if (field("program") != "levels") throw std::runtime_error(file + ": program: only \"levels\" can be replayed");
   if (!field("scenario").is_string() || !field("steps").is_array() || !field("options").is_object())
-    throw std::runtime_error(a.file + ": scenario must be a string, steps an array and options an object");
+    throw std::runtime_error(file + ": scenario must be a string, steps an array and options an object");
   explore_args ea;
   const auto& jo = j["options"];
   try {
@@ -215,35 +216,52 @@ int run_replay(const replay_args& a) {
     ea.symmetry = jo.value("symmetry", false);
     ea.delta = jo.value("delta", 1u);
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(a.file + ": options: " + e.what());
+    throw std::runtime_error(file + ": options: " + e.what());
   }
-  const std::string scen = a.scenario.empty() ? j["scenario"].get<std::string>() : a.scenario;
-  const scenario sc = load(scen, false);
-  const world& w = sc.w;
+  replayed_counterexample r;
+  r.options = to_options(ea);
+  r.scenario = scenario_override.empty() ? j["scenario"].get<std::string>() : scenario_override;
+  if (j.contains("final_fingerprint") && j["final_fingerprint"].is_string()) r.saved_fingerprint = j["final_fingerprint"];
+  scenario sc;
+  if (!given) sc = load(r.scenario, false);
+  const world& w = given ? *given : sc.w;
   const prog p(w.num_nodes(), w.targets);
-  const x_t x(w.comm, p, to_options(ea), w.dead);
-  auto s = x.initial_state();
+  const x_t x(w.comm, p, r.options, w.dead);
+  r.states.push_back(x.initial_state());
   std::size_t k = 0;
-  std::vector<action> path;
   for (const auto& js : j["steps"]) {
     const action step = action_from_json(js, k);
-    const auto enabled = x.actions(s);
+    const auto enabled = x.actions(r.states.back());
     if (std::find(enabled.begin(), enabled.end(), step) == enabled.end())
-      throw std::runtime_error(a.file + ": steps[" + std::to_string(k) + "] (" + describe(step) + ") is not enabled in the replayed state");
-    s = x.apply(s, step);
-    path.push_back(step);
-    std::cout << "step " << ++k << ": " << describe(step) << "\n";
+      throw std::runtime_error(file + ": steps[" + std::to_string(k) + "] (" + describe(step) + ") is not enabled in the replayed state");
+    r.states.push_back(x.apply(r.states.back(), step));
+    r.steps.push_back(describe(step));
+    r.actions.push_back(step);
+    ++k;
   }
+  return r;
+}
+
+int run_replay(const replay_args& a) {
+  const replayed_counterexample rc = replay_counterexample(a.file, nullptr, a.scenario);
+  const scenario sc = load(rc.scenario, false);
+  const world& w = sc.w;
+  const prog p(w.num_nodes(), w.targets);
+  const x_t x(w.comm, p, rc.options, w.dead);
+  for (std::size_t k = 0; k < rc.steps.size(); ++k) std::cout << "step " << k + 1 << ": " << rc.steps[k] << "\n";
+  const auto& s = rc.states.back();
+  const std::size_t k = rc.steps.size();
+  const bool timed = rc.options.timed, dup = rc.options.max_duplicates != 0;
   // The same path through the ordinary event simulator (each step at its own time), when it can be scripted.
   std::string via_sim = "unsupported";
-  if (!ea.timed && ea.duplicates == 0) {
-    const auto states = replay_through_simulator(w.comm, p, w.dead, std::span<const action>(path));
+  if (!timed && !dup) {
+    const auto states = replay_through_simulator(w.comm, p, w.dead, std::span<const action>(rc.actions));
     via_sim = states == s.nodes ? "true" : "false";
   }
   const auto prop = levels_property(w);
   const bool violated = s.quiescent() && !prop.holds(s);
   const std::string fp = hex(x.fingerprint(s));
-  const bool same = !j.contains("final_fingerprint") || j["final_fingerprint"] == fp;
+  const bool same = rc.saved_fingerprint.empty() || rc.saved_fingerprint == fp;
   std::cout << "steps=" << k << "\nquiescent=" << (s.quiescent() ? "true" : "false") << "\nlevels==bfs=" << (violated ? "violated" : "holds")
             << "\nfinal_fingerprint=" << fp << "\nmatches_saved_state=" << (same ? "true" : "false")
             << "\nmatches_event_simulator=" << via_sim << "\nfinal_levels=";

@@ -137,6 +137,20 @@ struct navigate_args {
 /// Exit code 0 when the UGV reached a level-0 node, 4 when the mission failed (reason printed).
 int run_navigate(const navigate_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 
+struct render_args {
+  std::string scenario, trace, triplets, holes, out, title;
+  bool coverage = false, no_edges = false;
+  int width = 800;
+};
+int run_render(const render_args& a);
+
+struct view_args {
+  std::string scenario, counterexample, trace, triplets, out, title, delay = "uniform:0.5,1.5";
+  bool levels_run = false;
+  std::uint64_t seed = 1;
+};
+int run_view(const view_args& a);
+
 struct report_args {
   std::string out, only;
   bool quick = false, resume = false;

@@ -396,6 +396,30 @@ int main(int argc, char** argv) {
   navigate->add_option("--trace", na.trace, "Write the trajectory (CSV)");
   navigate->add_option("--triplets", na.triplets, "Write the (A, B, C) triplets, their levels and the stops (CSV)");
 
+  cli::render_args rna;
+  auto* render = app.add_subcommand("render", "Draw a scenario and a run as SVG: levels, edges, targets, triplets, minima, trajectories, coverage, holes, patch nodes");
+  render->add_option("--scenario", rna.scenario, "Scenario file (a patched one from wsan patch draws its added nodes as patch nodes)")->required();
+  render->add_option("--trace", rna.trace, "Trajectory: wsan navigate --trace (CSV) or wsan allocate --trace (JSON)");
+  render->add_option("--triplets", rna.triplets, "wsan navigate --triplets (CSV): the triplets and local minima");
+  render->add_option("--holes", rna.holes, "wsan holes --out (JSON): hole boundary cycles");
+  render->add_flag("--coverage", rna.coverage, "Draw the sensing disks (radius r_s)");
+  render->add_flag("--no-edges", rna.no_edges, "Leave out the communication edges");
+  render->add_option("--title", rna.title, "Title above the drawing");
+  render->add_option("--width", rna.width, "Width in pixels")->capture_default_str();
+  render->add_option("--out", rna.out, "SVG file to write")->required();
+
+  cli::view_args vwa;
+  auto* view = app.add_subcommand("view", "One self-contained HTML file that replays a run step by step (play/pause/step, slider)");
+  view->add_option("--scenario", vwa.scenario, "Scenario file")->required();
+  view->add_option("--counterexample", vwa.counterexample, "An explorer counterexample (wsan explore --counterexample)");
+  view->add_option("--trace", vwa.trace, "A UGV mission: wsan navigate --trace (CSV)");
+  view->add_option("--triplets", vwa.triplets, "With --trace: wsan navigate --triplets (CSV), to show the active actuators of each phase");
+  view->add_flag("--levels-run", vwa.levels_run, "Run Algorithm 2 under the event simulator and replay its messages");
+  view->add_option("--seed", vwa.seed, "--levels-run: the simulator's seed")->capture_default_str();
+  view->add_option("--delay", vwa.delay, "--levels-run: delay model")->capture_default_str();
+  view->add_option("--title", vwa.title, "Page title");
+  view->add_option("--out", vwa.out, "HTML file to write")->required();
+
   cli::report_args rpa;
   auto* report = app.add_subcommand("report", "Every experiment of Chapter 7 with every baseline: DIR/index.html, DIR/report.md, plots and data");
   report->add_option("--out", rpa.out, "Output directory")->required();
@@ -422,6 +446,8 @@ int main(int argc, char** argv) {
     if (*explore) return cli::run_explore(ea);
     if (*replay) return cli::run_replay(ra);
     if (*report) return cli::run_report(rpa);
+    if (*render) return cli::run_render(rna);
+    if (*view) return cli::run_view(vwa);
     if (*prove) return cli::run_prove(pa);
     if (*promela) return cli::run_promela(ma);
     if (*navigate) return cli::run_navigate(na);

@@ -19,6 +19,12 @@ if(TARGET wsan_cli)
   set_tests_properties(cli PROPERTIES LABELS cli)
 endif()
 
+if(TARGET wsan_cli)
+  # wsan view in a real browser (headless Chromium, installed by scripts/install-deps.sh).
+  add_test(NAME browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.sh $<TARGET_FILE:wsan_cli> ${CMAKE_CURRENT_BINARY_DIR}/browser_work)
+  set_tests_properties(browser PROPERTIES LABELS browser)
+endif()
+
 # The claim dossier's quick subset (proofs/check.sh): bounded proofs, SMT certificates, property runs.
 add_test(NAME proofs_quick COMMAND ${PROJECT_SOURCE_DIR}/proofs/check.sh --quick)
 set_tests_properties(proofs_quick PROPERTIES LABELS proofs ENVIRONMENT "WSAN_BUILD_DIR=${PROJECT_BINARY_DIR}")

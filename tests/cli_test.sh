@@ -112,6 +112,36 @@ check "bad driver" expect_exit 105 "driver" "$wsan" levels --scenario s.json --d
 check "bad layout" expect_exit 105 "layout" "$wsan" deploy --layout hex --out x.json
 check "too many targets" expect_exit 2 "exceeds" "$wsan" deploy --nodes 5 --targets 6 --out x.json
 check "deploy ra < 2rc" expect_exit 2 "Assumption 4" "$wsan" deploy --rc 10 --ra 15 --out x.json
+# Drawings: wsan render with a mission, holes and a patched scenario; bad side files are named.
+"$wsan" deploy --nodes 60 --width 400 --height 300 --rc 70 --connected --ugvs 1 --seed 1 --out rm.json >/dev/null
+"$wsan" navigate --scenario rm.json --control distributed --trace rm_t.csv --triplets rm_p.csv >/dev/null
+check "render draws a mission" bash -c "'$wsan' render --scenario rm.json --trace rm_t.csv --triplets rm_p.csv --out rm.svg >rm.txt && grep -qx nodes=60 rm.txt && python3 -c \"
+import xml.dom.minidom as m
+d = m.parse('rm.svg')
+g = {e.getAttribute('class'): e for e in d.getElementsByTagName('g')}
+assert {'edges', 'nodes', 'targets', 'triplets', 'trajectory', 'minima', 'holes', 'patch', 'obstacles'} <= set(g), sorted(g)
+assert len(g['nodes'].getElementsByTagName('circle')) == 60
+assert len(g['trajectory'].getElementsByTagName('polyline')) == 1
+assert all(c.hasAttribute('data-level') for c in g['nodes'].getElementsByTagName('circle'))
+\""
+"$wsan" deploy --nodes 300 --width 450 --height 340 --rc 45 --connected --holes 2 --hole-radius 45 --seed 2 --out rh.json >/dev/null
+"$wsan" holes --scenario rh.json --out rh_holes.json >/dev/null
+"$wsan" patch --scenario rh.json --ugvs 2 --out rh_patched.json >rh_patch.txt
+check "render draws holes, coverage and patch nodes" bash -c "'$wsan' render --scenario rh.json --holes rh_holes.json --coverage --out rh.svg >/dev/null && '$wsan' render --scenario rh_patched.json --coverage --out rhp.svg >/dev/null && python3 -c \"
+import xml.dom.minidom as m
+g = {e.getAttribute('class'): e for e in m.parse('rh.svg').getElementsByTagName('g')}
+assert len(g['holes'].getElementsByTagName('polygon')) >= 2 and len(g['coverage'].getElementsByTagName('circle')) > 250
+p = {e.getAttribute('class'): e for e in m.parse('rhp.svg').getElementsByTagName('g')}
+added = int([l for l in open('rh_patch.txt') if l.startswith('added=')][0].split('=')[1])
+assert added > 0 and len(p['patch'].getElementsByTagName('rect')) == added, added
+\""
+printf 'step,x,y\n0,1,2\n1,abc,3\n' >bad_trace.csv
+check "render names a malformed trace line" expect_exit 1 "bad_trace.csv:3: x: expected a finite number" "$wsan" render --scenario rm.json --trace bad_trace.csv --out never.svg
+printf 'phase,A,B,C,level_A,level_B,level_C,stop_x,stop_y\n1,none,999,none,,1,,1,1\n' >bad_trip.csv
+check "render names a triplet node that does not exist" expect_exit 1 "bad_trip.csv:2: B: node 999 is not in the scenario" "$wsan" render --scenario rm.json --triplets bad_trip.csv --out never.svg
+check "view needs exactly one source" expect_exit 2 "exactly one of" "$wsan" view --scenario rm.json --out never.html
+check "no drawing written on error" test ! -e never.svg -a ! -e never.html
+
 # The comparison report: every figure, self-contained HTML, valid SVG, data with metadata, --only, --resume, SIGINT.
 check "report --quick writes every figure" bash -c "'$wsan' report --quick --out rq >rq.txt 2>rq.err && grep -qx figures=12 rq.txt && grep -qx failed_trials=0 rq.txt && test -s rq/index.html && test -s rq/report.md && test -s rq/metadata.json && for f in fig7_1 fig7_2 fig7_3 fig7_4 fig7_5 fig7_6 fig7_7 fig7_8 fig7_9 fig7_11 obstacles proofs; do test -s rq/data/\$f.csv && test -s rq/data/\$f.json && grep -q \"id=\\\"\$f\\\"\" rq/index.html || { echo missing \$f; exit 1; }; done && grep -q '^verdict.fig7.8=' rq.txt"
 check "report: SVGs are valid XML with their layers, HTML has no external resources" python3 -c "
