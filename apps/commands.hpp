@@ -151,6 +151,23 @@ struct view_args {
 };
 int run_view(const view_args& a);
 
+struct hw_navigate_args {
+  std::string robot, listeners, lab, log;
+  double step = 0;  ///< 0: the lab's
+  int samples = 3;
+};
+/// Exit code 0 reached, 4 not reached, 130 interrupted (the robot was stopped and closed), 1 I/O error.
+int run_hw_navigate(const hw_navigate_args& a);
+
+struct hw_emulate_args {
+  std::string lab;
+  int port = 0, watchdog_ms = -1;
+  bool once = false;
+  double seconds = 0;
+};
+/// Exit code 0, 4 when a client violated the protocol.
+int run_hw_emulate(const hw_emulate_args& a);
+
 struct report_args {
   std::string out, only;
   bool quick = false, resume = false;

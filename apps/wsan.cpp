@@ -420,6 +420,24 @@ int main(int argc, char** argv) {
   view->add_option("--title", vwa.title, "Page title");
   view->add_option("--out", vwa.out, "HTML file to write")->required();
 
+  auto* hw = app.add_subcommand("hw", "The hardware testbed of Ch. 6: a Pioneer 3-DX over ARCOS and Cricket motes (or their emulators)");
+  hw->require_subcommand(1);
+  cli::hw_navigate_args hna;
+  auto* hw_nav = hw->add_subcommand("navigate", "Potential-field navigation on the hardware stack; logs the trajectory, minima and potentials");
+  hw_nav->add_option("--robot", hna.robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD] (default 9600)")->required();
+  hw_nav->add_option("--listeners", hna.listeners, "The listeners' ports in the lab file's order: serial:DEV[@BAUD],... (default 115200)")->required();
+  hw_nav->add_option("--lab", hna.lab, "Lab file (JSON): beacons, listeners, target, step")->required();
+  hw_nav->add_option("--step", hna.step, "Step length in metres (default: the lab's, 0.15)");
+  hw_nav->add_option("--samples", hna.samples, "Fresh ranged readings averaged per listener and beacon at each step")->capture_default_str()->check(CLI::Range(1, 100));
+  hw_nav->add_option("--log", hna.log, "Directory for trajectory.csv, potentials.csv, minima.csv");
+  cli::hw_emulate_args hea;
+  auto* hw_emu = hw->add_subcommand("emulate", "Start the Pioneer emulator (TCP and a pseudo-terminal) and the Cricket listener emulators; ports printed");
+  hw_emu->add_option("--lab", hea.lab, "Lab file (JSON)")->required();
+  hw_emu->add_option("--port", hea.port, "TCP port (0: any free one; the standard simulator uses 8101)")->capture_default_str();
+  hw_emu->add_option("--watchdog-ms", hea.watchdog_ms, "Stop the robot after this long without a command (default: the lab's, 2000)");
+  hw_emu->add_flag("--once", hea.once, "Exit after the first client session");
+  hw_emu->add_option("--seconds", hea.seconds, "Exit after this long (0: until SIGINT)")->capture_default_str();
+
   cli::report_args rpa;
   auto* report = app.add_subcommand("report", "Every experiment of Chapter 7 with every baseline: DIR/index.html, DIR/report.md, plots and data");
   report->add_option("--out", rpa.out, "Output directory")->required();
@@ -446,6 +464,8 @@ int main(int argc, char** argv) {
     if (*explore) return cli::run_explore(ea);
     if (*replay) return cli::run_replay(ra);
     if (*report) return cli::run_report(rpa);
+    if (*hw_nav) return cli::run_hw_navigate(hna);
+    if (*hw_emu) return cli::run_hw_emulate(hea);
     if (*render) return cli::run_render(rna);
     if (*view) return cli::run_view(vwa);
     if (*prove) return cli::run_prove(pa);

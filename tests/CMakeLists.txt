@@ -5,7 +5,7 @@ include(GoogleTest)
 add_executable(wsan_unit_tests
   test_topology.cpp test_deployment.cpp test_scenario.cpp test_drivers.cpp test_level_assignment.cpp test_boost_graph.cpp
   test_explorer.cpp test_potential_field.cpp test_ugv_control.cpp test_ugv_protocol.cpp test_leader_election.cpp test_hop_maps.cpp test_touring.cpp test_task_allocation.cpp test_greedy_allocation.cpp
-  test_allocation_mission.cpp test_genetic_allocator.cpp test_holes.cpp test_patching.cpp test_holes_gudhi.cpp test_hw_protocols.cpp test_one_beacon.cpp test_obstacles.cpp test_experiment.cpp)
+  test_allocation_mission.cpp test_genetic_allocator.cpp test_holes.cpp test_patching.cpp test_holes_gudhi.cpp test_hw_protocols.cpp test_one_beacon.cpp test_obstacles.cpp test_experiment.cpp test_hw_loop.cpp)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(GLPK REQUIRED)  # exact/glpk_allocation.hpp (the ILP of Eq. 3.5–3.7)
 find_package(GUDHI REQUIRED)  # test_holes_gudhi.cpp: the cross-check of the Rips homology
@@ -23,6 +23,12 @@ if(TARGET wsan_cli)
   # wsan view in a real browser (headless Chromium, installed by scripts/install-deps.sh).
   add_test(NAME browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.sh $<TARGET_FILE:wsan_cli> ${CMAKE_CURRENT_BINARY_DIR}/browser_work)
   set_tests_properties(browser PROPERTIES LABELS browser)
+endif()
+
+if(TARGET wsan_cli)
+  # The hardware stack end to end against its emulators (TCP and pseudo-terminals), SIGINT included.
+  add_test(NAME hw_emulated COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hw_test.sh $<TARGET_FILE:wsan_cli> ${CMAKE_CURRENT_BINARY_DIR}/hw_work)
+  set_tests_properties(hw_emulated PROPERTIES LABELS hw)
 endif()
 
 # The claim dossier's quick subset (proofs/check.sh): bounded proofs, SMT certificates, property runs.

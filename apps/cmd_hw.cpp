@@ -1,0 +1,184 @@
+// wsan hw navigate — the potential-field navigation on the hardware stack (a Pioneer over ARCOS, Cricket
+// listeners on serial ports), logging the data of the seed's Fig. 6.5–6.6 and stopping the robot safely
+// on every exit path (normal end, error, timeout, SIGINT/SIGTERM);
+// wsan hw emulate — the Pioneer emulator (TCP and a pseudo-terminal) and one Cricket listener emulator
+// per lab listener (pseudo-terminals), so the lab can be rehearsed on a laptop.
+#include <atomic>
+#include <filesystem>
+#include <csignal>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "wsan/detail/atomic_file.hpp"
+#include "wsan_hw/cricket_emulator.hpp"
+#include "wsan_hw/lab.hpp"
+#include "wsan_hw/navigation.hpp"
+#include "wsan_hw/pioneer.hpp"
+#include "wsan_hw/transport.hpp"
+
+namespace wsan::cli {
+
+namespace {
+std::atomic<bool> hw_cancel{false};
+extern "C" void on_hw_signal(int) { hw_cancel = true; }
+
+struct signal_scope {  // installs the cancel handler for SIGINT and SIGTERM, restores on exit
+  void (*old_int)(int), (*old_term)(int);
+  signal_scope() : old_int(std::signal(SIGINT, on_hw_signal)), old_term(std::signal(SIGTERM, on_hw_signal)) { hw_cancel = false; }
+  ~signal_scope() { std::signal(SIGINT, old_int), std::signal(SIGTERM, old_term); }
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
+}
+
+void write_logs(const std::string& dir, const hw::hw_navigation_result& r, std::size_t listeners) {
+  std::filesystem::create_directories(dir);
+  detail::write_file_atomically(dir + "/trajectory.csv", [&](std::ostream& o) {
+    o << "step,phase,x_mm,y_mm,heading_deg\n";
+    for (const auto& s : r.log) o << s.step << ',' << s.phase << ',' << s.x_mm << ',' << s.y_mm << ',' << s.heading_rad * 180 / 3.14159265358979323846 << '\n';
+  });
+  detail::write_file_atomically(dir + "/potentials.csv", [&](std::ostream& o) {
+    o << "step,phase,chosen";
+    for (std::size_t i = 0; i < listeners; ++i) o << ",listener" << i;
+    o << '\n';
+    for (const auto& s : r.log) {
+      o << s.step << ',' << s.phase << ',' << s.chosen;
+      for (double p : s.potential) o << ',' << p;
+      o << '\n';
+    }
+  });
+  detail::write_file_atomically(dir + "/minima.csv", [&](std::ostream& o) {
+    o << "phase,x_mm,y_mm,A,B,C\n";
+    for (std::size_t i = 0; i < r.minima.size(); ++i) {
+      const auto& t = r.plan.at(i);
+      auto id = [](node_id v) { return v == no_node ? std::string("none") : std::to_string(v); };
+      o << i + 1 << ',' << r.minima[i].first << ',' << r.minima[i].second << ',' << id(t.a) << ',' << id(t.b) << ',' << id(t.c) << '\n';
+    }
+  });
+}
+}  // namespace
+
+int run_hw_navigate(const hw_navigate_args& a) {
+  const hw::lab L = hw::load_lab(a.lab);
+  const auto specs = split_list(a.listeners);
+  if (specs.size() != L.listeners.size())
+    throw usage_error("--listeners: " + std::to_string(specs.size()) + " ports given, the lab has " + std::to_string(L.listeners.size()) + " listeners");
+  signal_scope signals;
+  auto robot_port = hw::open_endpoint(a.robot, 9600, 5000);
+  std::vector<std::unique_ptr<hw::fd_transport>> ports;
+  for (const auto& s : specs) ports.push_back(hw::open_endpoint(s, 115200, 2000));
+  hw::pioneer_client_options po;
+  po.cancel = &hw_cancel;
+  hw::pioneer_client robot(*robot_port, po);
+  hw::hw_navigation_result r;
+  int code = 0;
+  try {
+    const auto id = robot.connect();
+    std::cerr << "wsan: hw: connected to " << id.name << " (" << id.cls << ", " << id.subclass << ") on " << robot_port->describe() << "\n";
+    std::vector<hw::transport*> raw;
+    for (auto& p : ports) raw.push_back(p.get());
+    hw::hw_navigation_options o;
+    o.step_m = a.step > 0 ? a.step : L.step;
+    o.cancel = &hw_cancel;
+    o.samples = a.samples;
+    hw::hw_navigator nav(L, robot, raw, o);
+    r = nav.run();
+    code = r.reached ? 0 : 4;
+  } catch (const hw::cancelled&) {
+    r.reason = "interrupted";
+    code = 130;
+  } catch (const hw::io_error& e) {
+    r.reason = std::string("io_error: ") + e.what();
+    code = 1;
+  }
+  robot.shutdown();  // STOP, ENABLE 0, CLOSE — on every path (the destructor would too)
+  if (!a.log.empty()) write_logs(a.log, r, L.listeners.size());
+  std::cout << "reached=" << (r.reached ? "true" : "false") << "\nreason=" << r.reason << "\nstart_node=" << r.start_node << "\nphases=" << r.phases
+            << "\nsteps=" << r.steps << "\nplan=" << r.plan.size() << "\nfinal_x_mm=" << robot.x_mm() << "\nfinal_y_mm=" << robot.y_mm()
+            << "\nsips=" << robot.sips() << "\nlistener_lines=" << r.listener_stats.lines << "\nlistener_ranged=" << r.listener_stats.ranged
+            << "\nlistener_garbage=" << r.listener_stats.garbage << "\nrobot_bad_checksums=" << robot.stream_stats().bad_checksum
+            << "\nshutdown=STOP,ENABLE 0,CLOSE\n";
+  if (!a.log.empty()) std::cout << "log=" << a.log << "\n";
+  if (code == 1) std::cerr << "wsan: error: " << r.reason << "\n";
+  return code;
+}
+
+int run_hw_emulate(const hw_emulate_args& a) {
+  const hw::lab L = hw::load_lab(a.lab);
+  signal_scope signals;
+  hw::pioneer_emulator_options eo;
+  eo.identity.subclass = L.subclass;
+  eo.watchdog_ms = a.watchdog_ms >= 0 ? a.watchdog_ms : L.emulator.watchdog_ms;
+  eo.max_speed_mm_s = L.emulator.speed_mm_s;
+  eo.max_turn_deg_s = L.emulator.turn_deg_s;
+  eo.x_mm = L.start_x * 1000, eo.y_mm = L.start_y * 1000, eo.heading_rad = L.start_heading_deg * hw::detail::deg;
+  hw::pioneer_emulator robot(eo);
+  hw::tcp_listener tcp(a.port);
+  hw::pty robot_pty = hw::open_pty();
+  std::vector<hw::pty> listener_ptys;
+  for (std::size_t i = 0; i < L.listeners.size(); ++i) listener_ptys.push_back(hw::open_pty());
+  std::cout << "robot_tcp=127.0.0.1:" << tcp.port() << "\nrobot_pty=" << robot_pty.slave_name << "\n";
+  std::string all;
+  for (std::size_t i = 0; i < listener_ptys.size(); ++i) {
+    std::cout << "listener_" << i << "=" << listener_ptys[i].slave_name << "\n";
+    all += (i ? "," : "") + std::string("serial:") + listener_ptys[i].slave_name;
+  }
+  std::cout << "listeners=" << all << "\n" << std::flush;
+  std::vector<std::thread> threads;
+  std::vector<hw::cricket_emulator::report> lreports(L.listeners.size());
+  for (std::size_t i = 0; i < L.listeners.size(); ++i)
+    threads.emplace_back([&, i] {
+      hw::cricket_emulator e(L, i, [&, i] { const auto p = robot.pose(); return hw::cricket_emulator::place(L, i, p.x_mm, p.y_mm, p.heading_rad); },
+                             L.emulator.seed * 1000 + i);
+      lreports[i] = e.run(*listener_ptys[i].master, hw_cancel);
+    });
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t sessions = 0, violations = 0;
+  while (!hw_cancel && (a.seconds <= 0 || std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < a.seconds)) {
+    std::unique_ptr<hw::fd_transport> client = tcp.accept(20);
+    hw::arcos::bytes first;
+    hw::transport* t = client.get();
+    if (!t) {  // a client on the pseudo-terminal?
+      std::uint8_t buf[256];
+      const std::size_t n = robot_pty.master->read_some(buf, sizeof buf, 0);
+      if (n == 0) continue;
+      first.assign(buf, buf + n);
+      t = robot_pty.master.get();
+    }
+    const auto rep = robot.serve(*t, hw_cancel, first);
+    ++sessions;
+    const auto pose = robot.pose();
+    std::ostringstream received;
+    for (const auto& [k, v] : rep.received) received << (received.tellp() > 0 ? "," : "") << k << ":" << v;
+    std::cout << "session=" << sessions << "\nsynced=" << (rep.synced ? "true" : "false") << "\nopened=" << (rep.opened ? "true" : "false")
+              << "\nclosed=" << (rep.closed ? "true" : "false") << "\nmotors_enabled_at_end=" << (rep.motors_enabled ? "true" : "false")
+              << "\nwatchdog_stops=" << rep.watchdog_stops << "\nsips_sent=" << rep.sips_sent << "\nreceived=" << received.str()
+              << "\nlast_commands=";
+    std::string last;
+    for (std::size_t k = rep.sequence.size() > 3 ? rep.sequence.size() - 3 : 0; k < rep.sequence.size(); ++k) last += (last.empty() ? "" : ",") + rep.sequence[k];
+    std::cout << last << "\nfinal_x_mm=" << pose.x_mm << "\nfinal_y_mm=" << pose.y_mm << "\nviolations=" << rep.violations.size() << "\n";
+    for (const auto& v : rep.violations) std::cout << "violation=" << v << "\n";
+    std::cout << std::flush;
+    violations += rep.violations.size();
+    if (a.once) break;
+  }
+  hw_cancel = true;
+  for (auto& th : threads) th.join();
+  for (std::size_t i = 0; i < lreports.size(); ++i) {
+    std::cout << "listener_" << i << "_lines=" << lreports[i].lines << "\nlistener_" << i << "_violations=" << lreports[i].violations.size() << "\n";
+    for (const auto& v : lreports[i].violations) std::cout << "violation=listener " << i << ": " << v << "\n";
+    violations += lreports[i].violations.size();
+  }
+  std::cout << "sessions=" << sessions << "\ntotal_violations=" << violations << "\n";
+  return violations ? 4 : 0;
+}
+
+}  // namespace wsan::cli

@@ -1,0 +1,477 @@
+// wsan_hw/pioneer.hpp — the Pioneer 3-DX over ARCOS (../shared/reference/hardware_protocols.md §2):
+// the client (the laptop controller of the seed's Fig. 6.4) with the SYNC0/1/2 handshake state machine,
+// OPEN, ENABLE, motion commands, SIP decoding into odometry, keep-alive within the watchdog, and a safe
+// shutdown (STOP, ENABLE 0, CLOSE) on every exit path; and the emulator, the robot side of the same
+// protocol (handshake, SIPs every cycle, unicycle motion integrating the commands, the watchdog stop),
+// which checks every byte it receives and reports violations.
+#pragma once
+
+#include <algorithm>  // std::clamp
+#include <atomic>     // std::atomic
+#include <chrono>     // std::chrono
+#include <cmath>      // std::atan2, std::cos, std::sin, std::remainder
+#include <map>        // std::map
+#include <mutex>      // std::mutex
+#include <optional>   // std::optional
+#include <string>     // std::string
+#include <thread>     // std::this_thread
+#include <vector>     // std::vector
+
+#include "wsan_hw/arcos.hpp"
+#include "wsan_hw/transport.hpp"
+
+namespace wsan::hw {
+
+namespace detail {
+using clock = std::chrono::steady_clock;
+inline double ms_since(clock::time_point t) { return std::chrono::duration<double, std::milli>(clock::now() - t).count(); }
+inline double wrap_angle(double a) { return std::remainder(a, 2 * 3.14159265358979323846); }
+inline constexpr double deg = 3.14159265358979323846 / 180;
+}  // namespace detail
+
+/// Raised by a client operation when its cancel flag (SIGINT/SIGTERM) is set.
+struct cancelled : std::runtime_error {
+  cancelled() : std::runtime_error("cancelled") {}
+};
+
+struct pioneer_client_options {
+  int sync_timeout_ms = 250;    ///< wait for each sync echo
+  int sync_attempts = 20;       ///< handshake restarts before giving up
+  int pulse_ms = 300;           ///< send PULSE when nothing else went out for this long (watchdog: 2 s)
+  int io_timeout_ms = 1000;     ///< every write
+  int link_timeout_ms = 8000;   ///< no SIP for this long: the link is lost (ARIA's default)
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// The controller's side. Not thread-safe; one client per transport. The destructor shuts down safely.
+class pioneer_client {
+public:
+  explicit pioneer_client(transport& t, pioneer_client_options o = {}) : t_(t), o_(o), odo_(arcos::conversion{}) {}
+  pioneer_client(const pioneer_client&) = delete;
+  pioneer_client& operator=(const pioneer_client&) = delete;
+  ~pioneer_client() { shutdown(); }
+
+  /// The handshake (§2.5): SYNC0, SYNC1, SYNC2 with restarts (a SIP in reply means an old session is
+  /// open: CLOSE and start again), then OPEN, PULSE, ENABLE 1 and the first SIP. Throws io_error when
+  /// the robot does not answer within the attempts.
+  arcos::robot_identity connect() {
+    for (int attempt = 0; attempt < o_.sync_attempts; ++attempt) {
+      check_cancel();
+      int stage = 0;
+      std::optional<arcos::robot_identity> id;
+      while (stage < 3) {
+        send(arcos::frame({std::uint8_t(stage)}));
+        const auto reply = next_packet(o_.sync_timeout_ms);
+        if (!reply) break;  // silence: restart from SYNC0
+        if ((*reply)[0] == 0x32 || (*reply)[0] == 0x33) {  // an old session still streams SIPs
+          send(arcos::command_packet(arcos::CLOSE));
+          drain(100);
+          break;
+        }
+        if ((*reply)[0] != stage) break;  // out of order: restart
+        if (stage == 2) {
+          id = arcos::parse_sync2(*reply);
+          if (!id) break;
+        }
+        ++stage;
+      }
+      if (!id) continue;
+      identity_ = *id;
+      odo_ = arcos::odometry(arcos::conversion_for(id->subclass));
+      conv_ = arcos::conversion_for(id->subclass);
+      send(arcos::command_packet(arcos::OPEN));
+      connected_ = true;
+      send(arcos::command_packet(arcos::PULSE));
+      send(arcos::command_packet(arcos::ENABLE, 1));
+      const auto t0 = detail::clock::now();
+      while (!have_sip_) {
+        if (detail::ms_since(t0) > o_.link_timeout_ms) throw io_error(t_.describe() + ": connected but no SIP arrived");
+        poll(50);
+      }
+      return *id;
+    }
+    throw io_error(t_.describe() + ": no ARCOS sync after " + std::to_string(o_.sync_attempts) + " attempts (is the robot on and the baud rate right?)");
+  }
+
+  void send(const arcos::bytes& packet) {
+    t_.write_all(packet.data(), packet.size(), o_.io_timeout_ms);
+    last_tx_ = detail::clock::now();
+  }
+  /// Reads and decodes what arrived within timeout_ms (SIPs update the odometry); sends PULSE when due.
+  /// Throws io_error when no SIP came for link_timeout_ms while connected.
+  void poll(int timeout_ms) {
+    check_cancel();
+    std::uint8_t buf[512];
+    const std::size_t n = t_.read_some(buf, sizeof buf, timeout_ms);
+    std::vector<arcos::bytes> packets;
+    reader_.feed(buf, n, packets);
+    for (auto& p : packets) handle(p);
+    if (connected_) {
+      if (detail::ms_since(last_tx_) >= o_.pulse_ms) send(arcos::command_packet(arcos::PULSE));
+      if (have_sip_ && detail::ms_since(last_sip_) > o_.link_timeout_ms) throw io_error(t_.describe() + ": no SIP for " + std::to_string(o_.link_timeout_ms) + " ms");
+    }
+  }
+  /// Polls for `ms` milliseconds (keeping the robot alive).
+  void wait(int ms) {
+    const auto t0 = detail::clock::now();
+    while (detail::ms_since(t0) < ms) poll(std::max(1, std::min(20, ms - int(detail::ms_since(t0)))));
+  }
+
+  /// Turns to the absolute heading (radians, odometry frame) with HEAD, and waits until within `tol`.
+  void turn_to(double heading, double tol = 2 * detail::deg, int timeout_ms = 20000) {
+    int d = int(std::lround(detail::wrap_angle(heading) / detail::deg));
+    if (d < 0) d += 360;
+    send(arcos::command_packet(arcos::HEAD, d % 360));
+    const auto t0 = detail::clock::now();
+    for (;;) {
+      const auto before = sips_;
+      poll(20);
+      if (sips_ != before && std::abs(detail::wrap_angle(odo_.heading_rad() - heading)) <= tol) return;
+      if (detail::ms_since(t0) > timeout_ms) throw io_error(t_.describe() + ": the robot did not reach the heading within " + std::to_string(timeout_ms) + " ms");
+    }
+  }
+  /// Translates `mm` with MOVE and waits until the odometry shows it done (within tol_mm) and the robot
+  /// reports it stopped.
+  void move(double mm, double tol_mm = 5, int timeout_ms = 20000) {
+    const double x0 = odo_.x_mm(), y0 = odo_.y_mm();
+    send(arcos::command_packet(arcos::MOVE, int(std::lround(mm))));
+    const auto t0 = detail::clock::now();
+    bool started = false;
+    for (;;) {
+      const auto before = sips_;
+      poll(20);
+      if (sips_ == before) continue;
+      const double done = std::hypot(odo_.x_mm() - x0, odo_.y_mm() - y0);
+      started = started || moving_;
+      if (done >= std::abs(mm) - tol_mm && !moving_) return;
+      if (detail::ms_since(t0) > timeout_ms)
+        throw io_error(t_.describe() + ": MOVE " + std::to_string(int(mm)) + " mm not done within " + std::to_string(timeout_ms) + " ms (" + std::to_string(int(done)) + " mm)");
+    }
+  }
+  void stop() { send(arcos::command_packet(arcos::STOP)); }
+
+  /// STOP, ENABLE 0, CLOSE (§2.9), best effort, once; safe to call from any exit path.
+  void shutdown() noexcept {
+    if (!connected_) return;
+    connected_ = false;
+    try {
+      send(arcos::command_packet(arcos::STOP));
+      send(arcos::command_packet(arcos::ENABLE, 0));
+      send(arcos::command_packet(arcos::CLOSE));
+    } catch (...) {
+    }
+  }
+
+  bool connected() const { return connected_; }
+  const arcos::robot_identity& identity() const { return identity_; }
+  double x_mm() const { return odo_.x_mm(); }
+  double y_mm() const { return odo_.y_mm(); }
+  double heading_rad() const { return odo_.heading_rad(); }
+  bool moving() const { return moving_; }
+  bool motors_enabled() const { return motors_; }
+  std::size_t sips() const { return sips_; }
+  const arcos::packet_reader::stats& stream_stats() const { return reader_.statistics(); }
+
+private:
+  void check_cancel() const {
+    if (o_.cancel && o_.cancel->load()) throw cancelled();
+  }
+  std::optional<arcos::bytes> next_packet(int timeout_ms) {
+    const auto t0 = detail::clock::now();
+    while (detail::ms_since(t0) < timeout_ms) {
+      check_cancel();
+      if (!pending_.empty()) {
+        auto p = pending_.front();
+        pending_.erase(pending_.begin());
+        return p;
+      }
+      std::uint8_t buf[512];
+      const std::size_t n = t_.read_some(buf, sizeof buf, std::max(1, timeout_ms - int(detail::ms_since(t0))));
+      reader_.feed(buf, n, pending_);
+    }
+    return std::nullopt;
+  }
+  void drain(int ms) {
+    const auto t0 = detail::clock::now();
+    std::uint8_t buf[512];
+    while (detail::ms_since(t0) < ms) (void)t_.read_some(buf, sizeof buf, 10);
+    pending_.clear();
+    reader_ = arcos::packet_reader{};
+  }
+  void handle(const arcos::bytes& p) {
+    if (p.empty()) return;
+    if (p[0] == 0x32 || p[0] == 0x33) {
+      if (const auto s = arcos::parse_sip(p)) {
+        odo_.update(*s);
+        have_sip_ = true;
+        ++sips_;
+        moving_ = s->moving;
+        motors_ = s->motors_enabled();
+        last_sip_ = detail::clock::now();
+      }
+    }
+  }
+
+  transport& t_;
+  pioneer_client_options o_;
+  arcos::packet_reader reader_;
+  std::vector<arcos::bytes> pending_;
+  arcos::odometry odo_;
+  arcos::conversion conv_;
+  arcos::robot_identity identity_;
+  bool connected_ = false, have_sip_ = false, moving_ = false, motors_ = false;
+  std::size_t sips_ = 0;
+  detail::clock::time_point last_tx_ = detail::clock::now(), last_sip_ = detail::clock::now();
+};
+
+// ------------------------------------------------------------------------------------------ emulator
+
+struct pioneer_emulator_options {
+  arcos::robot_identity identity{"wsan-emulator", "Pioneer", "p3dx-sh"};
+  int sip_ms = 100;             ///< SIP cycle
+  int watchdog_ms = 2000;       ///< no valid command for this long while connected: stop (0: never)
+  double max_speed_mm_s = 600;  ///< MOVE speed and the VEL limit
+  double max_turn_deg_s = 180;  ///< HEAD/DHEAD turn rate and the RVEL limit
+  double x_mm = 0, y_mm = 0, heading_rad = 0;  ///< the start pose
+};
+
+/// The robot side of ARCOS. serve() runs one session on a transport until the client sends CLOSE or goes
+/// away; pose() may be read from other threads (the Cricket emulators read it).
+class pioneer_emulator {
+public:
+  struct pose_t {
+    double x_mm = 0, y_mm = 0, heading_rad = 0;
+  };
+  struct report {
+    std::size_t packets = 0, sips_sent = 0, watchdog_stops = 0;
+    std::vector<std::string> violations;    ///< bytes or commands the protocol does not allow
+    std::map<std::string, std::size_t> received;  ///< command name → count
+    std::vector<std::string> sequence;      ///< every command in order (name[ arg])
+    bool synced = false, opened = false, closed = false, motors_enabled = false;
+  };
+
+  explicit pioneer_emulator(pioneer_emulator_options o = {}) : o_(o) {
+    pose_.x_mm = o.x_mm, pose_.y_mm = o.y_mm, pose_.heading_rad = o.heading_rad;
+    conv_ = arcos::conversion_for(o.identity.subclass);
+  }
+  pose_t pose() const {
+    std::lock_guard<std::mutex> g(m_);
+    return pose_;
+  }
+  /// One session. Returns its report (also kept in last()). `stop` ends it early.
+  report serve(transport& t, const std::atomic<bool>& stop, const arcos::bytes& already_read = {}) {
+    report r;
+    arcos::packet_reader reader;
+    state st = state::syncing;
+    std::uint8_t expect = 0;
+    auto last_cmd = detail::clock::now(), last_sip = detail::clock::now(), last_step = detail::clock::now();
+    motion_ = {};
+    bool watchdog_fired = false;
+    std::vector<arcos::bytes> packets;
+    reader.feed(already_read, packets);
+    auto reply = [&](const arcos::bytes& b) {
+      try {
+        t.write_all(b.data(), b.size(), 500);
+      } catch (const io_error&) {
+        r.violations.push_back("the client stopped reading");
+        throw;
+      }
+    };
+    try {
+      while (!stop.load() && st != state::closed) {
+        for (auto& p : packets) {
+          ++r.packets;
+          if (st == state::syncing || st == state::synced) {
+            if (p.size() == 1 && p[0] <= 2 && st == state::syncing) {
+              if (p[0] != expect) r.violations.push_back("SYNC" + std::to_string(p[0]) + " out of order (expected SYNC" + std::to_string(expect) + ")");
+              r.sequence.push_back("SYNC" + std::to_string(p[0]));
+              if (p[0] == 2) { reply(arcos::sync2_reply(o_.identity)); st = state::synced; r.synced = true; }
+              else { reply(arcos::frame({p[0]})); expect = std::uint8_t(p[0] + 1); }
+              continue;
+            }
+            const auto d = arcos::decode_command(p);
+            if (st == state::synced && d && d->cmd == arcos::OPEN) {
+              st = state::open;
+              r.opened = true;
+              r.sequence.push_back("OPEN");
+              ++r.received["OPEN"];
+              last_cmd = detail::clock::now();
+              continue;
+            }
+            if (d && d->cmd == arcos::CLOSE) { st = state::closed; r.closed = true; r.sequence.push_back("CLOSE"); ++r.received["CLOSE"]; break; }
+            r.violations.push_back("command " + std::to_string(p[0]) + " before the connection was open");
+            continue;
+          }
+          const auto d = arcos::decode_command(p);
+          if (!d) { r.violations.push_back("malformed argument for command " + std::to_string(p[0])); continue; }
+          last_cmd = detail::clock::now();
+          watchdog_fired = false;
+          const std::string name = command_name(d->cmd);
+          ++r.received[name];
+          r.sequence.push_back(name + (d->kind == arcos::decoded_command::arg::integer ? " " + std::to_string(d->value) : ""));
+          if (!execute(*d, r)) { st = state::closed; r.closed = true; break; }
+        }
+        packets.clear();
+        const auto stats_before = reader.statistics();
+        std::uint8_t buf[512];
+        std::size_t n = 0;
+        try {
+          n = t.read_some(buf, sizeof buf, 5);
+        } catch (const closed_error&) {
+          if (st == state::open) r.violations.push_back("the client went away without CLOSE");
+          break;
+        }
+        reader.feed(buf, n, packets);
+        const auto& s = reader.statistics();
+        if (s.bad_checksum > stats_before.bad_checksum) r.violations.push_back("bad checksum (" + std::to_string(s.bad_checksum - stats_before.bad_checksum) + " packets)");
+        if (s.bad_count > stats_before.bad_count) r.violations.push_back("bad packet length byte");
+        if (s.skipped_bytes > stats_before.skipped_bytes) r.violations.push_back(std::to_string(s.skipped_bytes - stats_before.skipped_bytes) + " bytes outside packets");
+        const double dt = detail::ms_since(last_step) / 1000;
+        last_step = detail::clock::now();
+        integrate(dt);
+        if (st == state::open) {
+          if (o_.watchdog_ms > 0 && !watchdog_fired && detail::ms_since(last_cmd) > o_.watchdog_ms) {
+            watchdog_fired = true;
+            ++r.watchdog_stops;
+            std::lock_guard<std::mutex> g(m_);
+            motion_ = {};
+          }
+          if (detail::ms_since(last_sip) >= o_.sip_ms) {
+            last_sip = detail::clock::now();
+            reply(sip());
+            ++r.sips_sent;
+          }
+        }
+      }
+    } catch (const io_error&) {
+      // the transport failed: end the session with what was recorded
+    }
+    {
+      std::lock_guard<std::mutex> g(m_);
+      motion_ = {};
+    }
+    r.motors_enabled = motors_;
+    {
+      std::lock_guard<std::mutex> g(m_);
+      last_ = r;
+    }
+    return r;
+  }
+  report last() const {
+    std::lock_guard<std::mutex> g(m_);
+    return last_;
+  }
+
+  static std::string command_name(std::uint8_t c) {
+    switch (c) {
+      case arcos::PULSE: return "PULSE";
+      case arcos::OPEN: return "OPEN";
+      case arcos::CLOSE: return "CLOSE";
+      case arcos::ENABLE: return "ENABLE";
+      case arcos::SETV: return "SETV";
+      case arcos::MOVE: return "MOVE";
+      case arcos::ROTATE: return "ROTATE";
+      case arcos::SETRV: return "SETRV";
+      case arcos::VEL: return "VEL";
+      case arcos::HEAD: return "HEAD";
+      case arcos::DHEAD: return "DHEAD";
+      case arcos::CONFIG: return "CONFIG";
+      case arcos::RVEL: return "RVEL";
+      case arcos::SONAR: return "SONAR";
+      case arcos::STOP: return "STOP";
+      case arcos::VEL2: return "VEL2";
+      case arcos::ESTOP: return "ESTOP";
+      default: return "command " + std::to_string(c);
+    }
+  }
+
+private:
+  enum class state { syncing, synced, open, closed };
+  struct motion {
+    double v = 0, w = 0;                   ///< velocity mode (mm/s, rad/s)
+    std::optional<double> head;            ///< heading goal (rad)
+    std::optional<double> move_left;       ///< MOVE: mm still to go (signed)
+  };
+
+  /// Applies one command; false on CLOSE.
+  bool execute(const arcos::decoded_command& d, report& r) {
+    std::lock_guard<std::mutex> g(m_);
+    const bool integer = d.kind == arcos::decoded_command::arg::integer;
+    auto need_int = [&](const char* what) {
+      if (!integer) r.violations.push_back(std::string(what) + " without an integer argument");
+      return integer;
+    };
+    switch (d.cmd) {
+      case arcos::PULSE: case arcos::SONAR: case arcos::CONFIG: return true;
+      case arcos::CLOSE: motion_ = {}; return false;
+      case arcos::ENABLE: if (need_int("ENABLE")) motors_ = d.value != 0; if (!motors_) motion_ = {}; return true;
+      case arcos::STOP: case arcos::ESTOP: motion_ = {}; return true;
+      case arcos::VEL:
+        if (need_int("VEL") && motors_) { motion_.v = std::clamp(double(d.value), -o_.max_speed_mm_s, o_.max_speed_mm_s); motion_.move_left.reset(); }
+        return true;
+      case arcos::RVEL:
+        if (need_int("RVEL") && motors_) { motion_.w = std::clamp(double(d.value), -o_.max_turn_deg_s, o_.max_turn_deg_s) * detail::deg; motion_.head.reset(); }
+        return true;
+      case arcos::HEAD:
+        if (need_int("HEAD") && motors_) { motion_.head = detail::wrap_angle(d.value * detail::deg); motion_.w = 0; }
+        return true;
+      case arcos::DHEAD:
+        if (need_int("DHEAD") && motors_) { motion_.head = detail::wrap_angle(pose_.heading_rad + d.value * detail::deg); motion_.w = 0; }
+        return true;
+      case arcos::MOVE:
+        if (need_int("MOVE") && motors_) { motion_.move_left = double(d.value); motion_.v = 0; }
+        return true;
+      default:
+        r.violations.push_back("unknown command " + std::to_string(d.cmd));
+        return true;
+    }
+  }
+  void integrate(double dt) {
+    std::lock_guard<std::mutex> g(m_);
+    if (dt <= 0) return;
+    const double turn = o_.max_turn_deg_s * detail::deg;
+    double w = motion_.w;
+    if (motion_.head) {
+      const double err = detail::wrap_angle(*motion_.head - pose_.heading_rad);
+      w = std::abs(err) <= turn * dt ? err / dt : (err > 0 ? turn : -turn);
+      if (std::abs(err) < 1e-4) { motion_.head.reset(); w = 0; }
+    }
+    double v = motion_.v;
+    if (motion_.move_left) {
+      const double left = *motion_.move_left, step = o_.max_speed_mm_s * dt;
+      v = std::abs(left) <= step ? left / dt : (left > 0 ? o_.max_speed_mm_s : -o_.max_speed_mm_s);
+      *motion_.move_left -= v * dt;
+      if (std::abs(*motion_.move_left) < 1e-6) motion_.move_left.reset();
+    }
+    pose_.heading_rad = detail::wrap_angle(pose_.heading_rad + w * dt);
+    pose_.x_mm += v * dt * std::cos(pose_.heading_rad);
+    pose_.y_mm += v * dt * std::sin(pose_.heading_rad);
+    cur_v_ = v, cur_w_ = w;
+  }
+  arcos::bytes sip() {
+    std::lock_guard<std::mutex> g(m_);
+    arcos::sip s;
+    s.moving = std::abs(cur_v_) > 1e-6 || std::abs(cur_w_) > 1e-6 || motion_.head || motion_.move_left;
+    auto raw15 = [&](double mm) { return std::int16_t(std::int64_t(std::llround(mm / conv_.dist_mm)) & 0x7FFF); };
+    s.xpos = raw15(pose_.x_mm), s.ypos = raw15(pose_.y_mm);
+    double th = pose_.heading_rad;
+    if (th < 0) th += 2 * 3.14159265358979323846;
+    s.thpos = std::int16_t(std::lround(th / conv_.angle_rad) % 4096);
+    const double half = cur_w_ * 0.5 / conv_.diff;  // wheel speed difference from the turn rate
+    s.lvel = std::int16_t(std::lround(cur_v_ - half)), s.rvel = std::int16_t(std::lround(cur_v_ + half));
+    s.battery_dv = 130;
+    s.flags = motors_ ? 1 : 0;
+    return arcos::sip_packet(s);
+  }
+
+  pioneer_emulator_options o_;
+  arcos::conversion conv_;
+  mutable std::mutex m_;
+  pose_t pose_;
+  motion motion_;
+  double cur_v_ = 0, cur_w_ = 0;
+  bool motors_ = false;
+  report last_;
+};
+
+}  // namespace wsan::hw

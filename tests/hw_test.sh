@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# hw_test.sh WSAN WORKDIR — the hardware stack end to end against its emulators (`wsan hw emulate`):
+# the navigation over TCP reaches the destination and ends with STOP, ENABLE 0, CLOSE and no protocol
+# violation; over a pseudo-terminal "serial port", SIGINT during the run still stops and closes the robot.
+set -uo pipefail
+wsan=$(realpath "$1") work=$2
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+lab=$root/hw_adapter/labs/emulated_lab.json
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fails=0
+check() { local name=$1; shift; if "$@"; then echo "ok   $name"; else echo "FAIL $name"; fails=$((fails + 1)); fi; }
+start_emulator() {  # start_emulator OUT: runs wsan hw emulate --once in the background, waits for its ports
+  "$wsan" hw emulate --lab "$lab" --once --seconds 120 >"$1" 2>"$1.err" &
+  emu=$!
+  for _ in $(seq 100); do grep -q '^listeners=' "$1" 2>/dev/null && return 0; sleep 0.05; done
+  echo "emulator did not start: $(cat "$1.err")"; return 1
+}
+
+start_emulator emu1.txt
+"$wsan" hw navigate --robot "tcp:$(grep ^robot_tcp= emu1.txt | cut -d= -f2)" --listeners "$(grep ^listeners= emu1.txt | cut -d= -f2)" \
+  --lab "$lab" --log log >nav1.txt 2>nav1.err
+nav=$?
+wait $emu; emu_code=$?
+val() { grep "^$1=" "$2" | head -1 | cut -d= -f2-; }
+check "navigate over TCP reaches the destination" bash -c "[[ $nav == 0 ]] && grep -qx reached=true nav1.txt"
+check "the robot is stopped and closed, with no protocol violation" bash -c "[[ $emu_code == 0 ]] && grep -qx 'last_commands=STOP,ENABLE 0,CLOSE' emu1.txt && grep -qx closed=true emu1.txt && grep -qx total_violations=0 emu1.txt && grep -qx motors_enabled_at_end=false emu1.txt"
+check "the emulated robot ends within r_c of the target beacon" python3 -c "
+import json, math
+lab = json.load(open('$lab')); t = lab['beacons'][lab['target']]
+x = float('$(val final_x_mm emu1.txt)') / 1000; y = float('$(val final_y_mm emu1.txt)') / 1000
+d = math.hypot(x - t['x'], y - t['y']); print('  distance to the target beacon', round(d, 3), 'm')
+assert d <= lab['rc'], d"
+check "logs: trajectory, potentials of every listener, one minimum per phase" python3 -c "
+import csv
+tr = list(csv.DictReader(open('log/trajectory.csv'))); po = list(csv.DictReader(open('log/potentials.csv'))); mi = list(csv.DictReader(open('log/minima.csv')))
+assert len(tr) > 3 and len(po) == len(tr)
+assert [k for k in po[0] if k.startswith('listener')] == ['listener0', 'listener1', 'listener2', 'listener3', 'listener4']
+assert len(mi) == int('$(val phases nav1.txt)') >= 1
+ends = [r for i, r in enumerate(po) if i + 1 == len(po) or po[i + 1]['phase'] != r['phase']]
+assert all(r['chosen'] == '0' for r in ends), 'each phase ends with the centre listener least'"
+check "the listeners' garbage was counted, not fatal" bash -c "(( \$(grep ^listener_garbage= nav1.txt | cut -d= -f2) > 0 ))"
+
+start_emulator emu2.txt
+"$wsan" hw navigate --robot "serial:$(grep ^robot_pty= emu2.txt | cut -d= -f2)" --listeners "$(grep ^listeners= emu2.txt | cut -d= -f2)" \
+  --lab "$lab" >nav2.txt 2>nav2.err &
+pid=$!
+for _ in $(seq 100); do grep -q 'connected to' nav2.err 2>/dev/null && break; sleep 0.05; done
+sleep 1
+kill -INT $pid
+wait $pid; nav2=$?
+wait $emu
+check "over a pseudo-terminal: connected, then SIGINT exits 130" bash -c "grep -q 'connected to wsan-emulator' nav2.err && [[ $nav2 == 130 ]] && grep -qx reason=interrupted nav2.txt"
+check "after SIGINT the robot received STOP, ENABLE 0, CLOSE" bash -c "grep -qx 'last_commands=STOP,ENABLE 0,CLOSE' emu2.txt && grep -qx closed=true emu2.txt && grep -qx total_violations=0 emu2.txt"
+check "a wrong number of listener ports is a usage error" bash -c "'$wsan' hw navigate --robot tcp:127.0.0.1:1 --listeners serial:/dev/null --lab '$lab' 2>e.txt; [[ \$? == 2 ]] && grep -q '1 ports given, the lab has 5' e.txt"
+check "an unreachable robot is named" bash -c "'$wsan' hw navigate --robot tcp:127.0.0.1:1 --listeners serial:/dev/null,serial:/dev/null,serial:/dev/null,serial:/dev/null,serial:/dev/null --lab '$lab' 2>e2.txt; [[ \$? == 1 ]] && grep -q 'tcp:127.0.0.1:1: connect' e2.txt"
+
+echo "failures=$fails"
+[[ $fails == 0 ]]

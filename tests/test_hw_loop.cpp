@@ -1,0 +1,239 @@
+// The hardware stack against its emulators, in process (wsan_hw/transport.hpp, pioneer.hpp,
+// cricket_emulator.hpp, lab.hpp): the handshake and a safe shutdown byte for byte, the handshake's
+// restart when an old session still streams SIPs, the watchdog stop when the client goes silent,
+// resynchronisation after garbage, listener lines the parser reads back, and lab files and endpoints
+// that are refused with a message naming the problem.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include <sys/socket.h>
+
+#include "wsan_hw/cricket_emulator.hpp"
+#include "wsan_hw/lab.hpp"
+#include "wsan_hw/pioneer.hpp"
+#include "wsan_hw/transport.hpp"
+
+using namespace wsan::hw;
+
+namespace {
+std::pair<std::unique_ptr<fd_transport>, std::unique_ptr<fd_transport>> socket_pair() {
+  int fds[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) != 0) throw std::runtime_error("socketpair");
+  return {std::make_unique<fd_transport>(fds[0], "client end"), std::make_unique<fd_transport>(fds[1], "robot end")};
+}
+struct emulated_robot {
+  pioneer_emulator emulator;
+  std::atomic<bool> stop{false};
+  pioneer_emulator::report report;
+  std::thread thread;
+  emulated_robot(transport& t, pioneer_emulator_options o = {}) : emulator(o) {
+    thread = std::thread([this, &t] { report = emulator.serve(t, stop); });
+  }
+  ~emulated_robot() {
+    stop = true;
+    if (thread.joinable()) thread.join();
+  }
+  void join() { thread.join(); }
+};
+const char* lab_text = R"({"room":{"width":3,"depth":2},"ceiling":1,"rc":1.2,
+  "beacons":[{"id":"01:00:00:00:00:00:00:01","x":0.5,"y":0.5},{"id":"01:00:00:00:00:00:00:02","x":1.3,"y":0.5}],
+  "target":0,"listeners":[{"centre":true},{"angle_deg":0,"radius":0.15},{"angle_deg":120,"radius":0.15},{"angle_deg":240,"radius":0.15}],
+  "start":{"x":1,"y":1}})";
+}  // namespace
+
+TEST(PioneerLoop, HandshakeMotionAndShutdownAreExactlyTheProtocol) {
+  auto [c, r] = socket_pair();
+  emulated_robot robot(*r);
+  {
+    pioneer_client client(*c);
+    const auto id = client.connect();
+    EXPECT_EQ(id.cls, "Pioneer");
+    EXPECT_EQ(id.subclass, "p3dx-sh");
+    EXPECT_TRUE(client.motors_enabled() || client.sips() > 0);
+    const double x0 = client.x_mm();
+    client.turn_to(0.0);
+    client.move(200);
+    EXPECT_NEAR(client.x_mm() - x0, 200, 10);
+  }  // the destructor shuts down: STOP, ENABLE 0, CLOSE
+  robot.join();
+  const auto& rep = robot.report;
+  EXPECT_TRUE(rep.synced && rep.opened && rep.closed);
+  EXPECT_TRUE(rep.violations.empty()) << rep.violations.front();
+  ASSERT_GE(rep.sequence.size(), 8u);
+  EXPECT_EQ(std::vector<std::string>(rep.sequence.begin(), rep.sequence.begin() + 4), (std::vector<std::string>{"SYNC0", "SYNC1", "SYNC2", "OPEN"}));
+  EXPECT_EQ(std::vector<std::string>(rep.sequence.end() - 3, rep.sequence.end()), (std::vector<std::string>{"STOP", "ENABLE 0", "CLOSE"}));
+  EXPECT_FALSE(rep.motors_enabled);
+  EXPECT_GT(rep.sips_sent, 0u);
+}
+
+TEST(PioneerLoop, AnOldSessionStreamingSipsIsClosedAndTheHandshakeRestarts) {
+  auto [c, r] = socket_pair();
+  std::vector<std::string> seen;
+  std::atomic<bool> stop{false};
+  pioneer_emulator emulator;
+  std::thread fake([&, rr = r.get()] {
+    // An old session: answers the first SYNC0 with a SIP, waits for CLOSE, then is a fresh robot.
+    arcos::packet_reader reader;
+    std::vector<arcos::bytes> ps;
+    bool closed = false;
+    while (!closed) {
+      std::uint8_t b[64];
+      reader.feed(b, rr->read_some(b, sizeof b, 100), ps);
+      for (const auto& p : ps) {
+        seen.push_back(std::to_string(p[0]));
+        if (p == arcos::bytes{0}) { const auto s = arcos::sip_packet({}); rr->write_all(s.data(), s.size(), 100); }
+        if (p[0] == arcos::CLOSE) closed = true;
+      }
+      ps.clear();
+    }
+    emulator.serve(*rr, stop);
+  });
+  {
+    pioneer_client client(*c);
+    EXPECT_EQ(client.connect().subclass, "p3dx-sh");
+  }
+  fake.join();
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_EQ(seen[0], "0");  // SYNC0, answered by a SIP
+  EXPECT_EQ(seen[1], "2");  // CLOSE
+  EXPECT_TRUE(emulator.last().closed);
+}
+
+TEST(PioneerLoop, TheWatchdogStopsTheRobotWhenTheClientGoesSilent) {
+  auto [c, r] = socket_pair();
+  pioneer_emulator_options o;
+  o.watchdog_ms = 500;
+  emulated_robot robot(*r, o);
+  pioneer_client client(*c);
+  client.connect();
+  client.send(arcos::command_packet(arcos::VEL, 300));
+  client.wait(150);  // polling keeps it alive (PULSE)
+  const auto p1 = robot.emulator.pose();
+  std::this_thread::sleep_for(std::chrono::milliseconds(900));  // silent: no PULSE, no command
+  const auto p2 = robot.emulator.pose();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto p3 = robot.emulator.pose();
+  EXPECT_GT(p2.x_mm - p1.x_mm, 50);    // it drove until the watchdog fired
+  EXPECT_NEAR(p3.x_mm, p2.x_mm, 1e-9);  // then stood still
+  client.shutdown();
+  robot.join();
+  EXPECT_EQ(robot.report.watchdog_stops, 1u);
+}
+
+TEST(PioneerLoop, GarbageOnTheLineIsReportedAndTheStreamResynchronises) {
+  auto [c, r] = socket_pair();
+  emulated_robot robot(*r);
+  pioneer_client client(*c);
+  client.connect();
+  const std::uint8_t junk[] = {0x00, 0xFA, 0x13, 0x37, 0xFA, 0xFB, 0x03, 0x1D, 0x00, 0x00};  // stray bytes, then a STOP with a bad checksum
+  c->write_all(junk, sizeof junk, 100);
+  client.send(arcos::command_packet(arcos::STOP));
+  client.wait(150);
+  client.shutdown();
+  robot.join();
+  const auto& v = robot.report.violations;
+  EXPECT_FALSE(v.empty());
+  bool checksum = false;
+  for (const auto& s : v) checksum = checksum || s.find("checksum") != std::string::npos;
+  EXPECT_TRUE(checksum);
+  EXPECT_EQ(robot.report.received.at("STOP"), 2u);  // the good STOP and the shutdown's, not the corrupted one
+  EXPECT_TRUE(robot.report.closed);
+}
+
+TEST(CricketEmulator, ItsLinesParseBackWithNoiseDropoutsAndCorruption) {
+  lab L = parse_lab(lab_text, "t.json");
+  L.emulator.dropout = 0.2, L.emulator.corrupt = 0.1, L.emulator.noise_cm = 0.5, L.emulator.chirp_ms = 1;
+  auto [a, b] = socket_pair();
+  cricket_emulator e(L, 0, [] { return listener_pose{0.5, 0.5}; }, 7);
+  std::atomic<bool> stop{false};
+  cricket_emulator::report rep;
+  std::thread t([&] { rep = e.run(*a, stop); });
+  cricket::line_parser parser;
+  std::vector<cricket::reading> rs;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (rs.size() < 300 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10)) {
+    std::uint8_t buf[4096];
+    const auto n = b->read_some(buf, sizeof buf, 50);
+    parser.feed(reinterpret_cast<const char*>(buf), n, rs);
+  }
+  const std::string cmd = "G VR\rnot a command\r";
+  b->write_all(reinterpret_cast<const std::uint8_t*>(cmd.data()), cmd.size(), 100);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  stop = true;
+  t.join();
+  ASSERT_GE(rs.size(), 300u);
+  std::size_t under = 0, ranged = 0;
+  for (const auto& x : rs) {
+    if (!x.distance) continue;
+    ++ranged;
+    if (x.beacon == L.beacons[0].id) under += std::abs(*x.distance - 100) <= 3;  // beacon 0 straight above, 1 m up
+  }
+  EXPECT_GT(ranged, rs.size() / 2);
+  EXPECT_LT(ranged, rs.size());      // dropouts: RF without ultrasound
+  EXPECT_GT(under, 50u);
+  EXPECT_GT(parser.statistics().garbage, 0u);  // corrupted lines are counted, not fatal
+  EXPECT_EQ(rep.violations.size(), 1u);
+  EXPECT_EQ(rep.commands, 2u);
+}
+
+TEST(Lab, BadLabFilesAreRefusedWithTheFieldNamed) {
+  EXPECT_NO_THROW(parse_lab(lab_text));
+  auto err = [](const std::string& text) {
+    try {
+      parse_lab(text, "lab.json");
+    } catch (const lab_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  nlohmann::json j = nlohmann::json::parse(lab_text);
+  auto with = [&](const char* key, nlohmann::json v) { auto k = j; k[key] = std::move(v); return k.dump(); };
+  EXPECT_EQ(err("{"), err("{"));
+  EXPECT_NE(err("{").find("lab.json: not valid JSON"), std::string::npos);
+  EXPECT_EQ(err(with("target", 5)), "lab.json: target: expected the index of a beacon (0..1)");
+  EXPECT_EQ(err(with("rc", -1)), "lab.json: rc: must be > 0, got -1");
+  EXPECT_EQ(err(with("tragets", 1)), "lab.json: unknown key \"tragets\"");
+  auto b = j;
+  b["beacons"][1]["id"] = "01:00:00:00:00:00:00:01";
+  EXPECT_EQ(err(b.dump()), "lab.json: beacons[1].id: duplicate beacon id");
+  b = j;
+  b["beacons"][0]["id"] = "zz";
+  EXPECT_EQ(err(b.dump()), "lab.json: beacons[0].id: \"zz\" is not 8 hex bytes joined by ':'");
+  b = j;
+  b["listeners"][1] = nlohmann::json{{"centre", true}};
+  EXPECT_EQ(err(b.dump()), "lab.json: listeners: exactly one must be the centre (\"centre\": true), found 2");
+  b = j;
+  b["beacons"][0]["x"] = 9;
+  EXPECT_EQ(err(b.dump()), "lab.json: beacons[0]: lies outside the room");
+}
+
+TEST(Transport, EndpointsAreParsedAndFailuresNamed) {
+  auto msg = [](const std::string& spec) {
+    try {
+      open_endpoint(spec, 9600, 200);
+    } catch (const io_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("opened");
+  };
+  EXPECT_EQ(msg("udp:1.2.3.4:5"), "udp:1.2.3.4:5: expected tcp:HOST:PORT or serial:DEVICE[@BAUD]");
+  EXPECT_EQ(msg("tcp:localhost:http"), "tcp:localhost:http: the port is not a number");
+  EXPECT_EQ(msg("serial:/dev/ttyUSB0@12345"), "serial:/dev/ttyUSB0@12345: unsupported baud rate 12345 (9600, 19200, 38400, 57600, 115200)");
+  EXPECT_NE(msg("serial:/nonexistent/tty").find("serial:/nonexistent/tty@9600: open: No such file"), std::string::npos);
+  tcp_listener l;
+  const int port = l.port();
+  { tcp_listener other; }  // a port nobody listens on
+  EXPECT_NE(msg("tcp:127.0.0.1:1").find("connect"), std::string::npos);
+  auto client = connect_tcp("127.0.0.1", port, 500);
+  auto server = l.accept(500);
+  ASSERT_TRUE(server);
+  const std::uint8_t hi[] = {1, 2, 3};
+  client->write_all(hi, 3, 100);
+  std::uint8_t buf[8];
+  EXPECT_EQ(server->read_some(buf, sizeof buf, 500), 3u);
+  EXPECT_EQ(server->read_some(buf, sizeof buf, 10), 0u);  // a timeout is not an error
+  client.reset();
+  EXPECT_THROW(server->read_some(buf, sizeof buf, 500), closed_error);
+}
