@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "wsan/detail/atomic_file.hpp"
 #include "wsan_hw/cricket_emulator.hpp"
+#include "wsan_hw/cricket_port.hpp"
 #include "wsan_hw/lab.hpp"
 #include "wsan_hw/navigation.hpp"
 #include "wsan_hw/pioneer.hpp"
@@ -81,6 +82,12 @@ int run_hw_navigate(const hw_navigate_args& a) {
   hw::hw_navigation_result r;
   int code = 0;
   try {
+    std::vector<std::string> versions;  // every listener answers before the robot moves
+    for (auto& p : ports) {
+      hw::cricket::line_parser parser;
+      versions.push_back(hw::cricket_command(*p, parser, 'G', "VR"));
+    }
+    for (std::size_t i = 0; i < versions.size(); ++i) std::cout << "listener_" << i << "_version=" << versions[i] << "\n";
     const auto id = robot.connect();
     std::cerr << "wsan: hw: connected to " << id.name << " (" << id.cls << ", " << id.subclass << ") on " << robot_port->describe() << "\n";
     std::vector<hw::transport*> raw;

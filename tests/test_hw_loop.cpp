@@ -11,6 +11,7 @@
 #include <sys/socket.h>
 
 #include "wsan_hw/cricket_emulator.hpp"
+#include "wsan_hw/cricket_port.hpp"
 #include "wsan_hw/lab.hpp"
 #include "wsan_hw/pioneer.hpp"
 #include "wsan_hw/transport.hpp"
@@ -158,8 +159,10 @@ TEST(CricketEmulator, ItsLinesParseBackWithNoiseDropoutsAndCorruption) {
     const auto n = b->read_some(buf, sizeof buf, 50);
     parser.feed(reinterpret_cast<const char*>(buf), n, rs);
   }
-  const std::string cmd = "G VR\rnot a command\r";
-  b->write_all(reinterpret_cast<const std::uint8_t*>(cmd.data()), cmd.size(), 100);
+  EXPECT_EQ(cricket_command(*b, parser, 'G', "VR", "", 1000, &rs), "2.0");  // reply matching among the readings
+  EXPECT_EQ(cricket_command(*b, parser, 'P', "TP", "1", 1000, &rs), "1");
+  const std::string junk = "not a command\r";
+  b->write_all(reinterpret_cast<const std::uint8_t*>(junk.data()), junk.size(), 100);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   stop = true;
   t.join();
@@ -175,7 +178,7 @@ TEST(CricketEmulator, ItsLinesParseBackWithNoiseDropoutsAndCorruption) {
   EXPECT_GT(under, 50u);
   EXPECT_GT(parser.statistics().garbage, 0u);  // corrupted lines are counted, not fatal
   EXPECT_EQ(rep.violations.size(), 1u);
-  EXPECT_EQ(rep.commands, 2u);
+  EXPECT_EQ(rep.commands, 3u);
 }
 
 TEST(Lab, BadLabFilesAreRefusedWithTheFieldNamed) {

@@ -2,7 +2,7 @@
 // emulated robot's pose, it prints a format-3 line (`VR=2.0,ID=…,SP=…,DB=…,DR=…,TM=…,TS=…`) for every
 // audible beacon every chirp period, with Gaussian ranging noise, dropouts (RF heard, no ultrasound: no
 // DB/DR/TM) and the occasional corrupted line, as a real listener's serial port would. It checks what the
-// host sends (only `G XX` / `P XX args` command lines are valid) and answers `G VR`.
+// host sends (only `G XX` / `P XX args` command lines are valid) and answers them, echoing the mnemonic.
 #pragma once
 
 #include <atomic>
@@ -94,8 +94,9 @@ public:
         if (in.size() < 4 || (in[0] != 'G' && in[0] != 'P') || in[1] != ' ' || !std::isupper(static_cast<unsigned char>(in[2])) ||
             !std::isupper(static_cast<unsigned char>(in[3])))
           r.violations.push_back("not a Cricket command: \"" + in + "\"");
-        else if (in == "G VR") {
-          const std::string reply = "VR=2.0\r\n";
+        else {  // the reply echoes the mnemonic: "VR 2.0" for G VR, "XX 0" for other G, "XX args" for P
+          const std::string m = in.substr(2, 2);
+          const std::string reply = m + " " + (in[0] == 'G' ? (m == "VR" ? std::string("2.0") : std::string("0")) : (in.size() > 5 ? in.substr(5) : std::string())) + "\r\n";
           try { t.write_all(reinterpret_cast<const std::uint8_t*>(reply.data()), reply.size(), 100); } catch (const io_error&) {}
         }
         in.clear();
