@@ -27,6 +27,8 @@ struct split_counter : null_observer {
 int run_elect(const elect_args& a, const world* given, std::ostream& out) {
   const delay_model delay = parse_delay(a.delay);
   if (!(a.skew >= 0) || !(a.skew < 1e9)) throw usage_error("--skew: expected a finite value >= 0");
+  if (!(a.loss >= 0 && a.loss < 1)) throw usage_error("--loss: expected a probability in [0, 1)");
+  if (a.loss > 0 && a.driver != "async") throw usage_error("--loss needs --driver async (the rounds driver is lossless)");
   scenario_options so;
   so.require_targets = !a.all;
   const scenario sc = given ? checked_given(*given, so) : load_scenario_warning(a.scenario, so);
@@ -59,7 +61,7 @@ int run_elect(const elect_args& a, const world* given, std::ostream& out) {
     d.run(~std::uint64_t{0});
     states = d.states();
   } else {
-    event_simulator<event_framework, split_counter> d(w.comm, prog, {delay, 0.0, a.seed}, count);
+    event_simulator<event_framework, split_counter> d(w.comm, prog, {delay, a.loss, a.seed}, count);
     d.set_dead(w.dead);
     d.run();
     states = d.states();
@@ -76,7 +78,7 @@ int run_elect(const elect_args& a, const world* given, std::ostream& out) {
   for (char m : member) members += m != 0;
   out << "nodes=" << n << "\nmembers=" << members << "\nclusters=" << clusters.size() << "\nleaders=" << ids.str()
             << "\nagreed=" << (agreed ? "true" : "false") << "\nhop_time=" << o.hop_time << "\nd_max=" << o.d_max
-            << "\nskew=" << a.skew << "\ndriver=" << a.driver << "\nmessages=" << count.election
+            << "\nskew=" << a.skew << "\nloss=" << a.loss << "\ndriver=" << a.driver << "\nmessages=" << count.election
             << "\nmessages_per_node=" << (n ? double(count.election) / double(n) : 0.0);
   if (a.hop_count) {
     bool maps_ok = true;

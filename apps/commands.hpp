@@ -49,6 +49,8 @@ struct levels_args {
   std::string scenario, driver = "rounds", out, delay = "uniform:0.5,1.5";
   std::uint64_t seed = 1;
   double loss = 0;
+  std::size_t crashes = 0;   ///< async: this many random non-target nodes crash during the run
+  double crash_window = 5;   ///< at times uniform in [0, crash_window]
   bool strict = false;
 };
 int run_levels(const levels_args& a, const world* given = nullptr, std::ostream& out = std::cout);
@@ -83,6 +85,7 @@ struct elect_args {
   bool all = false, hop_count = false;
   double hop_time = 0, initial_delay = 1, skew = 0;
   std::uint32_t d_max = 0;
+  double loss = 0;  ///< async: per-copy loss probability
   std::uint64_t seed = 1;
 };
 /// Exit code 0 when every cluster has exactly one leader that every member knows, 4 otherwise.

@@ -3,6 +3,8 @@
 // `wsan explore` exits 0 when the property holds, 3 when a bound was hit, 4 when it is violated.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -15,6 +17,7 @@
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/observer.hpp"
 #include "wsan/run/rounds.hpp"
+#include "wsan/random.hpp"
 #include "wsan/scenario.hpp"
 
 namespace wsan::cli {
@@ -174,6 +177,8 @@ int run_levels(const levels_args& a, const world* given, std::ostream& out) {
   if (a.driver != "rounds" && a.driver != "async" && a.driver != "centralized")
     throw usage_error("--driver: expected rounds, async or centralized, got \"" + a.driver + "\"");
   if (!(a.loss >= 0 && a.loss < 1)) throw usage_error("--loss must be in [0, 1)");
+  if (a.crashes > 0 && a.driver != "async") throw usage_error("--crashes needs --driver async");
+  if (!(a.crash_window >= 0) || !std::isfinite(a.crash_window)) throw usage_error("--crash-window must be finite and >= 0");
   const delay_model delay = parse_delay(a.delay);
   scenario_options opt;
   opt.strict = a.strict;
@@ -183,6 +188,7 @@ int run_levels(const levels_args& a, const world* given, std::ostream& out) {
   const std::size_t n = w.num_nodes();
   const auto reference = centralized_levels(w.comm, w.targets, w.dead);
   std::vector<level> lv;
+  std::vector<node_id> crashed;
   message_counter counter(n);
   run_result rr;
   if (a.driver == "centralized") {
@@ -198,6 +204,17 @@ int run_levels(const levels_args& a, const world* given, std::ostream& out) {
       async_options o{delay, a.loss, a.seed};
       event_simulator<level_assignment_program, message_counter> d(w.comm, prog, o, counter);
       d.set_dead(w.dead);
+      // Crashes during the run: random alive non-target nodes, at uniform times in [0, crash_window].
+      std::vector<node_id> candidates;
+      for (node_id v = 0; v < n; ++v)
+        if (!w.is_dead(v) && !std::binary_search(w.targets.begin(), w.targets.end(), v)) candidates.push_back(v);
+      if (a.crashes > candidates.size()) throw usage_error("--crashes " + std::to_string(a.crashes) + " exceeds the " + std::to_string(candidates.size()) + " alive non-target nodes");
+      rng cr(rng::derive(a.seed, 0xC7));
+      for (std::size_t k = 0; k < a.crashes; ++k) {
+        std::swap(candidates[k], candidates[k + cr.below(candidates.size() - k)]);
+        crashed.push_back(candidates[k]);
+        d.crash_at(candidates[k], cr.uniform(0, a.crash_window));
+      }
       rr = d.run();
       lv = levels_of(d.states());
     }
@@ -228,6 +245,22 @@ int run_levels(const levels_args& a, const world* given, std::ostream& out) {
   if (a.driver == "async") out << "\ntime=" << rr.end_time << "\ndelay=" << delay.describe() << "\nloss=" << a.loss;
   out << "\nquiescent=" << (a.driver == "centralized" || rr.quiescent ? "true" : "false")
             << "\nmatches_centralized=" << (lv == reference ? "true" : "false") << "\nseed=" << a.seed;
+  {  // What the survivors hold against BFS on the survivors' graph: exact, stale (a finite level that is
+     // wrong, e.g. learnt through a node that crashed or over a longer path when a copy was lost), or missing.
+    std::vector<char> gone = w.dead;
+    gone.resize(n, 0);
+    for (node_id v : crashed) gone[v] = 1;
+    const auto survivors = centralized_levels(w.comm, w.targets, gone);
+    std::size_t stale = 0, missing = 0;
+    for (node_id v = 0; v < n; ++v) {
+      if (gone[v]) continue;
+      if (lv[v] == survivors[v]) continue;
+      if (lv[v] == unreached) ++missing;
+      else ++stale;
+    }
+    out << "\ncrashed=" << crashed.size() << "\nstale=" << stale << "\nmissing=" << missing
+        << "\nmatches_survivors=" << (stale == 0 && missing == 0 ? "true" : "false");
+  }
   if (!a.out.empty()) out << "\nout=" << a.out;
   out << "\n";
   return 0;
@@ -271,6 +304,8 @@ int main(int argc, char** argv) {
   levels->add_option("--seed", la.seed, "Seed of the asynchronous driver")->capture_default_str();
   levels->add_option("--delay", la.delay, "Async delay model: fixed:D | uniform:A,B | exponential:MEAN")->capture_default_str();
   levels->add_option("--loss", la.loss, "Async per-message loss probability in [0,1)")->capture_default_str();
+  levels->add_option("--crashes", la.crashes, "Async: this many random non-target nodes crash during the run")->capture_default_str();
+  levels->add_option("--crash-window", la.crash_window, "Async: crash times are uniform in [0, this]")->capture_default_str();
   levels->add_flag("--strict", la.strict, "Unknown scenario keys are errors, not warnings");
   levels->add_option("--out", la.out, "Write id,level rows (CSV; 'unreached' / 'dead' for nodes without a level)");
 
@@ -325,6 +360,7 @@ int main(int argc, char** argv) {
   elect->add_option("--skew", ela.skew, "Members detect the event up to this much late (uniform, seeded)")->capture_default_str();
   elect->add_option("--driver", ela.driver, "async | rounds")->capture_default_str()->check(CLI::IsMember({"async", "rounds"}));
   elect->add_option("--delay", ela.delay, "Async delay model: fixed:D | uniform:A,B | exponential:MEAN")->capture_default_str();
+  elect->add_option("--loss", ela.loss, "Async: per-copy message loss probability in [0, 1)")->capture_default_str();
   elect->add_option("--seed", ela.seed, "Seed of the skews and the asynchronous driver")->capture_default_str();
   elect->add_flag("--hop-count", ela.hop_count, "Then run Algorithm 7 and check every node's map against BFS");
 
@@ -444,7 +480,7 @@ int main(int argc, char** argv) {
   report->add_flag("--quick", rpa.quick, "Fewer points and trials (under a minute)");
   report->add_option("--trials", rpa.trials, "Trials per point (default: each figure's own; 20–40 full, 1–4 quick)");
   report->add_option("--seed", rpa.seed, "Report seed: trial t of every point uses network seed S + t")->capture_default_str();
-  report->add_option("--only", rpa.only, "Run one figure: fig7.1 … fig7.9, fig7.10/fig7.11, obstacles, proofs");
+  report->add_option("--only", rpa.only, "Run one figure: fig7.1 … fig7.9, fig7.10/fig7.11, obstacles, faults, proofs");
   report->add_flag("--resume", rpa.resume, "Skip every figure already written to DIR with the same parameters");
   report->add_option("--threads", rpa.threads, "Worker threads (default: all cores)");
 

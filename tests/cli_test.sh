@@ -142,12 +142,17 @@ check "render names a triplet node that does not exist" expect_exit 1 "bad_trip.
 check "view needs exactly one source" expect_exit 2 "exactly one of" "$wsan" view --scenario rm.json --out never.html
 check "no drawing written on error" test ! -e never.svg -a ! -e never.html
 
+# Faults on the command line: crashes during level assignment, loss in the election.
+check "levels --crashes reports stale levels against the survivors" bash -c "'$wsan' levels --scenario '$root/scenarios/demo_uniform_400.json' --driver async --crashes 30 >lc.txt && grep -qx crashed=30 lc.txt && grep -q '^stale=' lc.txt && grep -q '^matches_survivors=' lc.txt"
+check "levels --crashes needs the async driver" expect_exit 2 "needs --driver async" "$wsan" levels --scenario "$root/scenarios/demo_uniform_400.json" --crashes 3
+check "elect --loss needs the async driver" expect_exit 2 "needs --driver async" "$wsan" elect --scenario "$root/scenarios/demo_uniform_400.json" --all --driver rounds --loss 0.1
+
 # The comparison report: every figure, self-contained HTML, valid SVG, data with metadata, --only, --resume, SIGINT.
-check "report --quick writes every figure" bash -c "'$wsan' report --quick --out rq >rq.txt 2>rq.err && grep -qx figures=12 rq.txt && grep -qx failed_trials=0 rq.txt && test -s rq/index.html && test -s rq/report.md && test -s rq/metadata.json && for f in fig7_1 fig7_2 fig7_3 fig7_4 fig7_5 fig7_6 fig7_7 fig7_8 fig7_9 fig7_11 obstacles proofs; do test -s rq/data/\$f.csv && test -s rq/data/\$f.json && grep -q \"id=\\\"\$f\\\"\" rq/index.html || { echo missing \$f; exit 1; }; done && grep -q '^verdict.fig7.8=' rq.txt"
+check "report --quick writes every figure" bash -c "'$wsan' report --quick --out rq >rq.txt 2>rq.err && grep -qx figures=13 rq.txt && grep -qx failed_trials=0 rq.txt && test -s rq/index.html && test -s rq/report.md && test -s rq/metadata.json && for f in fig7_1 fig7_2 fig7_3 fig7_4 fig7_5 fig7_6 fig7_7 fig7_8 fig7_9 fig7_11 obstacles faults proofs; do test -s rq/data/\$f.csv && test -s rq/data/\$f.json && grep -q \"id=\\\"\$f\\\"\" rq/index.html || { echo missing \$f; exit 1; }; done && grep -q '^verdict.fig7.8=' rq.txt"
 check "report: SVGs are valid XML with their layers, HTML has no external resources" python3 -c "
 import glob, json, re, sys, xml.dom.minidom as m
 svgs = glob.glob('rq/*.svg')
-assert len(svgs) >= 12, svgs
+assert len(svgs) >= 13, svgs
 for f in svgs: m.parse(f)
 d = open('rq/fig7_11.svg').read()
 assert 'class=\"holes\"' in d and 'class=\"patch\"' in d and '<rect data-id=' in d, 'patch layer'
@@ -156,9 +161,9 @@ h = open('rq/index.html').read()
 assert h.count('<svg') == len(svgs), (h.count('<svg'), len(svgs))
 assert not re.search(r'<script|<link|src=\"http|href=\"http', h), 'external resource'
 meta = json.load(open('rq/metadata.json'))
-assert meta['seed'] == 1 and meta['quick'] is True and meta['git_revision'] and len(meta['figures']) == 12
+assert meta['seed'] == 1 and meta['quick'] is True and meta['git_revision'] and len(meta['figures']) == 13
 "
-check "report --resume reuses every figure" bash -c "'$wsan' report --quick --resume --out rq >rr.txt 2>/dev/null && grep -qx resumed=12 rr.txt && cmp <(grep ^verdict rq.txt) <(grep ^verdict rr.txt)"
+check "report --resume reuses every figure" bash -c "'$wsan' report --quick --resume --out rq >rr.txt 2>/dev/null && grep -qx resumed=13 rr.txt && cmp <(grep ^verdict rq.txt) <(grep ^verdict rr.txt)"
 check "report --only runs one figure" bash -c "'$wsan' report --quick --only fig7.8 --out ro >ro.txt 2>/dev/null && grep -qx figures=1 ro.txt && test -s ro/data/fig7_8.csv && test ! -e ro/data/fig7_2.csv"
 check "report --only refuses an unknown figure" expect_exit 2 "unknown figure" "$wsan" report --only fig9.9 --out rbad
 check "report: another seed gives other networks, the same seed the same table" bash -c "'$wsan' report --quick --only fig7.5 --seed 7 --out rs1 >/dev/null 2>&1 && '$wsan' report --quick --only fig7.5 --seed 7 --threads 1 --out rs2 >/dev/null 2>&1 && cmp rs1/data/fig7_5.csv rs2/data/fig7_5.csv && ! cmp -s rs1/data/fig7_5.csv rq/data/fig7_5.csv"

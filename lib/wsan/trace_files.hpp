@@ -1,0 +1,130 @@
+// wsan/trace_files.hpp — the run files the command line writes, read back (for `wsan render`, `wsan view`
+// and user scripts): `wsan navigate --trace` (CSV step,x,y), `wsan allocate --trace` (JSON ugvs[].path),
+// `wsan navigate --triplets` (CSV) and `wsan holes --out` (JSON cycles). Every error is a
+// std::runtime_error naming the file, the line and the field; nothing else is thrown (fuzzed:
+// tests/fuzz/fuzz_trace.cpp).
+#pragma once
+
+#include <cmath>      // std::isfinite, std::floor
+#include <cstdlib>    // std::strtod
+#include <fstream>    // std::ifstream
+#include <sstream>    // std::istringstream, std::ostringstream, std::stringstream
+#include <stdexcept>  // std::runtime_error
+#include <string>     // std::string
+#include <vector>     // std::vector
+
+#include <nlohmann/json.hpp>
+
+#include "wsan/geometry.hpp"
+#include "wsan/topology.hpp"     // node_id
+#include "wsan/ugv_control.hpp"  // triplet
+
+namespace wsan {
+
+inline std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+namespace detail {
+inline std::vector<std::string> split_fields(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, sep)) out.push_back(cell);
+  if (!line.empty() && line.back() == sep) out.emplace_back();
+  return out;
+}
+
+inline double number_at(const std::string& s, const std::string& where) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) throw std::runtime_error(where + ": expected a finite number, got \"" + s + "\"");
+  return v;
+}
+
+}  // namespace detail
+
+/// `wsan navigate --trace` (step,x,y) or `wsan allocate --trace` (JSON, one path per UGV), as text.
+inline std::vector<std::vector<point>> parse_trajectories(const std::string& text, const std::string& path) {
+  std::vector<std::vector<point>> out;
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{') {
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(text);
+      for (const auto& u : j.at("ugvs")) {
+        std::vector<point> p;
+        for (const auto& q : u.at("path")) p.emplace_back(q.at(0).get<double>(), q.at(1).get<double>());
+        out.push_back(std::move(p));
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(path + ": expected an allocate trace (ugvs[].path[[x, y]]): " + e.what());
+    }
+    return out;
+  }
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("step,x,y", 0) != 0) throw std::runtime_error(path + ":1: expected the header \"step,x,y\" of a navigate trace");
+  out.emplace_back();
+  for (std::size_t k = 2; std::getline(in, line); ++k) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const auto c = detail::split_fields(line, ',');
+    const std::string where = path + ":" + std::to_string(k);
+    if (c.size() != 3) throw std::runtime_error(where + ": expected 3 fields (step,x,y), got " + std::to_string(c.size()));
+    out.back().emplace_back(detail::number_at(c[1], where + ": x"), detail::number_at(c[2], where + ": y"));
+  }
+  return out;
+}
+
+/// `wsan navigate --triplets` (phase,A,B,C,level_A,level_B,level_C,stop_x,stop_y), as text; node ids
+/// must be < n.
+inline void parse_triplets(const std::string& text, const std::string& path, std::size_t n, std::vector<triplet>& out, std::vector<point>& stops) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("phase,A,B,C", 0) != 0) throw std::runtime_error(path + ":1: expected the header \"phase,A,B,C,...\" of a navigate triplets file");
+  for (std::size_t k = 2; std::getline(in, line); ++k) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const auto c = detail::split_fields(line, ',');
+    const std::string where = path + ":" + std::to_string(k);
+    if (c.size() != 9) throw std::runtime_error(where + ": expected 9 fields, got " + std::to_string(c.size()));
+    auto id = [&](const std::string& s, const char* col) {
+      if (s == "none") return no_node;
+      const double v = detail::number_at(s, where + ": " + col);
+      if (v < 0 || v >= double(n) || v != std::floor(v)) throw std::runtime_error(where + ": " + col + ": node " + s + " is not in the scenario");
+      return node_id(v);
+    };
+    out.push_back({id(c[1], "A"), id(c[2], "B"), id(c[3], "C")});
+    if (!c[7].empty()) stops.emplace_back(detail::number_at(c[7], where + ": stop_x"), detail::number_at(c[8], where + ": stop_y"));
+  }
+}
+
+/// `wsan holes --out` (cycles of node ids < n), as text.
+inline std::vector<std::vector<node_id>> parse_holes(const std::string& text, const std::string& path, std::size_t n) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+    std::vector<std::vector<node_id>> out;
+    for (const auto& c : j.at("cycles")) {
+      out.emplace_back();
+      for (const auto& v : c) {
+        if (!v.is_number_integer()) throw std::runtime_error(path + ": cycles: expected integer node ids, got " + v.dump());
+        const auto id = v.get<std::int64_t>();
+        if (id < 0 || std::uint64_t(id) >= n) throw std::runtime_error(path + ": cycles: node " + std::to_string(id) + " is not in the scenario");
+        out.back().push_back(node_id(id));
+      }
+    }
+    return out;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": expected the output of wsan holes --out (cycles): " + e.what());
+  }
+}
+
+}  // namespace wsan
