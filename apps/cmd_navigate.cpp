@@ -32,6 +32,8 @@ int run_navigate(const navigate_args& a, const world* given, std::ostream& out) 
   if (!(a.dead_fraction >= 0 && a.dead_fraction <= 1)) throw usage_error("--dead-fraction: expected a probability in [0, 1]");
   if (!(a.loss >= 0 && a.loss < 1)) throw usage_error("--loss: expected a probability in [0, 1)");
   if (a.loss != 0 && a.driver != "async") throw usage_error("--loss needs --driver async (the rounds driver is lossless)");
+  if (!(a.step >= 0) || !std::isfinite(a.step)) throw usage_error("--step must be > 0 (or omitted for the ring radius)");
+  if (!(a.ring_radius >= 0) || !std::isfinite(a.ring_radius)) throw usage_error("--ring-radius must be > 0 (or omitted for r_c/20)");
   scenario_options so;
   so.require_targets = true;
   const scenario sc = given ? checked_given(*given, so) : load_scenario_warning(a.scenario, so);

@@ -14,6 +14,12 @@ target_include_directories(wsan_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(wsan_unit_tests PRIVATE WSAN_CMAKE_VERSION="${PROJECT_VERSION}")
 gtest_discover_tests(wsan_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# ThreadSanitizer (.ci/run): the experiment runner and the hardware loop, the code that runs threads.
+if(WSAN_TSAN)
+  add_executable(wsan_thread_tests test_experiment.cpp test_hw_loop.cpp)
+  target_link_libraries(wsan_thread_tests PRIVATE wsan::wsan wsan_hw GTest::gtest_main wsan_project_options)
+endif()
+
 if(TARGET wsan_cli)
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wsan_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
   set_tests_properties(cli PROPERTIES LABELS cli)

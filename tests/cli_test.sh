@@ -90,6 +90,9 @@ check "deploy refuses holes that do not fit" expect_exit 2 "do not fit" "$wsan" 
 check "explore --lossy --max-drops bounds the losses" bash -c "'$wsan' explore levels --scenario c5.json --lossy --max-drops 0 >x0.txt && grep -qx verdict=holds x0.txt && grep -qx states=913 x0.txt && grep -qx max_drops=0 x0.txt; '$wsan' explore levels --scenario c5.json --lossy --max-drops 1 >x1.txt; [[ \$? == 4 ]] && grep -qx verdict=violated x1.txt"
 check "explore refuses --max-drops without --lossy" expect_exit 2 "needs --lossy" "$wsan" explore levels --scenario "$root/scenarios/grid3x3.json" --max-drops 1
 check "navigate refuses a bad dead fraction" expect_exit 2 "dead-fraction" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --control distributed --dead-fraction 2
+check "navigate refuses a negative step" expect_exit 2 "step must be > 0" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --step -1
+check "navigate refuses an exponent below 1" expect_exit 2 "exponent m must be finite and >= 1" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --exponent 0.5
+check "navigate refuses fewer than 3 ring listeners" expect_exit 2 "at least 3 ring listeners" "$wsan" navigate --scenario "$root/scenarios/demo_uniform_400.json" --listeners 2
 check "navigate needs positions" expect_exit 2 "no node positions" "$wsan" navigate --scenario c5.json
 
 # Bad input: a clear error naming the problem, a non-zero exit, and no half-written output.
