@@ -1,6 +1,11 @@
 // wsan prove levels — Algorithm 2 under the explorer on every connected graph with up to N nodes (from
 // nauty's geng, up to isomorphism) and every target set up to the graph's automorphisms.
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <fstream>
+#include <optional>
+#include <set>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -43,20 +48,70 @@ int run_prove(const prove_args& a, std::ostream& out) {
   if (a.reduction != "none" && a.reduction != "noop") throw usage_error("--reduction: expected none or noop");
   o.max_states = a.max_states_per_case;
   o.symmetry = a.symmetry;
+  if (a.resume && a.out.empty()) throw usage_error("--resume needs --out (the checkpoints are OUT.n<N>.part)");
   std::ostringstream csv;
   csv << "n,graph6,edges,targets,k,verdict,states,transitions,max_broadcasts,min_broadcasts,bound_k_plus_n_minus_k_sq,seconds\n";
-  struct row { std::uint64_t graphs = 0, cases = 0, holds = 0, violated = 0, bounded = 0, states = 0, worst = 0, bound = 0; double seconds = 0; std::string worst_case; };
+  struct row { std::uint64_t graphs = 0, cases = 0, holds = 0, violated = 0, bounded = 0, states = 0, worst = 0, bound = 0; double seconds = 0; std::string worst_case; std::set<std::string> seen; };
   std::map<std::pair<std::size_t, std::size_t>, row> table;  // (n, k)
   std::uint64_t total_violated = 0, total_bounded = 0;
+  // One case into the table (from a run, or from a checkpoint when resuming).
+  auto account = [&](std::size_t n, const std::string& g6, std::size_t k, const std::string& verdict, std::uint64_t states, double seconds,
+                     std::optional<std::uint64_t> max_messages) {
+    auto& t = table[{n, k}];
+    if (t.seen.insert(g6).second) ++t.graphs;
+    ++t.cases;
+    t.states += states;
+    t.seconds += seconds;
+    t.bound = level_assignment_broadcast_bound(n, k);
+    if (verdict == "holds") ++t.holds;
+    else if (verdict == "violated") { ++t.violated; ++total_violated; }
+    else { ++t.bounded; ++total_bounded; }
+    if (max_messages && *max_messages > level_assignment_exact_broadcast_bound(n, k)) {
+      ++t.violated;
+      ++total_violated;
+      std::cerr << "wsan: Claim 5 violated on " << g6 << ": " << *max_messages << " broadcasts\n";
+    }
+    if (max_messages && *max_messages > t.worst) t.worst = *max_messages, t.worst_case = g6;
+  };
+  // SIGINT/SIGTERM stop between cases; every completed size is already in its checkpoint.
+  static std::atomic<bool> stop{false};
+  stop = false;
+  auto old_int = std::signal(SIGINT, [](int) { stop = true; });
+  auto old_term = std::signal(SIGTERM, [](int) { stop = true; });
+  struct restore { void (*i)(int); void (*t)(int); ~restore() { std::signal(SIGINT, i), std::signal(SIGTERM, t); } } restore_signals{old_int, old_term};
+  std::size_t resumed = 0;
   for (std::size_t n = a.min_nodes; n <= a.max_nodes; ++n) {
+    const std::string part = a.out + ".n" + std::to_string(n) + ".part";
+    if (a.resume) {
+      std::ifstream in(part);
+      if (in) {  // a completed size: its rows, accounted again
+        std::string line;
+        while (std::getline(in, line)) {
+          csv << line << '\n';
+          std::vector<std::string> c;
+          std::stringstream ss(line);
+          std::string cell;
+          while (std::getline(ss, cell, ',')) c.push_back(cell);
+          if (c.size() < 12) throw std::runtime_error(part + ": malformed checkpoint row \"" + line + "\" (delete the file to recompute size " + std::to_string(n) + ")");
+          account(n, c[1], std::stoul(c[4]), c[5], std::stoull(c[6]), std::stod(c[11]), c[8].empty() ? std::nullopt : std::optional<std::uint64_t>(std::stoull(c[8])));
+        }
+        ++resumed;
+        std::cerr << "wsan prove: n=" << n << " resumed from " << part << "\n";
+        continue;
+      }
+    }
+    std::ostringstream rows;
     const auto lines = geng_graphs(a.geng, n);
     std::size_t done = 0;
     for (const auto& g6 : lines) {
+      if (stop) {
+        std::cerr << "wsan prove: interrupted at n=" << n << "; completed sizes are kept in " << a.out << ".n*.part; rerun with --resume\n";
+        return 130;
+      }
       if (a.progress && done % 50 == 0) std::cerr << "wsan prove: n=" << n << " graph " << done << "/" << lines.size() << "\n";
       ++done;
       const graph g = parse_graph6(g6);
       const auto aut = automorphisms(g);
-      std::map<std::size_t, bool> counted;
       for (std::uint32_t mask : subsets_up_to_symmetry(n, aut)) {
         std::vector<node_id> targets;
         for (node_id v = 0; v < n; ++v)
@@ -69,33 +124,21 @@ int run_prove(const prove_args& a, std::ostream& out) {
             if (s.nodes[v].l != ref[v]) return false;
           return true;
         })});
-        auto& t = table[{n, targets.size()}];
-        if (!counted[targets.size()]) { ++t.graphs; counted[targets.size()] = true; }
-        ++t.cases;
-        t.states += r.states;
-        t.seconds += r.seconds;
-        t.bound = level_assignment_broadcast_bound(n, targets.size());
-        if (r.verdict == explore_verdict::holds) ++t.holds;
-        else if (r.verdict == explore_verdict::violated) { ++t.violated; ++total_violated; }
-        else { ++t.bounded; ++total_bounded; }
-        if (r.max_messages && *r.max_messages > level_assignment_exact_broadcast_bound(n, targets.size())) {
-          ++t.violated;
-          ++total_violated;
-          std::cerr << "wsan: Claim 5 violated on " << g6 << ": " << *r.max_messages << " broadcasts\n";
-        }
-        if (r.max_messages && *r.max_messages > t.worst) {
-          t.worst = *r.max_messages;
-          t.worst_case = g6;
-        }
-        csv << n << ',' << g6 << ',' << g.num_edges() << ',';
-        for (std::size_t i = 0; i < targets.size(); ++i) csv << (i ? " " : "") << targets[i];
-        csv << ',' << targets.size() << ',' << to_string(r.verdict) << ',' << r.states << ',' << r.transitions << ','
-            << (r.max_messages ? std::to_string(*r.max_messages) : "") << ',' << (r.min_messages ? std::to_string(*r.min_messages) : "") << ','
-            << level_assignment_broadcast_bound(n, targets.size()) << ',' << r.seconds << '\n';
+        account(n, g6, targets.size(), to_string(r.verdict), r.states, r.seconds, r.max_messages);
+        rows << n << ',' << g6 << ',' << g.num_edges() << ',';
+        for (std::size_t i = 0; i < targets.size(); ++i) rows << (i ? " " : "") << targets[i];
+        rows << ',' << targets.size() << ',' << to_string(r.verdict) << ',' << r.states << ',' << r.transitions << ','
+             << (r.max_messages ? std::to_string(*r.max_messages) : "") << ',' << (r.min_messages ? std::to_string(*r.min_messages) : "") << ','
+             << level_assignment_broadcast_bound(n, targets.size()) << ',' << r.seconds << '\n';
       }
     }
+    csv << rows.str();
+    if (!a.out.empty()) detail::write_file_atomically(part, [&](std::ostream& f) { f << rows.str(); });
   }
-  if (!a.out.empty()) detail::write_file_atomically(a.out, [&](std::ostream& f) { f << csv.str(); });
+  if (!a.out.empty()) {
+    detail::write_file_atomically(a.out, [&](std::ostream& f) { f << csv.str(); });
+    for (std::size_t n = a.min_nodes; n <= a.max_nodes; ++n) std::remove((a.out + ".n" + std::to_string(n) + ".part").c_str());
+  }
   out << "program=levels\nmin_nodes=" << a.min_nodes << "\nmax_nodes=" << a.max_nodes << "\nsemantics=" << a.semantics << "\nreduction=" << a.reduction
             << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nmax_states_per_case=" << a.max_states_per_case << "\n";
   out << "# per (n, k): graphs, cases, verdicts, states, the exact worst-case broadcasts over all of them, the seed's\n"
@@ -112,7 +155,7 @@ int run_prove(const prove_args& a, std::ostream& out) {
   }
   out << "cases=" << cases << "\nviolated=" << total_violated << "\nbounded=" << total_bounded
             << "\nverdict=" << (total_violated ? "violated" : total_bounded ? "bound" : "holds") << "\n";
-  if (!a.out.empty()) out << "out=" << a.out << "\n";
+  if (!a.out.empty()) out << "out=" << a.out << "\nresumed_sizes=" << resumed << "\n";
   return total_violated ? 4 : total_bounded ? 3 : 0;
 }
 

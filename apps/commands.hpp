@@ -68,7 +68,7 @@ int run_explore(const explore_args& a);
 
 struct prove_args {
   std::string program = "levels", semantics = "unordered", reduction = "noop", geng = "nauty-geng", out;
-  bool symmetry = true, progress = false;
+  bool symmetry = true, progress = false, resume = false;
   std::size_t min_nodes = 1, max_nodes = 5;
   std::uint64_t max_states_per_case = 2'000'000;
 };

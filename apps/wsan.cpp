@@ -341,7 +341,8 @@ int main(int argc, char** argv) {
   prove->add_flag("--symmetry,!--no-symmetry", pa.symmetry, "Symmetry reduction (default on)");
   prove->add_flag("--progress", pa.progress, "Report progress on stderr every 50 graphs");
   prove->add_option("--geng", pa.geng, "nauty's geng program")->capture_default_str();
-  prove->add_option("--out", pa.out, "Write one CSV row per (graph, target set)");
+  prove->add_option("--out", pa.out, "Write one CSV row per (graph, target set); each completed size is checkpointed in OUT.n<N>.part");
+  prove->add_flag("--resume", pa.resume, "With --out: reuse the checkpoints of the sizes an interrupted run completed");
 
   cli::promela_args ma;
   auto* promela = app.add_subcommand("promela", "Write a Promela model of a node program on a scenario, for SPIN (baselines/spin)");
