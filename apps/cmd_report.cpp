@@ -1043,7 +1043,7 @@ std::string params_key(const context& ctx) {
 
 void save_figure(const context& ctx, const done_figure& d) {
   const std::string stem = file_stem(d.fig->id);
-  for (const auto& [name, svg] : d.out.svgs) detail::write_file_atomically((ctx.dir / name).string(), [&](std::ostream& o) { o << svg; });
+  for (const auto& file : d.out.svgs) detail::write_file_atomically((ctx.dir / file.first).string(), [&](std::ostream& o) { o << file.second; });
   detail::write_file_atomically((ctx.dir / "data" / (stem + ".csv")).string(), [&](std::ostream& o) { o << experiment::to_csv(d.out.table); });
   detail::write_file_atomically((ctx.dir / "data" / (stem + "_trials.csv")).string(), [&](std::ostream& o) { o << experiment::to_csv(d.out.trials); });
   json j{{"id", d.fig->id}, {"params", params_key(ctx)}, {"seconds", d.seconds}, {"setting", d.out.setting}, {"seed_finding", d.out.seed_finding},

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <regex>
 
 #include "wsan/deployment.hpp"
 #include "wsan/experiment.hpp"
@@ -109,6 +108,6 @@ TEST(Render, TheDrawingHasOneMarkPerNodeAndEveryLayerAt10And10000Nodes) {
     EXPECT_EQ(count(svg, "<circle data-id="), n - 2 + 1);  // every node but the two patch nodes, plus the target ring
     EXPECT_EQ(count(svg, "<rect data-id="), 2u);
     EXPECT_EQ(count(svg, "class=\"dead\""), 1u);
-    EXPECT_TRUE(std::regex_search(svg, std::regex("data-id=\"0\" data-level=\"0\"")));
+    EXPECT_NE(svg.find("data-id=\"0\" data-level=\"0\""), std::string::npos);
   }
 }

@@ -19,8 +19,8 @@ struct inst {
 inst random_instance(std::size_t N, std::size_t M, std::uint64_t seed) {
   rng r(seed);
   std::vector<point> ugv, task;
-  for (std::size_t i = 0; i < N; ++i) ugv.emplace_back(r.uniform(0, 100), r.uniform(0, 100));
-  for (std::size_t j = 0; j < M; ++j) task.emplace_back(r.uniform(0, 100), r.uniform(0, 100));
+  for (std::size_t i = 0; i < N; ++i) { const double y_ = r.uniform(0, 100); ugv.emplace_back(r.uniform(0, 100), y_); }
+  for (std::size_t j = 0; j < M; ++j) { const double y_ = r.uniform(0, 100); task.emplace_back(r.uniform(0, 100), y_); }
   inst in;
   in.start.assign(N, std::vector<double>(M));
   in.between.assign(M, std::vector<double>(M));

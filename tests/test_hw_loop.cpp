@@ -146,7 +146,9 @@ TEST(PioneerLoop, GarbageOnTheLineIsReportedAndTheStreamResynchronises) {
 TEST(CricketEmulator, ItsLinesParseBackWithNoiseDropoutsAndCorruption) {
   lab L = parse_lab(lab_text, "t.json");
   L.emulator.dropout = 0.2, L.emulator.corrupt = 0.1, L.emulator.noise_cm = 0.5, L.emulator.chirp_ms = 1;
-  auto [a, b] = socket_pair();
+  auto ends = socket_pair();
+  auto& a = ends.first;
+  auto& b = ends.second;
   cricket_emulator e(L, 0, [] { return listener_pose{0.5, 0.5}; }, 7);
   std::atomic<bool> stop{false};
   cricket_emulator::report rep;

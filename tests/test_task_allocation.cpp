@@ -78,8 +78,8 @@ TEST(SequentialService, SubsetDynamicProgrammingMatchesBruteForce) {
   for (int trial = 0; trial < 40; ++trial) {
     const std::size_t n = 1 + r.below(3), m = 1 + r.below(5);
     std::vector<point> starts, sites;
-    for (std::size_t i = 0; i < n; ++i) starts.emplace_back(r.uniform(0, 100), r.uniform(0, 100));
-    for (std::size_t j = 0; j < m; ++j) sites.emplace_back(r.uniform(0, 100), r.uniform(0, 100));
+    for (std::size_t i = 0; i < n; ++i) { const double y_ = r.uniform(0, 100); starts.emplace_back(r.uniform(0, 100), y_); }
+    for (std::size_t j = 0; j < m; ++j) { const double y_ = r.uniform(0, 100); sites.emplace_back(r.uniform(0, 100), y_); }
     std::vector<std::vector<double>> start(n, std::vector<double>(m)), between(m, std::vector<double>(m));
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < m; ++j) start[i][j] = (starts[i] - sites[j]).norm();

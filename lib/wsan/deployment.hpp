@@ -106,7 +106,10 @@ inline std::vector<point> deploy_connected(std::size_t n, double w, double h, do
   rng r(seed);
   std::vector<point> pts;
   if (n == 0) return pts;
-  pts.emplace_back(r.uniform(0, w), r.uniform(0, h));
+  {  // y first: the order GCC gave the once-unsequenced arguments; fixed now for every compiler
+    const double y = r.uniform(0, h);
+    pts.emplace_back(r.uniform(0, w), y);
+  }
   while (pts.size() < n) {
     const point& base = pts[r.below(pts.size())];
     const double ang = r.uniform(0, 2 * 3.14159265358979323846), rad = step * std::sqrt(r.uniform01());
@@ -164,7 +167,8 @@ inline std::vector<convex_polygon> deploy_obstacles(rectangle field, std::size_t
   if (count > 0 && !(field.width() > 2 * m && field.height() > 2 * m))
     throw std::invalid_argument("obstacles of size " + std::to_string(size) + " do not fit in the field");
   for (std::size_t tries = 0; centres.size() < count && tries < 100000; ++tries) {
-    const point c(r.uniform(field.x0 + m, field.x1 - m), r.uniform(field.y0 + m, field.y1 - m));
+    const double cy = r.uniform(field.y0 + m, field.y1 - m);  // draws in a fixed order (not as unsequenced arguments)
+    const point c(r.uniform(field.x0 + m, field.x1 - m), cy);
     bool far = true;
     for (const auto& d : centres) far = far && distance(c, d) >= 2 * size + gap;
     if (far) centres.push_back(c);

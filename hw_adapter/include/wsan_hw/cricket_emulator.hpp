@@ -44,7 +44,9 @@ public:
     std::vector<std::string> violations;
   };
   cricket_emulator(const lab& L, std::size_t listener, std::function<listener_pose()> where, std::uint64_t seed)
-      : lab_(L), index_(listener), where_(std::move(where)), rng_(seed) {}
+      : lab_(L), where_(std::move(where)), rng_(seed) {
+    if (listener >= L.listeners.size()) throw std::invalid_argument("cricket emulator: the lab has no listener " + std::to_string(listener));
+  }
 
   /// Prints lines on `t` until `stop`; a write that times out (nobody reading) is dropped and counted.
   report run(transport& t, const std::atomic<bool>& stop) {
@@ -119,7 +121,6 @@ public:
 
 private:
   lab lab_;
-  std::size_t index_;
   std::function<listener_pose()> where_;
   std::mt19937_64 rng_;
 };
