@@ -4,7 +4,7 @@
 # screenshot checked for content, a levels run ending at the BFS levels, and the report's index.html.
 set -uo pipefail
 wsan=$(realpath "$1") work=$2
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+rm -rf "$work" && mkdir -p "$work" && cd "$work" && work=$PWD || exit 1  # absolute: it goes into file:// URLs
 browser=$(command -v chromium || command -v chromium-browser || true)
 [[ -n $browser ]] || { echo "FAIL no chromium (scripts/install-deps.sh installs it)"; exit 1; }
 fails=0
