@@ -958,9 +958,15 @@ figure_output proofs(const context& ctx) {
   // The dossier's claim table, as written (proofs/README.md).
   std::ifstream readme(fs::path(WSAN_SOURCE_DIR) / "proofs" / "README.md");
   if (readme) {
-    std::ostringstream all;
-    all << readme.rdbuf();
-    f.setting += "\n\nFrom proofs/README.md:\n\n" + all.str();
+    // Headings demoted under the report's section, links made absolute (they are relative to proofs/).
+    const std::string dir = (fs::path(WSAN_SOURCE_DIR) / "proofs").string() + "/";
+    std::string text, md_line;
+    while (std::getline(readme, md_line)) {
+      if (md_line.rfind("#", 0) == 0) md_line = "###" + md_line;
+      for (std::size_t q = md_line.find("](claims/"); q != std::string::npos; q = md_line.find("](claims/", q + dir.size())) md_line.replace(q, 2, "](" + dir);
+      text += md_line + "\n";
+    }
+    f.setting += "\n\nFrom proofs/README.md:\n\n" + text;
   }
   return f;
 }
