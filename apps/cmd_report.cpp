@@ -851,7 +851,6 @@ figure_output faults(const context& ctx) {
       elect_args e;
       e.all = true, e.seed = s, e.loss = q.loss;
       const record x = summary_of([&](std::ostream& o) { return run_elect(e, &w, o); });
-      const std::string leaders = x.text("leaders");
       r.set("ok", x.num("agreed")).set("messages_per_node", x.num("messages_per_node"));
     } else {
       const world w = navigation_world(10, s);

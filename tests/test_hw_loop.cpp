@@ -195,7 +195,6 @@ TEST(Lab, BadLabFilesAreRefusedWithTheFieldNamed) {
   };
   nlohmann::json j = nlohmann::json::parse(lab_text);
   auto with = [&](const char* key, nlohmann::json v) { auto k = j; k[key] = std::move(v); return k.dump(); };
-  EXPECT_EQ(err("{"), err("{"));
   EXPECT_NE(err("{").find("lab.json: not valid JSON"), std::string::npos);
   EXPECT_EQ(err(with("target", 5)), "lab.json: target: expected the index of a beacon (0..1)");
   EXPECT_EQ(err(with("rc", -1)), "lab.json: rc: must be > 0, got -1");

@@ -46,6 +46,23 @@ inline double number_at(const std::string& s, const std::string& where) {
   return v;
 }
 
+/// Calls row(where, cells) for every non-empty data line of a CSV whose header starts with `header`;
+/// `where` is "path:line". Throws naming the line when the header is wrong or a row has not `fields` cells.
+template <class Row>
+void csv_rows(const std::string& text, const std::string& path, const std::string& header, const std::string& what, std::size_t fields, Row&& row) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind(header, 0) != 0) throw std::runtime_error(path + ":1: expected the header \"" + header + "...\" of " + what);
+  for (std::size_t k = 2; std::getline(in, line); ++k) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const auto c = split_fields(line, ',');
+    const std::string where = path + ":" + std::to_string(k);
+    if (c.size() != fields) throw std::runtime_error(where + ": expected " + std::to_string(fields) + " fields, got " + std::to_string(c.size()));
+    row(where, c);
+  }
+}
 }  // namespace detail
 
 /// `wsan navigate --trace` (step,x,y) or `wsan allocate --trace` (JSON, one path per UGV), as text.
@@ -66,35 +83,17 @@ inline std::vector<std::vector<point>> parse_trajectories(const std::string& tex
     }
     return out;
   }
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("step,x,y", 0) != 0) throw std::runtime_error(path + ":1: expected the header \"step,x,y\" of a navigate trace");
   out.emplace_back();
-  for (std::size_t k = 2; std::getline(in, line); ++k) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const auto c = detail::split_fields(line, ',');
-    const std::string where = path + ":" + std::to_string(k);
-    if (c.size() != 3) throw std::runtime_error(where + ": expected 3 fields (step,x,y), got " + std::to_string(c.size()));
+  detail::csv_rows(text, path, "step,x,y", "a navigate trace", 3, [&](const std::string& where, const std::vector<std::string>& c) {
     out.back().emplace_back(detail::number_at(c[1], where + ": x"), detail::number_at(c[2], where + ": y"));
-  }
+  });
   return out;
 }
 
 /// `wsan navigate --triplets` (phase,A,B,C,level_A,level_B,level_C,stop_x,stop_y), as text; node ids
 /// must be < n.
 inline void parse_triplets(const std::string& text, const std::string& path, std::size_t n, std::vector<triplet>& out, std::vector<point>& stops) {
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("phase,A,B,C", 0) != 0) throw std::runtime_error(path + ":1: expected the header \"phase,A,B,C,...\" of a navigate triplets file");
-  for (std::size_t k = 2; std::getline(in, line); ++k) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const auto c = detail::split_fields(line, ',');
-    const std::string where = path + ":" + std::to_string(k);
-    if (c.size() != 9) throw std::runtime_error(where + ": expected 9 fields, got " + std::to_string(c.size()));
+  detail::csv_rows(text, path, "phase,A,B,C", "a navigate triplets file", 9, [&](const std::string& where, const std::vector<std::string>& c) {
     auto id = [&](const std::string& s, const char* col) {
       if (s == "none") return no_node;
       const double v = detail::number_at(s, where + ": " + col);
@@ -103,7 +102,7 @@ inline void parse_triplets(const std::string& text, const std::string& path, std
     };
     out.push_back({id(c[1], "A"), id(c[2], "B"), id(c[3], "C")});
     if (!c[7].empty()) stops.emplace_back(detail::number_at(c[7], where + ": stop_x"), detail::number_at(c[8], where + ": stop_y"));
-  }
+  });
 }
 
 /// `wsan holes --out` (cycles of node ids < n), as text.

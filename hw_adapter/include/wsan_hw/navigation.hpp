@@ -112,10 +112,6 @@ public:
   }
 
 private:
-  struct sample {
-    double d_m;
-    std::uint64_t seq;
-  };
 
   hw_navigation_result& finish(hw_navigation_result& r) {
     robot_.stop();
@@ -145,7 +141,7 @@ private:
           if (!node) continue;  // not one of the lab's beacons
           const double d = double(*x.distance) / 100;
           latest_[i][*node] = d;
-          fresh_[i][*node].push_back({d, ++seq_});
+          fresh_[i][*node].push_back(d);
         }
       }
     }
@@ -169,7 +165,7 @@ private:
         const auto& xs = fresh_[i][v];
         if (xs.empty()) { ok = false; break; }
         double mean = 0;
-        for (const auto& x : xs) mean += x.d_m;
+        for (double x : xs) mean += x;
         mean /= double(xs.size());
         // Eq. 3.3: U = Σ d^m / a (the inverse of the received strengths). With the seed's m = 2 the 3-D
         // range gives Σ (h² + r²) = 3h² + Σ r²: the ceiling adds a constant and the minimum is the one in
@@ -188,9 +184,8 @@ private:
   std::vector<transport*> ports_;
   hw_navigation_options o_;
   std::vector<cricket::line_parser> parsers_;
-  std::vector<std::map<std::size_t, std::vector<sample>>> fresh_;
+  std::vector<std::map<std::size_t, std::vector<double>>> fresh_;  ///< ranges (m) since the last move
   std::map<std::size_t, std::map<std::size_t, double>> latest_;
-  std::uint64_t seq_ = 0;
 };
 
 }  // namespace wsan::hw

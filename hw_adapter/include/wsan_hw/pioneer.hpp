@@ -78,7 +78,6 @@ public:
       if (!id) continue;
       identity_ = *id;
       odo_ = arcos::odometry(arcos::conversion_for(id->subclass));
-      conv_ = arcos::conversion_for(id->subclass);
       send(arcos::command_packet(arcos::OPEN));
       connected_ = true;
       send(arcos::command_packet(arcos::PULSE));
@@ -136,13 +135,11 @@ public:
     const double x0 = odo_.x_mm(), y0 = odo_.y_mm();
     send(arcos::command_packet(arcos::MOVE, int(std::lround(mm))));
     const auto t0 = detail::clock::now();
-    bool started = false;
     for (;;) {
       const auto before = sips_;
       poll(20);
       if (sips_ == before) continue;
       const double done = std::hypot(odo_.x_mm() - x0, odo_.y_mm() - y0);
-      started = started || moving_;
       if (done >= std::abs(mm) - tol_mm && !moving_) return;
       if (detail::ms_since(t0) > timeout_ms)
         throw io_error(t_.describe() + ": MOVE " + std::to_string(int(mm)) + " mm not done within " + std::to_string(timeout_ms) + " ms (" + std::to_string(int(done)) + " mm)");
@@ -217,7 +214,6 @@ private:
   arcos::packet_reader reader_;
   std::vector<arcos::bytes> pending_;
   arcos::odometry odo_;
-  arcos::conversion conv_;
   arcos::robot_identity identity_;
   bool connected_ = false, have_sip_ = false, moving_ = false, motors_ = false;
   std::size_t sips_ = 0;
