@@ -27,13 +27,21 @@ explore_options to_options(const explore_args& a) {
   if (a.semantics == "unordered") o.semantics = network_semantics::unordered;
   else if (a.semantics == "fifo") o.semantics = network_semantics::fifo;
   else throw usage_error("--semantics: expected unordered or fifo, got \"" + a.semantics + "\"");
-  if (a.search == "bfs") o.search = search_order::bfs;
-  else if (a.search == "dfs") o.search = search_order::dfs;
+  if (a.search == "bfs" || (a.search.empty() && a.reduction != "dpor")) o.search = search_order::bfs;
+  else if (a.search == "dfs" || a.search.empty()) o.search = search_order::dfs;
   else throw usage_error("--search: expected bfs or dfs, got \"" + a.search + "\"");
   if (a.reduction == "none") o.reduction = explore_reduction::none;
   else if (a.reduction == "noop") o.reduction = explore_reduction::noop;
   else if (a.reduction == "tick-order") o.reduction = explore_reduction::tick_order;
-  else throw usage_error("--reduction: expected none, noop or tick-order, got \"" + a.reduction + "\" (sleep sets and DPOR are not implemented yet)");
+  else if (a.reduction == "dpor") o.reduction = explore_reduction::dpor;
+  else throw usage_error("--reduction: expected none, noop, tick-order or dpor, got \"" + a.reduction + "\"");
+  if (o.reduction == explore_reduction::dpor) {
+    if (o.search == search_order::bfs) throw usage_error("--reduction dpor is a depth-first search: drop --search bfs");
+    if (a.semantics != "unordered") throw usage_error("--reduction dpor needs --semantics unordered");
+    if (a.timed) throw usage_error("--reduction dpor is untimed (with --timed use --reduction tick-order)");
+    if (a.lossy || a.crashes > 0 || a.duplicates > 0) throw usage_error("--reduction dpor explores deliveries and timers only: no --lossy, --crashes or --duplicates");
+    if (a.symmetry) throw usage_error("--reduction dpor cannot be combined with --symmetry (it keeps no visited set)");
+  }
   if (o.reduction == explore_reduction::tick_order && !a.timed) throw usage_error("--reduction tick-order needs --timed");
   if (a.max_states == 0) throw usage_error("--max-states must be >= 1");
   if (!(a.max_seconds > 0)) throw usage_error("--max-seconds must be > 0");
@@ -53,8 +61,8 @@ explore_options to_options(const explore_args& a) {
   return o;
 }
 
-nlohmann::json options_json(const explore_args& a) {
-  return {{"semantics", a.semantics}, {"search", a.search}, {"lossy", a.lossy}, {"max_drops", a.max_drops}, {"crashes", a.crashes},
+nlohmann::json options_json(const explore_args& a, const explore_options& o) {
+  return {{"semantics", a.semantics}, {"search", to_string(o.search)}, {"lossy", a.lossy}, {"max_drops", a.max_drops}, {"crashes", a.crashes},
           {"duplicates", a.duplicates}, {"reduction", a.reduction}, {"timed", a.timed}, {"delta", a.delta}, {"symmetry", a.symmetry}};
 }
 
@@ -94,13 +102,15 @@ int run_explore(const explore_args& a) {
   const auto r = x.run({levels_property(w)});
   const std::uint64_t n = w.num_nodes(), k = w.targets.size();
   std::cout << "program=levels\nnodes=" << n << "\nedges=" << w.comm.num_edges() << "\ntargets=" << k
-            << "\nsemantics=" << a.semantics << "\nsearch=" << a.search << "\nreduction=" << a.reduction << "\nlossy=" << (a.lossy ? "true" : "false") << "\nmax_drops=" << (a.max_drops == ~0u ? std::string("unbounded") : std::to_string(a.max_drops))
+            << "\nsemantics=" << a.semantics << "\nsearch=" << to_string(o.search) << "\nreduction=" << a.reduction << "\nlossy=" << (a.lossy ? "true" : "false") << "\nmax_drops=" << (a.max_drops == ~0u ? std::string("unbounded") : std::to_string(a.max_drops))
             << "\ncrashes=" << a.crashes << "\nduplicates=" << a.duplicates << "\ntimed=" << (a.timed ? "true" : "false")
             << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nautomorphisms=" << x.symmetries().size() + 1;
   if (a.timed) std::cout << "\ndelta=" << a.delta;
   std::cout << "\nproperty=levels==bfs"
             << "\nstates=" << r.states << "\ntransitions=" << r.transitions << "\nquiescent_states=" << r.quiescent_states
-            << "\nmax_depth=" << r.max_depth << "\nverdict=" << to_string(r.verdict);
+            << "\nmax_depth=" << r.max_depth;
+  if (o.reduction == explore_reduction::dpor) std::cout << "\nruns=" << r.runs << "\ndistinct_states=" << r.distinct_states;
+  std::cout << "\nverdict=" << to_string(r.verdict);
   if (r.verdict == explore_verdict::violated) std::cout << "\nviolated=" << r.violated;
   if (r.verdict == explore_verdict::bound) std::cout << "\nbound=" << r.bound_reason;
   std::cout << "\ntermination=" << (r.violated == "termination" ? "violated" : r.termination_checked ? "holds" : "unchecked");
@@ -118,7 +128,7 @@ int run_explore(const explore_args& a) {
     if (!a.counterexample.empty()) {
       nlohmann::json j{{"generator", "wsan explore"}, {"wsan_version", WSAN_VERSION}, {"program", "levels"},
                        {"scenario", std::filesystem::absolute(a.scenario).lexically_normal().string()},
-                       {"options", options_json(a)}, {"violated", r.violated}, {"final_fingerprint", hex(x.fingerprint(end))},
+                       {"options", options_json(a, o)}, {"violated", r.violated}, {"final_fingerprint", hex(x.fingerprint(end))},
                        {"steps", nlohmann::json::array()}};
       for (const auto& s : r.counterexample) j["steps"].push_back(action_json(s));
       detail::write_file_atomically(a.counterexample, [&](std::ostream& out) { out << j.dump(1) << "\n"; });

@@ -56,7 +56,7 @@ struct levels_args {
 int run_levels(const levels_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 
 struct explore_args {
-  std::string program = "levels", scenario, semantics = "unordered", search = "bfs", reduction = "none", counterexample;
+  std::string program = "levels", scenario, semantics = "unordered", search, reduction = "none", counterexample;  // search: "" = the default
   bool lossy = false, strict = false, timed = false, symmetry = false;
   std::uint32_t delta = 1;
   unsigned crashes = 0, duplicates = 0, max_drops = ~0u;

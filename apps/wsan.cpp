@@ -315,8 +315,8 @@ int main(int argc, char** argv) {
   explore->add_option("program", ea.program, "The node program: levels (Algorithm 2)")->required();
   explore->add_option("--scenario", ea.scenario, "Scenario file (JSON)")->required();
   explore->add_option("--semantics", ea.semantics, "unordered | fifo (per-link order)")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
-  explore->add_option("--search", ea.search, "bfs (shortest counterexamples) | dfs (termination, exact message counts)")->capture_default_str()->check(CLI::IsMember({"bfs", "dfs"}));
-  explore->add_option("--reduction", ea.reduction, "none | noop (a delivery that changes nothing is taken alone; needs a program whose ignored messages stay ignored) | tick-order (with --timed: the events of one tick in node order)")->capture_default_str()->check(CLI::IsMember({"none", "noop", "tick-order"}));
+  explore->add_option("--search", ea.search, "bfs (shortest counterexamples; the default) | dfs (termination, exact message counts; the default and only choice under dpor)")->check(CLI::IsMember({"bfs", "dfs"}));
+  explore->add_option("--reduction", ea.reduction, "none | noop (a delivery that changes nothing is taken alone; needs a program whose ignored messages stay ignored) | tick-order (with --timed: the events of one tick in node order) | dpor (dynamic partial-order reduction: a stateless depth-first search, one run or more per Mazurkiewicz trace; at-quiescence properties)")->capture_default_str()->check(CLI::IsMember({"none", "noop", "tick-order", "dpor"}));
   explore->add_flag("--lossy", ea.lossy, "Messages may be dropped");
   explore->add_option("--max-drops", ea.max_drops, "With --lossy: at most this many drops per run (default unbounded)");
   explore->add_flag("--symmetry", ea.symmetry, "Symmetry reduction: states equal up to a graph automorphism that keeps targets are one (at most 9 nodes)");

@@ -30,6 +30,9 @@
 #pragma once
 
 #include <algorithm>   // std::find, std::sort, std::stable_sort, std::reverse, std::max, std::min
+#include <array>       // std::array
+#include <bit>         // std::countr_zero
+#include <tuple>       // std::tuple
 #include <chrono>      // std::chrono::steady_clock
 #include <cmath>       // std::ceil
 #include <cstddef>     // std::ptrdiff_t
@@ -40,6 +43,7 @@
 #include <optional>    // std::optional
 #include <span>        // std::span
 #include <string>      // std::string
+#include <unordered_set>  // std::unordered_set
 #include <utility>     // std::pair, std::move
 #include <vector>      // std::vector
 
@@ -70,7 +74,17 @@ enum class explore_verdict { holds, violated, bound };
 /// conjunction of per-node predicates: each node passes through the same local states) and for message
 /// counts; `sometimes` properties and other `always` properties are refused. Every order of the events of
 /// one node in one tick, and every choice of delay, is still explored.
-enum class explore_reduction { none, noop, tick_order };
+/// `dpor` (untimed, unordered, no faults): dynamic partial-order reduction, a stateless depth-first search
+/// in the manner of Flanagan and Godefroid (POPL 2005), with each in-flight copy and pending timer as one
+/// "process". Two events are dependent when they happen at the same node and the earlier one changes
+/// something there; deliveries to different nodes commute. For programs that declare
+/// `ignored_messages_stay_ignored`, a delivery that changes nothing is independent of every later event
+/// (it stays ignored), and is taken alone, as under `noop`. The search explores a persistent set in every
+/// state it visits, hence at least one run of every Mazurkiewicz trace of complete runs: exact for
+/// `at_quiescence` properties, the set of quiescent states, termination (an infinite run has an explored
+/// image, which repeats a state on the search path) and the largest and fewest message counts (equivalent
+/// runs send the same messages). `always` and `sometimes` properties are refused.
+enum class explore_reduction { none, noop, tick_order, dpor };
 
 template <class P>
 concept declares_ignored_messages_stay_ignored = requires { requires P::ignored_messages_stay_ignored; };
@@ -84,7 +98,7 @@ concept declares_symmetric = requires(const P& p, node_id v) {
 inline const char* to_string(network_semantics s) { return s == network_semantics::fifo ? "fifo" : "unordered"; }
 inline const char* to_string(search_order s) { return s == search_order::dfs ? "dfs" : "bfs"; }
 inline const char* to_string(explore_reduction r) {
-  return r == explore_reduction::noop ? "noop" : r == explore_reduction::tick_order ? "tick-order" : "none";
+  return r == explore_reduction::noop ? "noop" : r == explore_reduction::tick_order ? "tick-order" : r == explore_reduction::dpor ? "dpor" : "none";
 }
 inline const char* to_string(explore_verdict v) {
   return v == explore_verdict::holds ? "holds" : v == explore_verdict::violated ? "violated" : "bound";
@@ -114,6 +128,12 @@ struct explore_options {
   /// (its behaviour does not depend on node names beyond their class) and properties invariant under
   /// those automorphisms. Brute-force automorphisms: at most 9 nodes.
   bool symmetry = false;
+  /// Reduction dpor: detect races and backtrack (always true in use; false only lets the tests show that
+  /// the search then misses runs, i.e. that they can catch a broken reduction).
+  bool dpor_detect_races = true;
+  /// Reduction dpor: keep a table of explored states with a summary of the race partners below each
+  /// (stateful DPOR). False: the stateless search, which may explore a state many times.
+  bool dpor_state_caching = true;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.
@@ -194,6 +214,9 @@ struct explore_result {
   std::uint64_t states = 0, transitions = 0, quiescent_states = 0, max_depth = 0;
   double seconds = 0;
   bool termination_checked = false;  ///< true when the search proved there is no cycle (DFS, no bound)
+  /// Reduction dpor: complete runs explored (one or more per Mazurkiewicz trace), and distinct states
+  /// among the visited ones (the search itself keeps no visited set; this count is for comparison).
+  std::uint64_t runs = 0, distinct_states = 0;
   /// DFS without bound: the most and fewest messages (broadcasts + sends) over all complete runs.
   std::optional<std::uint64_t> max_messages, min_messages;
   std::vector<explore_action<typename P::message>> counterexample;  ///< from the initial state
@@ -219,6 +242,14 @@ public:
     if (opt_.timed && opt_.delta == 0) throw std::invalid_argument("explorer: timed mode needs delta >= 1");
     if (opt_.reduction == explore_reduction::tick_order && !opt_.timed)
       throw std::invalid_argument("explorer: reduction tick-order needs timed mode (untimed, events of one node can enable events of another at once)");
+    if (opt_.reduction == explore_reduction::dpor) {
+      if (opt_.timed) throw std::invalid_argument("explorer: reduction dpor is untimed (use tick-order in timed mode)");
+      if (opt_.semantics != network_semantics::unordered) throw std::invalid_argument("explorer: reduction dpor needs unordered semantics (a fifo link is one process, not one per copy)");
+      if (opt_.lossy || opt_.max_crashes > 0 || opt_.max_duplicates > 0)
+        throw std::invalid_argument("explorer: reduction dpor explores deliveries and timers only (no loss, crashes or duplicates)");
+      if (opt_.symmetry) throw std::invalid_argument("explorer: reduction dpor cannot be combined with symmetry reduction (it keeps no visited set)");
+      if (opt_.search != search_order::dfs) throw std::invalid_argument("explorer: reduction dpor is a depth-first search (--search dfs)");
+    }
     if (opt_.reduction == explore_reduction::tick_order && opt_.symmetry)
       throw std::invalid_argument("explorer: reduction tick-order cannot be combined with symmetry reduction (the cursor names a node)");
     if (opt_.symmetry) {
@@ -416,6 +447,12 @@ public:
       for (const auto& pr : props)
         if (pr.when == property::kind::sometimes || (pr.when == property::kind::always && !pr.node_local))
           throw std::invalid_argument("explorer: reduction tick-order preserves at-quiescence properties and node-local invariants only; \"" + pr.name + "\" is neither");
+    if (opt_.reduction == explore_reduction::dpor) {
+      for (const auto& pr : props)
+        if (pr.when != property::kind::at_quiescence)
+          throw std::invalid_argument("explorer: reduction dpor preserves at-quiescence properties only; \"" + pr.name + "\" is not one");
+      return run_dpor(props);
+    }
     return opt_.search == search_order::dfs ? run_dfs(props) : run_bfs(props);
   }
 
@@ -739,6 +776,462 @@ private:
       const std::uint64_t start_sent = initial_messages();
       r.max_messages = start_sent + most[0];
       r.min_messages = start_sent + fewest[0];
+    }
+    finish(r, t0);
+    return r;
+  }
+
+
+  // ---- Reduction dpor -------------------------------------------------------------------------------
+  // Event k is the action taken from the k-th state of the search path. Each in-flight copy and pending
+  // timer is a "process" with one transition; it remembers the event that created it (-1: the starts).
+  // A frame's processes are kept in a canonical order (content, then creator), so that the same state
+  // reached along two paths lists them alike and a cached summary can name them by position.
+  struct dpor_pending {
+    node_id from, to;
+    message msg;
+    timer_id timer;
+    bool is_timer;
+    std::int64_t creator;
+    std::uint64_t h;  ///< content hash, for the canonical order
+  };
+  /// Symbols of a summary: node w (bit w: "the last event on the path that changed w") and process q
+  /// (bit n + q: "the event that created the q-th process of the state").
+  using dpor_bits = std::array<std::uint64_t, 4>;
+  static constexpr std::size_t dpor_max_symbols = 256;
+  /// One possible race partner below a cached state: a process p at node v, pending in some state of the
+  /// explored subtree in which no event had yet changed v. Either p is a process of the cached state itself
+  /// (`self`), or `past` says which events of the path before the cached state happen before p's creator.
+  struct dpor_entry {
+    node_id v;
+    std::int32_t self;
+    dpor_bits past;
+    friend bool operator==(const dpor_entry&, const dpor_entry&) = default;
+    friend auto operator<=>(const dpor_entry&, const dpor_entry&) = default;
+  };
+  struct dpor_frame {
+    gstate s;
+    fp key{};
+    std::uint64_t id = 0;                   ///< index into the cache (stateful search)
+    std::vector<dpor_pending> pending;      ///< the processes of s, canonical order
+    std::vector<std::int64_t> last_useful;  ///< per node: the last event on the path that changed it
+    std::vector<action> backtrack, done;
+    std::vector<action> sleep;              ///< sleep set: actions whose runs are covered elsewhere
+    bool forced = false;                    ///< a no-op delivery taken alone
+    std::vector<dpor_entry> summary;        ///< gathered from the explored children, without its own processes' entries
+    std::uint64_t most = 0, fewest = 0;     ///< messages from s to quiescence over the explored runs
+    bool any_run = false;                   ///< most/fewest are set
+    // The event taken from this state:
+    std::size_t which = 0;                  ///< the process it executes
+    node_id node = no_node;
+    bool useful = true;
+    std::int64_t creator = -1;              ///< the creator of the process it executes
+    std::uint64_t sent = 0;                 ///< messages it sent
+    std::vector<std::uint64_t> hb;          ///< bitset: the earlier events that happen before it
+  };
+  struct dpor_cached {
+    std::vector<action> sleep;  ///< the sleep set it was explored with (intersection, if explored again)
+    std::vector<dpor_entry> summary;  ///< without the entries of the state's own processes (one per process, rebuilt on use)
+    std::uint64_t most = 0, fewest = 0;
+    bool any_run = false, on_path = true;
+  };
+
+  static bool bit(const std::vector<std::uint64_t>& b, std::int64_t i) {
+    const auto w = std::size_t(i) / 64;
+    return w < b.size() && ((b[w] >> (std::size_t(i) % 64)) & 1);
+  }
+  static void set_bit(std::vector<std::uint64_t>& b, std::int64_t i) {
+    const auto w = std::size_t(i) / 64;
+    if (b.size() <= w) b.resize(w + 1, 0);
+    b[w] |= std::uint64_t{1} << (std::size_t(i) % 64);
+  }
+  static bool sym(const dpor_bits& b, std::size_t i) { return (b[i / 64] >> (i % 64)) & 1; }
+  static void set_sym(dpor_bits& b, std::size_t i) { b[i / 64] |= std::uint64_t{1} << (i % 64); }
+  static void or_syms(dpor_bits& a, const dpor_bits& b) {
+    for (std::size_t w = 0; w < a.size(); ++w) a[w] |= b[w];
+  }
+  /// Does event i happen before (or equal) event c on the path? (c = -1: nothing does.)
+  static bool in_past(const std::vector<dpor_frame>& st, std::int64_t c, std::int64_t i) {
+    return c >= 0 && (i == c || bit(st[std::size_t(c)].hb, i));
+  }
+  action pending_action(const dpor_pending& p) const {
+    using K = typename action::kind;
+    if (p.is_timer) return {K::fire, no_node, p.to, p.timer, 0, 0, {}};
+    return {K::deliver, p.from, p.to, 0, 0, 0, p.msg};
+  }
+  static bool asleep(const dpor_frame& f, const action& a) { return std::find(f.sleep.begin(), f.sleep.end(), a) != f.sleep.end(); }
+  static void add_once(std::vector<action>& v, const action& a) {
+    if (std::find(v.begin(), v.end(), a) == v.end()) v.push_back(a);
+  }
+  static bool same_content(const dpor_pending& a, const dpor_pending& b) {
+    return a.is_timer == b.is_timer && a.to == b.to && (a.is_timer ? a.timer == b.timer : a.from == b.from && a.msg == b.msg);
+  }
+  static void sort_pending(std::vector<dpor_pending>& v) {
+    auto key = [](const dpor_pending& p) { return std::tuple(p.is_timer, p.to, p.from, p.timer, p.h, p.creator); };
+    std::sort(v.begin(), v.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    for (std::size_t i = 1; i < v.size(); ++i)
+      if (!same_content(v[i - 1], v[i]) && v[i - 1].is_timer == v[i].is_timer && v[i - 1].to == v[i].to && v[i - 1].from == v[i].from &&
+          v[i - 1].timer == v[i].timer && v[i - 1].h == v[i].h)
+        throw std::logic_error("explorer: dpor: two different messages on one link with one hash (no canonical order)");
+  }
+
+  /// Does some symbol of `b` name an event that happens after or at path event i? (top: the frame whose
+  /// processes and last-changed events the symbols name.)
+  bool past_contains(const std::vector<dpor_frame>& st, const dpor_frame& top, const dpor_bits& b, std::int64_t i) const {
+    const std::size_t n = top.last_useful.size();
+    for (std::size_t w = 0; w < b.size(); ++w)
+      for (std::uint64_t x = b[w]; x; x &= x - 1) {
+        const std::size_t s = w * 64 + std::size_t(std::countr_zero(x));
+        const std::int64_t e = s < n ? top.last_useful[s] : top.pending[s - n].creator;
+        if (in_past(st, e, i)) return true;
+      }
+    return false;
+  }
+
+  /// A race of path event i (the last event that changed a node) with a later process p: the search must
+  /// also try, in the state before i, to let p — or an event leading to p that was already possible
+  /// there — go first (Flanagan and Godefroid's backtracking rule). `pc` is p's creator when p is a
+  /// process of `top` (else -1 and `past` describes p's causes); `pact` its action.
+  void dpor_race(std::vector<dpor_frame>& st, std::size_t path_events, const dpor_frame& top, std::int64_t i, bool is_process_of_top,
+                 std::int64_t pc, const action& pact, const dpor_bits& past) const {
+    dpor_frame& f = st[std::size_t(i)];
+    if (f.forced) throw std::logic_error("explorer: dpor race at a state whose no-op delivery was taken alone");
+    if (is_process_of_top && pc < i) { add_once(f.backtrack, pact); return; }
+    for (std::int64_t j = i + 1; j < std::int64_t(path_events); ++j) {
+      const bool before_p = is_process_of_top ? in_past(st, pc, j) : past_contains(st, top, past, j);
+      if (before_p && st[std::size_t(j)].creator < i) { add_once(f.backtrack, st[std::size_t(j)].done.back()); return; }
+    }
+    if (!is_process_of_top) {  // a process of `top` executed below it, on the way to p, and possible before i
+      const std::size_t n = top.last_useful.size();
+      for (std::size_t q = 0; q < top.pending.size(); ++q)
+        if (sym(past, n + q) && top.pending[q].creator < i) { add_once(f.backtrack, pending_action(top.pending[q])); return; }
+    }
+    for (const auto& a : actions(f.s)) add_once(f.backtrack, a);
+  }
+
+  /// Race detection at `top` (not yet on the path; the path holds its predecessors) for a list of
+  /// summary entries: its own processes, or a cached subtree's race partners.
+  void dpor_detect(std::vector<dpor_frame>& st, const dpor_frame& top, const std::vector<dpor_entry>& entries) const {
+    for (const auto& e : entries) {
+      const std::int64_t i = top.last_useful[e.v];
+      if (i < 0) continue;
+      if (e.self >= 0) {
+        const auto& p = top.pending[std::size_t(e.self)];
+        if (!in_past(st, p.creator, i)) dpor_race(st, st.size(), top, i, true, p.creator, pending_action(p), e.past);
+      } else if (!past_contains(st, top, e.past, i)) {
+        dpor_race(st, st.size(), top, i, false, -1, action{}, e.past);
+      }
+    }
+  }
+
+  std::vector<dpor_entry> own_entries(const dpor_frame& f) const {
+    std::vector<dpor_entry> out;
+    for (std::size_t q = 0; q < f.pending.size(); ++q) out.push_back({f.pending[q].to, std::int32_t(q), dpor_bits{}});
+    return out;
+  }
+
+  /// A child's summary in the parent's symbols; the parent's event created the child's processes it did
+  /// not have, and drops the entries at the node it changed (those races are with the event itself, and
+  /// were found below).
+  std::vector<dpor_entry> lift(const dpor_frame& parent, const dpor_frame& child, const std::vector<dpor_entry>& sum) const {
+    const std::size_t n = parent.last_useful.size();
+    dpor_bits event{};  // the parent's event: its process and the node's last change before it
+    set_sym(event, n + parent.which);
+    set_sym(event, parent.node);
+    std::vector<std::int32_t> parent_index(child.pending.size(), -1);
+    std::vector<char> used(parent.pending.size(), 0);
+    for (std::size_t q = 0; q < child.pending.size(); ++q)
+      for (std::size_t pq = 0; pq < parent.pending.size(); ++pq)
+        if (!used[pq] && pq != parent.which && child.pending[q].creator == parent.pending[pq].creator && same_content(child.pending[q], parent.pending[pq])) {
+          parent_index[q] = std::int32_t(pq);
+          used[pq] = 1;
+          break;
+        }
+    std::vector<dpor_entry> out;
+    out.reserve(sum.size());
+    for (const auto& e : sum) {
+      if (parent.useful && e.v == parent.node) continue;
+      dpor_entry x{e.v, -1, dpor_bits{}};
+      if (e.self >= 0) {
+        if (parent_index[std::size_t(e.self)] >= 0) continue;  // a process of the parent: one of its own entries
+        x.past = event;
+      } else {
+        for (std::size_t w = 0; w < e.past.size(); ++w)
+          for (std::uint64_t b = e.past[w]; b; b &= b - 1) {
+            const std::size_t s = w * 64 + std::size_t(std::countr_zero(b));
+            if (s < n) {
+              if (parent.useful && s == parent.node) or_syms(x.past, event);
+              else set_sym(x.past, s);
+            } else if (parent_index[s - n] >= 0) {
+              set_sym(x.past, n + std::size_t(parent_index[s - n]));
+            } else {
+              or_syms(x.past, event);
+            }
+          }
+      }
+      out.push_back(x);
+    }
+    return out;
+  }
+
+  /// Union of two summaries, kept small: the entries of one node whose process is not one of the state's
+  /// become one entry whose causes are the *common* causes. That entry races whenever one of them did
+  /// (fewer causes, fewer events ordered before it), and what its race adds is valid for each of them (a
+  /// process that leads to all of them, or else every enabled action): over-approximation only costs
+  /// extra backtracking.
+  static void merge_entries(std::vector<dpor_entry>& into, std::vector<dpor_entry>&& more) {
+    into.insert(into.end(), more.begin(), more.end());
+    std::sort(into.begin(), into.end());
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < into.size(); ++i) {
+      if (out > 0 && into[out - 1].v == into[i].v && into[out - 1].self == into[i].self) {
+        if (into[i].self >= 0) continue;  // the same process of the state: identical entries
+        for (std::size_t w = 0; w < into[i].past.size(); ++w) into[out - 1].past[w] &= into[i].past[w];
+        continue;
+      }
+      into[out++] = into[i];
+    }
+    into.resize(out);
+  }
+
+  result run_dpor(const std::vector<property>& props) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    constexpr bool stays_ignored = declares_ignored_messages_stay_ignored<P>;
+    const bool caching = opt_.dpor_state_caching;
+    const std::size_t n = g_->num_nodes();
+    result r;
+    checker chk(props);
+    visited_table seen;               // stateful: key -> cache index; stateless: distinct states, for the report
+    std::vector<dpor_cached> cache;
+    std::size_t cache_bytes = 0;
+    std::unordered_set<std::uint64_t> quiescent;
+    std::vector<dpor_frame> st;
+    std::size_t stack_bytes = 0;
+    auto frame_bytes = [&](const dpor_frame& f) {
+      return state_bytes(f.s) + f.pending.capacity() * sizeof(dpor_pending) + f.last_useful.size() * 8 + f.summary.capacity() * sizeof(dpor_entry) +
+             (f.backtrack.capacity() + f.done.capacity() + f.sleep.capacity()) * sizeof(action);
+    };
+    auto path = [&]() {
+      std::vector<action> out;
+      for (std::size_t k = 0; k + 1 < st.size(); ++k) out.push_back(st[k].done.back());
+      return out;
+    };
+    auto fold = [&](dpor_frame& parent, bool any, std::uint64_t most, std::uint64_t fewest) {
+      if (!any) return;
+      const std::uint64_t w = parent.sent;
+      parent.most = parent.any_run ? std::max(parent.most, w + most) : w + most;
+      parent.fewest = parent.any_run ? std::min(parent.fewest, w + fewest) : w + fewest;
+      parent.any_run = true;
+    };
+    auto violation = [&](std::string name) {
+      r.verdict = explore_verdict::violated;
+      r.violated = std::move(name);
+      r.counterexample = path();
+    };
+    // A new top of the path: check it, detect races, choose its first action. False: stop (violation).
+    auto enter = [&]() -> bool {
+      dpor_frame& f = st.back();
+      ++r.states;
+      r.max_depth = std::max<std::uint64_t>(r.max_depth, st.size() - 1);
+      if (!caching && seen.insert(f.key, 0).second) ++r.distinct_states;
+      stack_bytes += frame_bytes(f);
+      if (f.s.quiescent()) {
+        ++r.runs;
+        quiescent.insert(f.key.first);
+        f.any_run = true;
+        if (const property* bad = chk.check(f.s)) { violation(bad->name); return false; }
+        return true;
+      }
+      if (opt_.dpor_detect_races) {
+        dpor_frame top = std::move(st.back());  // race detection reads the path below it
+        st.pop_back();
+        dpor_detect(st, top, own_entries(top));
+        st.push_back(std::move(top));
+      }
+      dpor_frame& t = st.back();
+      const auto all = actions(t.s);
+      if constexpr (stays_ignored) {
+        for (const auto& a : all) {
+          if (a.what != action::kind::deliver) continue;
+          std::uint64_t sent = 0;
+          const gstate u = apply(t.s, a, &sent);
+          if (sent == 0 && u.nodes[a.to] == t.s.nodes[a.to] && u.timers == t.s.timers && u.actuators == t.s.actuators) {
+            t.forced = true;  // {a} is persistent; if a sleeps, every run from here is covered elsewhere
+            if (!asleep(t, a)) t.backtrack = {a};
+            return true;
+          }
+        }
+      }
+      for (const auto& a : all)
+        if (!asleep(t, a)) { t.backtrack = {a}; break; }
+      return true;
+    };
+    auto make_processes = [&](dpor_frame& f) {
+      if (n + f.pending.size() > dpor_max_symbols)
+        throw std::invalid_argument("explorer: reduction dpor: more than " + std::to_string(dpor_max_symbols) + " nodes and pending messages/timers in one state");
+      sort_pending(f.pending);
+    };
+    {
+      dpor_frame root;
+      root.s = initial_state();
+      root.last_useful.assign(n, -1);
+      for (const auto& m : root.s.msgs) root.pending.push_back({m.from, m.to, m.msg, 0, false, -1, hash_value(m.msg)});
+      for (const auto& tm : root.s.timers) root.pending.push_back({no_node, tm.node, {}, tm.timer, true, -1, 0});
+      make_processes(root);
+      root.key = fingerprint(root.s);
+      if (caching) { seen.insert(root.key, 0); cache.push_back({}); r.distinct_states = 1; }
+      st.push_back(std::move(root));
+    }
+    const std::uint64_t start_sent = initial_messages();
+    if (!enter()) { finish(r, t0); return r; }
+    bool bounded = false;
+    while (!st.empty()) {
+      dpor_frame& f = st.back();
+      const action* next = nullptr;
+      for (const auto& a : f.backtrack)
+        if (std::find(f.done.begin(), f.done.end(), a) == f.done.end() && !asleep(f, a)) { next = &a; break; }
+      if (!next) {  // finished: record it, hand its summary and message counts to the parent
+        stack_bytes -= std::min(stack_bytes, frame_bytes(f));
+        dpor_frame done = std::move(st.back());
+        st.pop_back();
+        if (done.any_run && done.s.quiescent()) done.most = done.fewest = 0;
+        if (caching) {
+          dpor_cached& c = cache[done.id];
+          cache_bytes -= std::min(cache_bytes, c.summary.capacity() * sizeof(dpor_entry) + c.sleep.capacity() * sizeof(action));
+          merge_entries(c.summary, std::vector<dpor_entry>(done.summary));
+          if (done.any_run) {
+            c.most = c.any_run ? std::max(c.most, done.most) : done.most;
+            c.fewest = c.any_run ? std::min(c.fewest, done.fewest) : done.fewest;
+            c.any_run = true;
+          }
+          c.on_path = false;
+          cache_bytes += c.summary.capacity() * sizeof(dpor_entry) + c.sleep.capacity() * sizeof(action);
+        }
+        if (st.empty()) {
+          if (done.any_run) { r.max_messages = start_sent + done.most; r.min_messages = start_sent + done.fewest; }
+          break;
+        }
+        dpor_frame& parent = st.back();
+        if (caching) {
+          auto sum = cache[done.id].summary;
+          merge_entries(sum, own_entries(done));
+          merge_entries(parent.summary, lift(parent, done, sum));
+        }
+        fold(parent, done.any_run, done.most, done.fewest);
+        continue;
+      }
+      if (out_of_budget(r, seen.bytes() + cache.size() * sizeof(dpor_cached) + cache_bytes + quiescent.size() * 16 + stack_bytes, st.size(), t0)) {
+        bounded = true;
+        break;
+      }
+      const action a = *next;
+      f.done.push_back(a);
+      ++r.transitions;
+      const std::int64_t k = std::int64_t(st.size()) - 1;
+      // The process it executes (for equal copies, the earliest-created one: fewer happens-before facts,
+      // so at most extra backtracking), and what it changes.
+      const bool timer = a.what == action::kind::fire;
+      std::size_t which = f.pending.size();
+      for (std::size_t q = 0; q < f.pending.size(); ++q) {
+        const auto& p = f.pending[q];
+        if (p.is_timer != timer || p.to != a.to || (timer ? p.timer != a.timer : (p.from != a.from || !(p.msg == a.msg)))) continue;
+        if (which == f.pending.size() || p.creator < f.pending[which].creator) which = q;
+      }
+      if (which == f.pending.size()) throw std::logic_error("explorer: dpor action without a process");
+      dpor_frame c;
+      std::uint64_t sent = 0;
+      c.s = apply(f.s, a, &sent);
+      const node_id v = a.to;
+      f.which = which;
+      f.node = v;
+      f.sent = sent;
+      f.creator = f.pending[which].creator;
+      f.useful = !stays_ignored || sent != 0 || !(c.s.nodes[v] == f.s.nodes[v]) || c.s.timers != f.s.timers || c.s.actuators != f.s.actuators;
+      f.hb.clear();
+      auto add_past = [&](std::int64_t e) {
+        if (e < 0) return;
+        set_bit(f.hb, e);
+        const auto& h = st[std::size_t(e)].hb;
+        if (f.hb.size() < h.size()) f.hb.resize(h.size(), 0);
+        for (std::size_t w = 0; w < h.size(); ++w) f.hb[w] |= h[w];
+      };
+      add_past(f.creator);
+      add_past(f.last_useful[v]);  // dependence: the earlier events at v that changed it
+      // Sleep set of the child: what slept here or was explored here before a, if independent of a (another
+      // node, or a is a delivery that changes nothing).
+      for (const auto* from : {&f.sleep, &f.done})
+        for (const auto& b : *from)
+          if (!(b == a) && (b.to != v || !f.useful)) add_once(c.sleep, b);
+      c.last_useful = f.last_useful;
+      if (f.useful) c.last_useful[v] = k;
+      // The child's processes: the parent's, minus the one executed, plus what the event created.
+      c.pending = f.pending;
+      c.pending.erase(c.pending.begin() + std::ptrdiff_t(which));
+      std::vector<typename gstate::in_flight> before, after;
+      for (const auto& m : f.s.msgs) if (m.from == v) before.push_back(m);
+      for (const auto& m : c.s.msgs) if (m.from == v) after.push_back(m);
+      for (const auto& m : after) {
+        auto it = std::find(before.begin(), before.end(), m);
+        if (it != before.end()) { before.erase(it); continue; }
+        c.pending.push_back({m.from, m.to, m.msg, 0, false, k, hash_value(m.msg)});
+      }
+      std::erase_if(c.pending, [&](const dpor_pending& p) {  // timers the event cancelled
+        return p.is_timer && p.to == v && std::none_of(c.s.timers.begin(), c.s.timers.end(), [&](const auto& tm) { return tm.node == v && tm.timer == p.timer; });
+      });
+      for (const auto& tm : c.s.timers)
+        if (tm.node == v && std::none_of(c.pending.begin(), c.pending.end(), [&](const dpor_pending& p) { return p.is_timer && p.to == v && p.timer == tm.timer; }))
+          c.pending.push_back({no_node, v, {}, tm.timer, true, k, 0});
+      make_processes(c);
+      c.key = fingerprint(c.s);
+      if (caching) {
+        const auto [id, fresh] = seen.insert(c.key, cache.size());
+        c.id = id;
+        if (fresh) {
+          cache.push_back({c.sleep, {}, 0, 0, false, true});
+          cache_bytes += c.sleep.capacity() * sizeof(action);
+          ++r.distinct_states;
+        } else {
+          dpor_cached& e = cache[id];
+          if (e.on_path) {  // a state repeats on the path: a run that never ends
+            violation("termination");
+            r.counterexample.push_back(a);
+            finish(r, t0);
+            return r;
+          }
+          const bool covered = std::all_of(e.sleep.begin(), e.sleep.end(), [&](const action& b) { return asleep(c, b); });
+          if (covered) {  // explored before with no more pruning than now: reuse its summary and counts
+            auto sum = e.summary;
+            merge_entries(sum, own_entries(c));
+            if (opt_.dpor_detect_races) dpor_detect(st, c, sum);
+            dpor_frame& parent = st.back();
+            merge_entries(parent.summary, lift(parent, c, sum));
+            fold(parent, e.any_run, e.most, e.fewest);
+            continue;
+          }
+          // Explored before, but what slept then may not sleep now: explore it again with the smaller set.
+          std::erase_if(e.sleep, [&](const action& b) { return !asleep(c, b); });
+          e.on_path = true;
+        }
+      } else {
+        for (std::int64_t j = 0; j <= k; ++j)
+          if (st[std::size_t(j)].key == c.key) {  // a state repeats on the path: a run that never ends
+            violation("termination");
+            r.counterexample.push_back(a);
+            finish(r, t0);
+            return r;
+          }
+      }
+      st.push_back(std::move(c));
+      if (!enter()) { finish(r, t0); return r; }
+    }
+    r.quiescent_fingerprints.assign(quiescent.begin(), quiescent.end());
+    r.quiescent_states = quiescent.size();
+    if (bounded) {
+      r.verdict = explore_verdict::bound;
+      r.max_messages.reset();
+      r.min_messages.reset();
+    } else {
+      r.termination_checked = true;
     }
     finish(r, t0);
     return r;
