@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <random>
 #include <string>
 
 #include "wsan/deployment.hpp"
@@ -573,5 +574,198 @@ TEST(ExplorerReplay, CounterexamplesReplayThroughTheEventSimulatorToTheSameState
       s = x.apply(s, path.back());
     }
     EXPECT_EQ(replay_through_simulator(g, p, {}, std::span<const x_t::action>(path)), s.nodes) << "walk " << walk;
+  }
+}
+
+// ---- Reduction dpor ----------------------------------------------------------------------------------
+
+namespace {
+
+/// A racy program with timers and many quiescent states: every node arms a timer; when it fires, a node
+/// that has not adopted anyone yet claims itself and broadcasts its id; a node adopts the first claim it
+/// hears and passes it on once. `Declares`: whether it declares that ignored messages stay ignored (true
+/// here: a node ignores a claim exactly when it already has an owner, which it keeps).
+template <bool Declares>
+struct first_claim {
+  struct state {
+    std::uint32_t owner = ~0u;
+    bool fired = false;
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state& s) { return hash_mix(s.owner, s.fired); }
+  };
+  using message = level_message;
+  static constexpr bool ignored_messages_stay_ignored = Declares;
+  state initial_state(node_id) const { return {}; }
+  void on_start(state&, context<message>& ctx) const { ctx.set_timer(0, 1.0); }
+  void on_timer(state& s, timer_id, context<message>& ctx) const {
+    s.fired = true;
+    if (s.owner == ~0u) {
+      s.owner = ctx.self();
+      ctx.broadcast({ctx.self()});
+    }
+  }
+  void on_message(state& s, node_id, const message& m, context<message>& ctx) const {
+    if (s.owner != ~0u) return;
+    s.owner = m.l;
+    ctx.broadcast({m.l});
+  }
+};
+
+template <class P>
+typename explorer<P>::property one_owner() {
+  return explorer<P>::property::at_quiescence("one owner", [](const global_state<P>& s) {
+    for (const auto& x : s.nodes)
+      if (x.owner != s.nodes[0].owner) return false;
+    return true;
+  });
+}
+
+/// A connected graph on n nodes: a random spanning tree plus `extra` random edges (seeded).
+graph random_connected(std::size_t n, std::size_t extra, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  edges e;
+  for (node_id v = 1; v < n; ++v) e.emplace_back(node_id(rng() % v), v);
+  for (std::size_t i = 0; i < extra; ++i) {
+    const node_id a = node_id(rng() % n), b = node_id(rng() % n);
+    if (a != b) e.emplace_back(a, b);
+  }
+  std::sort(e.begin(), e.end(), [](auto x, auto y) { return std::minmax(x.first, x.second) < std::minmax(y.first, y.second); });
+  e.erase(std::unique(e.begin(), e.end(), [](auto x, auto y) { return std::minmax(x.first, x.second) == std::minmax(y.first, y.second); }), e.end());
+  return graph::from_edges(n, e);
+}
+
+/// Runs none (DFS), stateful dpor and stateless dpor; they must agree on everything dpor preserves.
+template <class P>
+void expect_dpor_agrees(const graph& g, const P& p, const std::vector<typename explorer<P>::property>& props) {
+  const auto full = explorer<P>(g, p, {.search = search_order::dfs, .check_termination = true}).run(props);
+  for (bool caching : {true, false}) {
+    SCOPED_TRACE(caching ? "stateful" : "stateless");
+    if (!caching && full.states > 20'000) continue;  // the stateless search explores a tree: small spaces only
+    explore_options o{.search = search_order::dfs, .reduction = explore_reduction::dpor};
+    o.dpor_state_caching = caching;
+    const auto red = explorer<P>(g, p, o).run(props);
+    EXPECT_EQ(full.verdict, red.verdict);
+    EXPECT_EQ(full.violated, red.violated);
+    if (full.verdict == explore_verdict::holds) {
+      EXPECT_EQ(full.quiescent_fingerprints, red.quiescent_fingerprints);
+      EXPECT_EQ(full.max_messages, red.max_messages);
+      EXPECT_EQ(full.min_messages, red.min_messages);
+      EXPECT_TRUE(red.termination_checked);
+      if (caching) {
+        EXPECT_LE(red.distinct_states, full.states);
+      }
+    } else if (red.verdict == explore_verdict::violated && red.violated != "termination") {
+      // The counterexample is a real run that ends in a violating quiescent state.
+      const explorer<P> x(g, p, o);
+      const auto end = x.replay(red.counterexample);
+      EXPECT_TRUE(end.quiescent());
+      bool some_fails = false;
+      for (const auto& pr : props) some_fails = some_fails || !pr.holds(end);
+      EXPECT_TRUE(some_fails);
+    }
+  }
+}
+
+}  // namespace
+
+TEST(ExplorerDpor, KeepsVerdictsQuiescentStatesAndExactMessageCountsOfAlgorithm2AndItsMutants) {
+  auto cases = zoo();
+  cases.push_back({"k4", complete_graph(4), {0}});
+  cases.push_back({"cycle6_two_targets", cycle_graph(6), {0, 2}});
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    expect_dpor_agrees(c.g, level_assignment_program(c.g.num_nodes(), c.targets), {levels_are_bfs(c.g, c.targets)});
+    // The mutants: forgets to rebroadcast, keeps the first level heard (declared), and the undeclared
+    // `>=` mutant whose pings never stop on a cycle (a termination violation).
+    using M0 = declared_mutant<0>;
+    using M2 = declared_mutant<2>;
+    using M1 = alg2_mutant<1>;
+    expect_dpor_agrees(c.g, M0(c.g.num_nodes(), c.targets), {levels_prop<M0>(c.g, c.targets)});
+    expect_dpor_agrees(c.g, M2(c.g.num_nodes(), c.targets), {levels_prop<M2>(c.g, c.targets)});
+    expect_dpor_agrees(c.g, M1(c.g.num_nodes(), c.targets), {levels_prop<M1>(c.g, c.targets)});
+  }
+}
+
+TEST(ExplorerDpor, KeepsEveryQuiescentStateOfARacyTimerProgramOnRandomGraphs) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const std::size_t n = 3 + seed % 3;  // 3..5 nodes
+    const auto g = random_connected(n, seed % 4, seed);
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(n) + " nodes, " + std::to_string(g.num_edges()) + " edges");
+    using D = first_claim<true>;
+    using U = first_claim<false>;
+    auto any = [](const auto&) { return true; };
+    expect_dpor_agrees(g, D{}, {explorer<D>::property::at_quiescence("quiescent", any)});
+    expect_dpor_agrees(g, U{}, {explorer<U>::property::at_quiescence("quiescent", any)});
+    // A property that fails in some runs only: two claims race.
+    expect_dpor_agrees(g, D{}, {one_owner<D>()});
+  }
+  // The racy program really has many quiescent states, and dpor visits fewer states than the full search.
+  const auto g = cycle_graph(5);
+  const auto full = explorer<first_claim<true>>(g, {}, {.search = search_order::dfs}).run({});
+  const auto red = explorer<first_claim<true>>(g, {}, {.search = search_order::dfs, .reduction = explore_reduction::dpor}).run({});
+  EXPECT_GT(full.quiescent_states, 5u);
+  EXPECT_EQ(full.quiescent_fingerprints, red.quiescent_fingerprints);
+  EXPECT_LT(red.states, full.states);
+}
+
+TEST(ExplorerDpor, ABrokenDporIsCaught) {
+  // Without race detection, or without the summaries of cached states, the search misses quiescent
+  // states of the racy program on some random graph: the comparison above would fail.
+  bool missed_without_races = false, missed_without_summaries = false;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const auto g = random_connected(3 + seed % 3, seed % 4, seed);
+    using D = first_claim<true>;
+    const auto full = explorer<D>(g, {}, {.search = search_order::dfs}).run({});
+    explore_options o{.search = search_order::dfs, .reduction = explore_reduction::dpor};
+    o.dpor_detect_races = false;
+    missed_without_races = missed_without_races || explorer<D>(g, {}, o).run({}).quiescent_fingerprints != full.quiescent_fingerprints;
+    o.dpor_detect_races = true;
+    o.dpor_use_summaries = false;
+    missed_without_summaries = missed_without_summaries || explorer<D>(g, {}, o).run({}).quiescent_fingerprints != full.quiescent_fingerprints;
+  }
+  EXPECT_TRUE(missed_without_races);
+  EXPECT_TRUE(missed_without_summaries);
+}
+
+TEST(ExplorerDpor, PinnedOnTheGridAndRefusesWhatItCannotPreserve) {
+  edges e;
+  for (node_id y = 0; y < 3; ++y)
+    for (node_id x = 0; x < 3; ++x) {
+      if (x + 1 < 3) e.emplace_back(y * 3 + x, y * 3 + x + 1);
+      if (y + 1 < 3) e.emplace_back(y * 3 + x, (y + 1) * 3 + x);
+    }
+  const auto g = graph::from_edges(9, e);
+  const std::vector<node_id> t{0};
+  const level_assignment_program p(9, t);
+  const explore_options o{.search = search_order::dfs, .reduction = explore_reduction::dpor};
+  const auto r = x_t(g, p, o).run({levels_are_bfs(g, t)});
+  EXPECT_EQ(r.verdict, explore_verdict::holds);
+  EXPECT_EQ(r.distinct_states, 5673u);  // pinned; noop alone visits 15 222
+  EXPECT_EQ(r.max_messages, 18u);
+  // Timed, fifo, faults, symmetry and BFS are refused, and so are properties other than at-quiescence.
+  EXPECT_THROW(x_t(g, p, {.search = search_order::dfs, .reduction = explore_reduction::dpor, .timed = true}), std::invalid_argument);
+  EXPECT_THROW(x_t(g, p, {.semantics = network_semantics::fifo, .search = search_order::dfs, .reduction = explore_reduction::dpor}), std::invalid_argument);
+  EXPECT_THROW(x_t(g, p, {.search = search_order::dfs, .reduction = explore_reduction::dpor, .lossy = true}), std::invalid_argument);
+  EXPECT_THROW(x_t(g, p, {.search = search_order::dfs, .reduction = explore_reduction::dpor, .max_crashes = 1}), std::invalid_argument);
+  EXPECT_THROW(x_t(g, p, {.search = search_order::dfs, .reduction = explore_reduction::dpor, .symmetry = true}), std::invalid_argument);
+  EXPECT_THROW(x_t(g, p, {.reduction = explore_reduction::dpor}), std::invalid_argument);  // bfs
+  using S = global_state<level_assignment_program>;
+  EXPECT_THROW(x_t(g, p, o).run({x_t::property::always("anything", [](const S&) { return true; })}), std::invalid_argument);
+}
+
+TEST(ExplorerDpor, AgreesWithNoopOnAlgorithm2OnLargerRandomGraphs) {
+  // Against `noop` (itself checked against no reduction above): the exact message counts on 7-node graphs.
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const auto g = random_connected(7, 3 + seed % 6, 100 + seed);
+    SCOPED_TRACE("seed " + std::to_string(100 + seed) + ", " + std::to_string(g.num_edges()) + " edges");
+    const std::vector<node_id> t{node_id(seed % 7)};
+    const level_assignment_program p(7, t);
+    const auto a = x_t(g, p, {.search = search_order::dfs, .reduction = explore_reduction::noop}).run({levels_are_bfs(g, t)});
+    const auto b = x_t(g, p, {.search = search_order::dfs, .reduction = explore_reduction::dpor}).run({levels_are_bfs(g, t)});
+    EXPECT_EQ(a.verdict, explore_verdict::holds);
+    EXPECT_EQ(b.verdict, explore_verdict::holds);
+    EXPECT_EQ(a.max_messages, b.max_messages);
+    EXPECT_EQ(a.min_messages, b.min_messages);
+    EXPECT_EQ(a.quiescent_fingerprints, b.quiescent_fingerprints);
   }
 }

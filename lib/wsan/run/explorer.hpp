@@ -134,6 +134,9 @@ struct explore_options {
   /// Reduction dpor: keep a table of explored states with a summary of the race partners below each
   /// (stateful DPOR). False: the stateless search, which may explore a state many times.
   bool dpor_state_caching = true;
+  /// Reduction dpor, stateful: detect races with the race partners summarised below a cached state
+  /// (always true in use; false only lets the tests show that the summaries are needed).
+  bool dpor_use_summaries = true;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.
@@ -1202,7 +1205,7 @@ private:
           if (covered) {  // explored before with no more pruning than now: reuse its summary and counts
             auto sum = e.summary;
             merge_entries(sum, own_entries(c));
-            if (opt_.dpor_detect_races) dpor_detect(st, c, sum);
+            if (opt_.dpor_detect_races) dpor_detect(st, c, opt_.dpor_use_summaries ? sum : own_entries(c));
             dpor_frame& parent = st.back();
             merge_entries(parent.summary, lift(parent, c, sum));
             fold(parent, e.any_run, e.most, e.fewest);
