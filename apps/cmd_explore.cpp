@@ -27,20 +27,23 @@ explore_options to_options(const explore_args& a) {
   if (a.semantics == "unordered") o.semantics = network_semantics::unordered;
   else if (a.semantics == "fifo") o.semantics = network_semantics::fifo;
   else throw usage_error("--semantics: expected unordered or fifo, got \"" + a.semantics + "\"");
-  if (a.search == "bfs" || (a.search.empty() && a.reduction != "dpor")) o.search = search_order::bfs;
+  const bool depth_first_only = a.reduction == "dpor" || a.reduction == "sleep";
+  if (a.search == "bfs" || (a.search.empty() && !depth_first_only)) o.search = search_order::bfs;
   else if (a.search == "dfs" || a.search.empty()) o.search = search_order::dfs;
   else throw usage_error("--search: expected bfs or dfs, got \"" + a.search + "\"");
   if (a.reduction == "none") o.reduction = explore_reduction::none;
   else if (a.reduction == "noop") o.reduction = explore_reduction::noop;
   else if (a.reduction == "tick-order") o.reduction = explore_reduction::tick_order;
   else if (a.reduction == "dpor") o.reduction = explore_reduction::dpor;
-  else throw usage_error("--reduction: expected none, noop, tick-order or dpor, got \"" + a.reduction + "\"");
-  if (o.reduction == explore_reduction::dpor) {
-    if (o.search == search_order::bfs) throw usage_error("--reduction dpor is a depth-first search: drop --search bfs");
-    if (a.semantics != "unordered") throw usage_error("--reduction dpor needs --semantics unordered");
-    if (a.timed) throw usage_error("--reduction dpor is untimed (with --timed use --reduction tick-order)");
-    if (a.lossy || a.crashes > 0 || a.duplicates > 0) throw usage_error("--reduction dpor explores deliveries and timers only: no --lossy, --crashes or --duplicates");
-    if (a.symmetry) throw usage_error("--reduction dpor cannot be combined with --symmetry (it keeps no visited set)");
+  else if (a.reduction == "sleep") o.reduction = explore_reduction::sleep;
+  else throw usage_error("--reduction: expected none, noop, tick-order, dpor or sleep, got \"" + a.reduction + "\"");
+  if (depth_first_only) {
+    const std::string r = "--reduction " + a.reduction;
+    if (o.search == search_order::bfs) throw usage_error(r + " is a depth-first search: drop --search bfs");
+    if (a.semantics != "unordered") throw usage_error(r + " needs --semantics unordered");
+    if (a.timed) throw usage_error(r + " is untimed (with --timed use --reduction tick-order)");
+    if (a.lossy || a.crashes > 0 || a.duplicates > 0) throw usage_error(r + " explores deliveries and timers only: no --lossy, --crashes or --duplicates");
+    if (a.symmetry) throw usage_error(r + " cannot be combined with --symmetry");
   }
   if (o.reduction == explore_reduction::tick_order && !a.timed) throw usage_error("--reduction tick-order needs --timed");
   if (a.max_states == 0) throw usage_error("--max-states must be >= 1");
@@ -109,7 +112,7 @@ int run_explore(const explore_args& a) {
   std::cout << "\nproperty=levels==bfs"
             << "\nstates=" << r.states << "\ntransitions=" << r.transitions << "\nquiescent_states=" << r.quiescent_states
             << "\nmax_depth=" << r.max_depth;
-  if (o.reduction == explore_reduction::dpor) std::cout << "\nruns=" << r.runs << "\ndistinct_states=" << r.distinct_states;
+  if (o.reduction == explore_reduction::dpor || o.reduction == explore_reduction::sleep) std::cout << "\ndistinct_states=" << r.distinct_states;
   std::cout << "\nverdict=" << to_string(r.verdict);
   if (r.verdict == explore_verdict::violated) std::cout << "\nviolated=" << r.violated;
   if (r.verdict == explore_verdict::bound) std::cout << "\nbound=" << r.bound_reason;

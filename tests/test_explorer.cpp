@@ -769,3 +769,63 @@ TEST(ExplorerDpor, AgreesWithNoopOnAlgorithm2OnLargerRandomGraphs) {
     EXPECT_EQ(a.quiescent_fingerprints, b.quiescent_fingerprints);
   }
 }
+
+TEST(ExplorerSleep, VisitsEveryStateWithFewerTransitionsAndKeepsEveryProperty) {
+  auto cases = zoo();
+  cases.push_back({"k4", complete_graph(4), {0}});
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const level_assignment_program p(c.g.num_nodes(), c.targets);
+    const auto full = x_t(c.g, p, {.search = search_order::dfs}).run({levels_are_bfs(c.g, c.targets)});
+    const auto red = x_t(c.g, p, {.search = search_order::dfs, .reduction = explore_reduction::sleep}).run({levels_are_bfs(c.g, c.targets)});
+    EXPECT_EQ(full.verdict, red.verdict);
+    EXPECT_EQ(red.distinct_states, full.states);  // sleep sets prune transitions, never states
+    EXPECT_LE(red.transitions, full.transitions);
+    EXPECT_EQ(full.quiescent_fingerprints, red.quiescent_fingerprints);
+    EXPECT_EQ(full.max_messages, red.max_messages);
+    EXPECT_EQ(full.min_messages, red.min_messages);
+    if (std::string(c.name) == "k4") {
+      EXPECT_LT(2 * red.transitions, full.transitions);  // the orders of independent deliveries dominate
+    }
+  }
+  // A wrong independence relation (events at one node commute) loses states, and the check above sees it.
+  {
+    const auto c5 = cycle_graph(5);
+    const std::vector<node_id> t{0};
+    const level_assignment_program p(5, t);
+    explore_options o{.search = search_order::dfs, .reduction = explore_reduction::sleep};
+    o.testing_wrong_independence = true;
+    EXPECT_LT(x_t(c5, p, o).run({}).distinct_states, x_t(c5, p, {.search = search_order::dfs}).run({}).states);
+  }
+  const std::vector<node_id> t0{0};
+  // Every state is visited, so invariants that read the in-flight copies still work: the `>=` mutant breaks
+  // "no link holds two equal copies", and the racy timer program's "sometimes" and "always" verdicts match.
+  using M = alg2_mutant<1>;
+  const auto g4 = cycle_graph(4);
+  const M m(4, t0);
+  auto no_equal_copies = explorer<M>::property::always("no equal copies", [](const global_state<M>& s) {
+    for (std::size_t i = 0; i < s.msgs.size(); ++i)
+      for (std::size_t j = i + 1; j < s.msgs.size(); ++j)
+        if (s.msgs[i] == s.msgs[j]) return false;
+    return true;
+  });
+  no_equal_copies.reads_messages = true;
+  const auto rm = explorer<M>(g4, m, {.search = search_order::dfs, .reduction = explore_reduction::sleep}).run({no_equal_copies});
+  ASSERT_EQ(rm.verdict, explore_verdict::violated);
+  EXPECT_FALSE(no_equal_copies.holds(explorer<M>(g4, m).replay(rm.counterexample)));
+  using D = first_claim<false>;
+  const auto g = random_connected(5, 2, 7);
+  using DS = global_state<D>;
+  const std::vector<explorer<D>::property> props{
+      explorer<D>::property::sometimes("node 4 owns node 0", [](const DS& s) { return s.nodes[0].owner == 4; }),
+      explorer<D>::property::always("no node owns itself before its timer", [](const DS& s) {
+        for (node_id v = 0; v < s.nodes.size(); ++v)
+          if (s.nodes[v].owner == v && !s.nodes[v].fired) return false;
+        return true;
+      })};
+  const auto a = explorer<D>(g, {}, {.search = search_order::dfs}).run(props);
+  const auto b = explorer<D>(g, {}, {.search = search_order::dfs, .reduction = explore_reduction::sleep}).run(props);
+  EXPECT_EQ(a.verdict, b.verdict);
+  EXPECT_EQ(a.states, b.distinct_states);
+  EXPECT_EQ(a.violated, b.violated);
+}

@@ -84,7 +84,11 @@ enum class explore_verdict { holds, violated, bound };
 /// `at_quiescence` properties, the set of quiescent states, termination (an infinite run has an explored
 /// image, which repeats a state on the search path) and the largest and fewest message counts (equivalent
 /// runs send the same messages). `always` and `sometimes` properties are refused.
-enum class explore_reduction { none, noop, tick_order, dpor };
+/// `sleep` (same restrictions): sleep sets alone, with the same table of explored states. Every reachable
+/// state is still visited (so every property is preserved, including `always`, `sometimes` and those that
+/// read the in-flight copies); what is pruned is the re-execution of orders of independent events that a
+/// sibling already covers. It is the baseline against which dpor's persistent sets are measured.
+enum class explore_reduction { none, noop, tick_order, dpor, sleep };
 
 template <class P>
 concept declares_ignored_messages_stay_ignored = requires { requires P::ignored_messages_stay_ignored; };
@@ -98,7 +102,7 @@ concept declares_symmetric = requires(const P& p, node_id v) {
 inline const char* to_string(network_semantics s) { return s == network_semantics::fifo ? "fifo" : "unordered"; }
 inline const char* to_string(search_order s) { return s == search_order::dfs ? "dfs" : "bfs"; }
 inline const char* to_string(explore_reduction r) {
-  return r == explore_reduction::noop ? "noop" : r == explore_reduction::tick_order ? "tick-order" : r == explore_reduction::dpor ? "dpor" : "none";
+  return r == explore_reduction::noop ? "noop" : r == explore_reduction::tick_order ? "tick-order" : r == explore_reduction::dpor ? "dpor" : r == explore_reduction::sleep ? "sleep" : "none";
 }
 inline const char* to_string(explore_verdict v) {
   return v == explore_verdict::holds ? "holds" : v == explore_verdict::violated ? "violated" : "bound";
@@ -137,6 +141,9 @@ struct explore_options {
   /// Reduction dpor, stateful: detect races with the race partners summarised below a cached state
   /// (always true in use; false only lets the tests show that the summaries are needed).
   bool dpor_use_summaries = true;
+  /// Reductions dpor and sleep: a deliberately wrong independence relation (events at one node commute),
+  /// only for the tests that show a broken sleep set is caught. Never set it otherwise.
+  bool testing_wrong_independence = false;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.
@@ -245,13 +252,13 @@ public:
     if (opt_.timed && opt_.delta == 0) throw std::invalid_argument("explorer: timed mode needs delta >= 1");
     if (opt_.reduction == explore_reduction::tick_order && !opt_.timed)
       throw std::invalid_argument("explorer: reduction tick-order needs timed mode (untimed, events of one node can enable events of another at once)");
-    if (opt_.reduction == explore_reduction::dpor) {
-      if (opt_.timed) throw std::invalid_argument("explorer: reduction dpor is untimed (use tick-order in timed mode)");
-      if (opt_.semantics != network_semantics::unordered) throw std::invalid_argument("explorer: reduction dpor needs unordered semantics (a fifo link is one process, not one per copy)");
+    if (opt_.reduction == explore_reduction::dpor || opt_.reduction == explore_reduction::sleep) {
+      if (opt_.timed) throw std::invalid_argument("explorer: reductions dpor and sleep are untimed (use tick-order in timed mode)");
+      if (opt_.semantics != network_semantics::unordered) throw std::invalid_argument("explorer: reductions dpor and sleep need unordered semantics (a fifo link is one process, not one per copy)");
       if (opt_.lossy || opt_.max_crashes > 0 || opt_.max_duplicates > 0)
-        throw std::invalid_argument("explorer: reduction dpor explores deliveries and timers only (no loss, crashes or duplicates)");
-      if (opt_.symmetry) throw std::invalid_argument("explorer: reduction dpor cannot be combined with symmetry reduction (it keeps no visited set)");
-      if (opt_.search != search_order::dfs) throw std::invalid_argument("explorer: reduction dpor is a depth-first search (--search dfs)");
+        throw std::invalid_argument("explorer: reductions dpor and sleep explore deliveries and timers only (no loss, crashes or duplicates)");
+      if (opt_.symmetry) throw std::invalid_argument("explorer: reductions dpor and sleep cannot be combined with symmetry reduction");
+      if (opt_.search != search_order::dfs) throw std::invalid_argument("explorer: reductions dpor and sleep are depth-first searches (--search dfs)");
     }
     if (opt_.reduction == explore_reduction::tick_order && opt_.symmetry)
       throw std::invalid_argument("explorer: reduction tick-order cannot be combined with symmetry reduction (the cursor names a node)");
@@ -442,6 +449,7 @@ public:
 
   /// Explores every reachable state and checks `props`.
   result run(const std::vector<property>& props) const {
+    if (opt_.reduction == explore_reduction::sleep) return run_dpor(props);  // every state: every property
     if (opt_.reduction != explore_reduction::none)
       for (const auto& pr : props)
         if (pr.reads_messages)
@@ -999,8 +1007,9 @@ private:
 
   result run_dpor(const std::vector<property>& props) const {
     const auto t0 = std::chrono::steady_clock::now();
-    constexpr bool stays_ignored = declares_ignored_messages_stay_ignored<P>;
-    const bool caching = opt_.dpor_state_caching;
+    const bool persistent = opt_.reduction == explore_reduction::dpor;  // false: sleep sets alone
+    const bool stays_ignored = persistent && declares_ignored_messages_stay_ignored<P>;
+    const bool caching = opt_.dpor_state_caching || !persistent;
     const std::size_t n = g_->num_nodes();
     result r;
     checker chk(props);
@@ -1038,11 +1047,16 @@ private:
       r.max_depth = std::max<std::uint64_t>(r.max_depth, st.size() - 1);
       if (!caching && seen.insert(f.key, 0).second) ++r.distinct_states;
       stack_bytes += frame_bytes(f);
+      if (const property* bad = chk.check(f.s)) { violation(bad->name); return false; }
       if (f.s.quiescent()) {
         ++r.runs;
         quiescent.insert(f.key.first);
         f.any_run = true;
-        if (const property* bad = chk.check(f.s)) { violation(bad->name); return false; }
+        return true;
+      }
+      if (!persistent) {  // sleep sets alone: every enabled action that does not sleep
+        for (const auto& a : actions(f.s))
+          if (!asleep(f, a)) f.backtrack.push_back(a);
         return true;
       }
       if (opt_.dpor_detect_races) {
@@ -1053,7 +1067,7 @@ private:
       }
       dpor_frame& t = st.back();
       const auto all = actions(t.s);
-      if constexpr (stays_ignored) {
+      if (stays_ignored) {
         for (const auto& a : all) {
           if (a.what != action::kind::deliver) continue;
           std::uint64_t sent = 0;
@@ -1115,7 +1129,7 @@ private:
           break;
         }
         dpor_frame& parent = st.back();
-        if (caching) {
+        if (caching && persistent) {
           auto sum = cache[done.id].summary;
           merge_entries(sum, own_entries(done));
           merge_entries(parent.summary, lift(parent, done, sum));
@@ -1164,7 +1178,7 @@ private:
       // node, or a is a delivery that changes nothing).
       for (const auto* from : {&f.sleep, &f.done})
         for (const auto& b : *from)
-          if (!(b == a) && (b.to != v || !f.useful)) add_once(c.sleep, b);
+          if (!(b == a) && (b.to != v || !f.useful || opt_.testing_wrong_independence)) add_once(c.sleep, b);
       c.last_useful = f.last_useful;
       if (f.useful) c.last_useful[v] = k;
       // The child's processes: the parent's, minus the one executed, plus what the event created.
@@ -1203,11 +1217,13 @@ private:
           }
           const bool covered = std::all_of(e.sleep.begin(), e.sleep.end(), [&](const action& b) { return asleep(c, b); });
           if (covered) {  // explored before with no more pruning than now: reuse its summary and counts
-            auto sum = e.summary;
-            merge_entries(sum, own_entries(c));
-            if (opt_.dpor_detect_races) dpor_detect(st, c, opt_.dpor_use_summaries ? sum : own_entries(c));
             dpor_frame& parent = st.back();
-            merge_entries(parent.summary, lift(parent, c, sum));
+            if (persistent) {
+              auto sum = e.summary;
+              merge_entries(sum, own_entries(c));
+              if (opt_.dpor_detect_races) dpor_detect(st, c, opt_.dpor_use_summaries ? sum : own_entries(c));
+              merge_entries(parent.summary, lift(parent, c, sum));
+            }
             fold(parent, e.any_run, e.most, e.fewest);
             continue;
           }
@@ -1229,6 +1245,8 @@ private:
     }
     r.quiescent_fingerprints.assign(quiescent.begin(), quiescent.end());
     r.quiescent_states = quiescent.size();
+    if (!bounded)
+      if (const property* unmet = chk.unmet_sometimes()) { r.verdict = explore_verdict::violated; r.violated = unmet->name; }
     if (bounded) {
       r.verdict = explore_verdict::bound;
       r.max_messages.reset();
