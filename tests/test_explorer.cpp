@@ -92,6 +92,17 @@ struct zoo_case {
   std::vector<node_id> targets;
 };
 
+/// The 3×3 grid, nodes numbered row by row.
+graph grid3x3() {
+  edges e;
+  for (node_id y = 0; y < 3; ++y)
+    for (node_id x = 0; x < 3; ++x) {
+      if (x + 1 < 3) e.emplace_back(y * 3 + x, y * 3 + x + 1);
+      if (y + 1 < 3) e.emplace_back(y * 3 + x, (y + 1) * 3 + x);
+    }
+  return graph::from_edges(9, e);
+}
+
 std::vector<zoo_case> zoo() {
   std::vector<zoo_case> z;
   z.push_back({"path4", path_graph(4), {0}});
@@ -488,13 +499,7 @@ TEST(ExplorerReduction, NoopStillCatchesTheLevelMutantsAndRefusesWhatItCannotPre
 }
 
 TEST(ExplorerReduction, ProvesAlgorithm2OnTheThreeByThreeGrid) {
-  edges e;
-  for (node_id y = 0; y < 3; ++y)
-    for (node_id x = 0; x < 3; ++x) {
-      if (x + 1 < 3) e.emplace_back(y * 3 + x, y * 3 + x + 1);
-      if (y + 1 < 3) e.emplace_back(y * 3 + x, (y + 1) * 3 + x);
-    }
-  const auto g = graph::from_edges(9, e);
+  const auto g = grid3x3();
   const std::vector<node_id> t{0};
   const level_assignment_program p(9, t);
   const auto r = x_t(g, p, {.reduction = explore_reduction::noop}).run({levels_are_bfs(g, t)});
@@ -728,13 +733,7 @@ TEST(ExplorerDpor, ABrokenDporIsCaught) {
 }
 
 TEST(ExplorerDpor, PinnedOnTheGridAndRefusesWhatItCannotPreserve) {
-  edges e;
-  for (node_id y = 0; y < 3; ++y)
-    for (node_id x = 0; x < 3; ++x) {
-      if (x + 1 < 3) e.emplace_back(y * 3 + x, y * 3 + x + 1);
-      if (y + 1 < 3) e.emplace_back(y * 3 + x, (y + 1) * 3 + x);
-    }
-  const auto g = graph::from_edges(9, e);
+  const auto g = grid3x3();
   const std::vector<node_id> t{0};
   const level_assignment_program p(9, t);
   const explore_options o{.search = search_order::dfs, .reduction = explore_reduction::dpor};

@@ -1134,7 +1134,8 @@ private:
           merge_entries(sum, own_entries(done));
           merge_entries(parent.summary, lift(parent, done, sum));
         }
-        fold(parent, done.any_run, done.most, done.fewest);
+        if (caching) fold(parent, cache[done.id].any_run, cache[done.id].most, cache[done.id].fewest);  // every run found from it
+        else fold(parent, done.any_run, done.most, done.fewest);
         continue;
       }
       if (out_of_budget(r, seen.bytes() + cache.size() * sizeof(dpor_cached) + cache_bytes + quiescent.size() * 16 + stack_bytes, st.size(), t0)) {
