@@ -40,6 +40,7 @@
 #include <stdexcept>   // std::logic_error
 #include <deque>       // std::deque
 #include <functional>  // std::function
+#include <iterator>    // std::back_inserter
 #include <optional>    // std::optional
 #include <span>        // std::span
 #include <string>      // std::string
@@ -809,7 +810,7 @@ private:
   /// Symbols of a summary: node w (bit w: "the last event on the path that changed w") and process q
   /// (bit n + q: "the event that created the q-th process of the state").
   using dpor_bits = std::array<std::uint64_t, 4>;
-  static constexpr std::size_t dpor_max_symbols = 256;
+  static constexpr std::size_t dpor_max_symbols = 255;  // symbols and counts fit one byte each
   /// One possible race partner below a cached state: a process p at node v, pending in some state of the
   /// explored subtree in which no event had yet changed v. Either p is a process of the cached state itself
   /// (`self`), or `past` says which events of the path before the cached state happen before p's creator.
@@ -840,12 +841,56 @@ private:
     std::uint64_t sent = 0;                 ///< messages it sent
     std::vector<std::uint64_t> hb;          ///< bitset: the earlier events that happen before it
   };
+  /// A state of the table. `blob` packs, one byte each: the sleep set it was explored with (the
+  /// intersection, if explored again) as positions in the state's canonical process list, then its
+  /// summary without the entries of its own processes (one per process, rebuilt on use) as
+  /// (node, symbol count, symbols...). About 200 bytes a state in all, table included.
   struct dpor_cached {
-    std::vector<action> sleep;  ///< the sleep set it was explored with (intersection, if explored again)
-    std::vector<dpor_entry> summary;  ///< without the entries of the state's own processes (one per process, rebuilt on use)
+    std::vector<std::uint8_t> blob;
     std::uint64_t most = 0, fewest = 0;
     bool any_run = false, on_path = true;
   };
+  /// The sleep set of f as sorted positions in f's process list (a sleeping action is always enabled).
+  std::vector<std::uint8_t> sleep_positions(const dpor_frame& f) const {
+    std::vector<std::uint8_t> out;
+    for (const auto& b : f.sleep) {
+      std::size_t q = 0;
+      while (q < f.pending.size() && !(pending_action(f.pending[q]) == b)) ++q;
+      if (q == f.pending.size()) throw std::logic_error("explorer: a sleeping action is not enabled");
+      out.push_back(std::uint8_t(q));
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  static std::vector<std::uint8_t> pack(const std::vector<std::uint8_t>& sleep, const std::vector<dpor_entry>& sum) {
+    std::vector<std::uint8_t> b;
+    b.reserve(1 + sleep.size() + sum.size() * 4);
+    b.push_back(std::uint8_t(sleep.size()));
+    for (const std::uint8_t q : sleep) b.push_back(q);
+    for (const auto& e : sum) {
+      b.push_back(std::uint8_t(e.v));
+      const std::size_t at = b.size();
+      b.push_back(0);
+      for (std::size_t i = 0; i < dpor_max_symbols; ++i)
+        if (sym(e.past, i)) { b.push_back(std::uint8_t(i)); ++b[at]; }
+    }
+    b.shrink_to_fit();
+    return b;
+  }
+  static void unpack(const std::vector<std::uint8_t>& b, std::vector<std::uint8_t>* sleep, std::vector<dpor_entry>* sum) {
+    const std::size_t ns = b.at(0);
+    if (sleep) sleep->assign(b.begin() + 1, b.begin() + 1 + std::ptrdiff_t(ns));
+    if (!sum) return;
+    sum->clear();
+    for (std::size_t i = 1 + ns; i < b.size();) {
+      dpor_entry e{node_id(b[i]), -1, dpor_bits{}};
+      const std::size_t k = b[i + 1];
+      for (std::size_t j = 0; j < k; ++j) set_sym(e.past, b[i + 2 + j]);
+      sum->push_back(e);
+      i += 2 + k;
+    }
+  }
 
   static bool bit(const std::vector<std::uint64_t>& b, std::int64_t i) {
     const auto w = std::size_t(i) / 64;
@@ -1096,7 +1141,7 @@ private:
       for (const auto& tm : root.s.timers) root.pending.push_back({no_node, tm.node, {}, tm.timer, true, -1, 0});
       make_processes(root);
       root.key = fingerprint(root.s);
-      if (caching) { seen.insert(root.key, 0); cache.push_back({}); r.distinct_states = 1; }
+      if (caching) { seen.insert(root.key, 0); cache.push_back({pack({}, {}), 0, 0, false, true}); r.distinct_states = 1; }
       st.push_back(std::move(root));
     }
     const std::uint64_t start_sent = initial_messages();
@@ -1114,15 +1159,19 @@ private:
         if (done.any_run && done.s.quiescent()) done.most = done.fewest = 0;
         if (caching) {
           dpor_cached& c = cache[done.id];
-          cache_bytes -= std::min(cache_bytes, c.summary.capacity() * sizeof(dpor_entry) + c.sleep.capacity() * sizeof(action));
-          merge_entries(c.summary, std::vector<dpor_entry>(done.summary));
+          cache_bytes -= std::min(cache_bytes, c.blob.capacity());
+          std::vector<std::uint8_t> slept;
+          std::vector<dpor_entry> sum;
+          unpack(c.blob, &slept, &sum);
+          merge_entries(sum, std::vector<dpor_entry>(done.summary));
+          c.blob = pack(slept, sum);
           if (done.any_run) {
             c.most = c.any_run ? std::max(c.most, done.most) : done.most;
             c.fewest = c.any_run ? std::min(c.fewest, done.fewest) : done.fewest;
             c.any_run = true;
           }
           c.on_path = false;
-          cache_bytes += c.summary.capacity() * sizeof(dpor_entry) + c.sleep.capacity() * sizeof(action);
+          cache_bytes += c.blob.capacity();
         }
         if (st.empty()) {
           if (done.any_run) { r.max_messages = start_sent + done.most; r.min_messages = start_sent + done.fewest; }
@@ -1130,7 +1179,8 @@ private:
         }
         dpor_frame& parent = st.back();
         if (caching && persistent) {
-          auto sum = cache[done.id].summary;
+          std::vector<dpor_entry> sum;
+          unpack(cache[done.id].blob, nullptr, &sum);
           merge_entries(sum, own_entries(done));
           merge_entries(parent.summary, lift(parent, done, sum));
         }
@@ -1205,8 +1255,8 @@ private:
         const auto [id, fresh] = seen.insert(c.key, cache.size());
         c.id = id;
         if (fresh) {
-          cache.push_back({c.sleep, {}, 0, 0, false, true});
-          cache_bytes += c.sleep.capacity() * sizeof(action);
+          cache.push_back({pack(sleep_positions(c), {}), 0, 0, false, true});
+          cache_bytes += cache.back().blob.capacity();
           ++r.distinct_states;
         } else {
           dpor_cached& e = cache[id];
@@ -1216,11 +1266,14 @@ private:
             finish(r, t0);
             return r;
           }
-          const bool covered = std::all_of(e.sleep.begin(), e.sleep.end(), [&](const action& b) { return asleep(c, b); });
+          std::vector<std::uint8_t> slept, now = sleep_positions(c);
+          std::vector<dpor_entry> esum;
+          unpack(e.blob, &slept, &esum);
+          const bool covered = std::includes(now.begin(), now.end(), slept.begin(), slept.end());
           if (covered) {  // explored before with no more pruning than now: reuse its summary and counts
             dpor_frame& parent = st.back();
             if (persistent) {
-              auto sum = e.summary;
+              auto sum = esum;
               merge_entries(sum, own_entries(c));
               if (opt_.dpor_detect_races) dpor_detect(st, c, opt_.dpor_use_summaries ? sum : own_entries(c));
               merge_entries(parent.summary, lift(parent, c, sum));
@@ -1229,7 +1282,11 @@ private:
             continue;
           }
           // Explored before, but what slept then may not sleep now: explore it again with the smaller set.
-          std::erase_if(e.sleep, [&](const action& b) { return !asleep(c, b); });
+          std::vector<std::uint8_t> both;
+          std::set_intersection(slept.begin(), slept.end(), now.begin(), now.end(), std::back_inserter(both));
+          cache_bytes -= std::min(cache_bytes, e.blob.capacity());
+          e.blob = pack(both, esum);
+          cache_bytes += e.blob.capacity();
           e.on_path = true;
         }
       } else {
