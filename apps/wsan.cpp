@@ -106,8 +106,7 @@ world deploy_world(const deploy_args& a, std::size_t* attempts_out) {
     rng r(rng::derive(a.seed, 3));
     std::vector<point> centres;
     for (std::size_t tries = 0; centres.size() < a.holes && tries < 100000; ++tries) {
-      const double cy = r.uniform(hr + a.rc, a.height - hr - a.rc);  // y first (GCC's order of the once-unsequenced arguments), fixed for every compiler
-      const point c(r.uniform(hr + a.rc, a.width - hr - a.rc), cy);
+      const point c = uniform_point(r, hr + a.rc, a.width - hr - a.rc, hr + a.rc, a.height - hr - a.rc);
       bool far = true;
       for (const auto& d : centres) far = far && distance(c, d) >= 2 * hr + 2 * a.rc;
       if (far) centres.push_back(c);

@@ -5,6 +5,7 @@
 #include <queue>
 #include <tuple>
 
+#include "wsan/deployment.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/rounds.hpp"
 
@@ -322,7 +323,7 @@ TEST(EventSimulator, MatchesAnIndependentReferenceOfItsSemantics) {
     SCOPED_TRACE("seed=" + std::to_string(seed));
     rng r(seed);
     std::vector<point> pts;
-    for (int i = 0; i < 60; ++i) { const double y_ = r.uniform(0, 6); pts.emplace_back(r.uniform(0, 6), y_); }
+    for (int i = 0; i < 60; ++i) pts.push_back(uniform_point(r, 0, 6, 0, 6));
     const auto g = unit_disk_graph(pts, 1.6);
     flood_program p;
     for (const async_options o : {async_options{delay_model::exponential(1), 0, seed}, async_options{delay_model::fixed(1), 0.2, seed},

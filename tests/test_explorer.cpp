@@ -67,7 +67,7 @@ struct alg2_mutant {
     if (m.l == unreached) return;
     if constexpr (Variant == 0) {  // forgets to rebroadcast
       if (s.l > m.l + 1) s.l = m.l + 1;
-    } else if constexpr (Variant == 1) {  // `>=` for `>`, and a ping back: never quiesces on a cycle
+    } else if constexpr (Variant == 1) {  // `>=` for `>`: re-broadcasts a level it already holds (it still ends)
       if (s.l >= m.l + 1) { s.l = m.l + 1; ctx.broadcast({s.l}); }
     } else {  // keeps the first level it hears (no improvement)
       if (s.l == unreached) { s.l = m.l + 1; ctx.broadcast({s.l}); }
@@ -113,6 +113,14 @@ std::vector<zoo_case> zoo() {
   z.push_back({"paw", graph::from_edges(4, edges{{0, 1}, {1, 2}, {2, 0}, {2, 3}}), {0}});
   z.push_back({"paw_tail_target", graph::from_edges(4, edges{{0, 1}, {1, 2}, {2, 0}, {2, 3}}), {3}});
   z.push_back({"disconnected", graph::from_edges(4, edges{{0, 1}, {2, 3}}), {0}});
+  return z;
+}
+
+/// The zoo with K4 and a 6-cycle with two targets: for the reductions' equivalence tests.
+std::vector<zoo_case> larger_zoo() {
+  auto z = zoo();
+  z.push_back({"k4", complete_graph(4), {0}});
+  z.push_back({"cycle6_two_targets", cycle_graph(6), {0, 2}});
   return z;
 }
 
@@ -434,9 +442,7 @@ TEST(ExplorerTimed, Algorithm2HoldsAndCountsArePinned) {
 }
 
 TEST(ExplorerReduction, NoopKeepsQuiescentStatesVerdictsAndMessageCounts) {
-  auto cases = zoo();
-  cases.push_back({"k4", complete_graph(4), {0}});
-  cases.push_back({"cycle6_two_targets", cycle_graph(6), {0, 2}});
+  const auto cases = larger_zoo();
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
     const level_assignment_program p(c.g.num_nodes(), c.targets);
@@ -674,14 +680,12 @@ void expect_dpor_agrees(const graph& g, const P& p, const std::vector<typename e
 }  // namespace
 
 TEST(ExplorerDpor, KeepsVerdictsQuiescentStatesAndExactMessageCountsOfAlgorithm2AndItsMutants) {
-  auto cases = zoo();
-  cases.push_back({"k4", complete_graph(4), {0}});
-  cases.push_back({"cycle6_two_targets", cycle_graph(6), {0, 2}});
+  const auto cases = larger_zoo();
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
     expect_dpor_agrees(c.g, level_assignment_program(c.g.num_nodes(), c.targets), {levels_are_bfs(c.g, c.targets)});
     // The mutants: forgets to rebroadcast, keeps the first level heard (declared), and the undeclared
-    // `>=` mutant whose pings never stop on a cycle (a termination violation).
+    // `>=` mutant, which wastes messages (so the exact counts differ from Algorithm 2's).
     using M0 = declared_mutant<0>;
     using M2 = declared_mutant<2>;
     using M1 = alg2_mutant<1>;
@@ -689,6 +693,40 @@ TEST(ExplorerDpor, KeepsVerdictsQuiescentStatesAndExactMessageCountsOfAlgorithm2
     expect_dpor_agrees(c.g, M2(c.g.num_nodes(), c.targets), {levels_prop<M2>(c.g, c.targets)});
     expect_dpor_agrees(c.g, M1(c.g.num_nodes(), c.targets), {levels_prop<M1>(c.g, c.targets)});
   }
+}
+
+namespace {
+/// A token that bounces between two neighbours for ever: the state repeats every two deliveries.
+struct ping_pong {
+  struct state {
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state&) { return 0; }
+  };
+  using message = level_message;
+  state initial_state(node_id) const { return {}; }
+  void on_start(state&, context<message>& ctx) const {
+    if (ctx.self() == 0) ctx.send(1, {0});
+  }
+  void on_message(state&, node_id from, const message& m, context<message>& ctx) const { ctx.send(from, m); }
+  void on_timer(state&, timer_id, context<message>&) const {}
+};
+}  // namespace
+
+TEST(ExplorerDpor, FindsARunThatNeverEnds) {
+  const auto g = path_graph(3);
+  for (auto red : {explore_reduction::none, explore_reduction::dpor, explore_reduction::sleep})
+    for (bool caching : {true, false}) {
+      SCOPED_TRACE(std::string(to_string(red)) + (caching ? " stateful" : " stateless"));
+      explore_options o{.search = search_order::dfs, .reduction = red};
+      o.dpor_state_caching = caching;
+      const explorer<ping_pong> x(g, {}, o);
+      const auto r = x.run({});
+      EXPECT_EQ(r.verdict, explore_verdict::violated);
+      EXPECT_EQ(r.violated, "termination");
+      EXPECT_FALSE(r.termination_checked);
+      EXPECT_FALSE(r.counterexample.empty());
+      EXPECT_FALSE(x.replay(r.counterexample).quiescent());
+    }
 }
 
 TEST(ExplorerDpor, KeepsEveryQuiescentStateOfARacyTimerProgramOnRandomGraphs) {

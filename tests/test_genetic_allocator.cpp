@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "wsan/deployment.hpp"
 #include "wsan/random.hpp"
 #include "wsan/task_allocation.hpp"
 #include "wsan_baselines/genetic_allocator.hpp"
@@ -19,8 +20,8 @@ struct inst {
 inst random_instance(std::size_t N, std::size_t M, std::uint64_t seed) {
   rng r(seed);
   std::vector<point> ugv, task;
-  for (std::size_t i = 0; i < N; ++i) { const double y_ = r.uniform(0, 100); ugv.emplace_back(r.uniform(0, 100), y_); }
-  for (std::size_t j = 0; j < M; ++j) { const double y_ = r.uniform(0, 100); task.emplace_back(r.uniform(0, 100), y_); }
+  for (std::size_t i = 0; i < N; ++i) ugv.push_back(uniform_point(r, 0, 100, 0, 100));
+  for (std::size_t j = 0; j < M; ++j) task.push_back(uniform_point(r, 0, 100, 0, 100));
   inst in;
   in.start.assign(N, std::vector<double>(M));
   in.between.assign(M, std::vector<double>(M));

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "wsan/exact/glpk_allocation.hpp"
+#include "wsan/deployment.hpp"
 #include "wsan/random.hpp"
 #include "wsan/task_allocation.hpp"
 
@@ -78,8 +79,8 @@ TEST(SequentialService, SubsetDynamicProgrammingMatchesBruteForce) {
   for (int trial = 0; trial < 40; ++trial) {
     const std::size_t n = 1 + r.below(3), m = 1 + r.below(5);
     std::vector<point> starts, sites;
-    for (std::size_t i = 0; i < n; ++i) { const double y_ = r.uniform(0, 100); starts.emplace_back(r.uniform(0, 100), y_); }
-    for (std::size_t j = 0; j < m; ++j) { const double y_ = r.uniform(0, 100); sites.emplace_back(r.uniform(0, 100), y_); }
+    for (std::size_t i = 0; i < n; ++i) starts.push_back(uniform_point(r, 0, 100, 0, 100));
+    for (std::size_t j = 0; j < m; ++j) sites.push_back(uniform_point(r, 0, 100, 0, 100));
     std::vector<std::vector<double>> start(n, std::vector<double>(m)), between(m, std::vector<double>(m));
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < m; ++j) start[i][j] = (starts[i] - sites[j]).norm();

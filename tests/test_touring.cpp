@@ -83,7 +83,7 @@ TEST(Algorithm9, ExactTourMatchesBruteForceOnRandomInstances) {
     tour_instance in;
     in.start = {r.uniform(0, 100), r.uniform(0, 100)};
     in.start_heading = r.uniform(-3, 3);
-    for (std::size_t i = 0; i < n; ++i) { const double y_ = r.uniform(0, 100); in.sites.emplace_back(r.uniform(0, 100), y_); }
+    for (std::size_t i = 0; i < n; ++i) in.sites.push_back(uniform_point(r, 0, 100, 0, 100));
     in.start_hops.assign(n, 1);
     in.hops.assign(n, std::vector<level>(n, 1));
     const tour_weights w{r.uniform(0, 1), r.uniform(0, 1)};

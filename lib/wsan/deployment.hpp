@@ -98,6 +98,14 @@ inline double spacing_for(layout l, std::size_t n, double w, double h) {
   return l == layout::triangular ? std::sqrt(2 * a / std::sqrt(3.0)) : std::sqrt(a);
 }
 
+/// A point uniform in [x0,x1)×[y0,y1). The y coordinate is drawn first: the two draws were once passed as
+/// unsequenced arguments, GCC evaluated them right to left, and that order is kept for every compiler so
+/// that seeds give the networks they always gave.
+inline point uniform_point(rng& r, double x0, double x1, double y0, double y1) {
+  const double y = r.uniform(y0, y1);
+  return point(r.uniform(x0, x1), y);
+}
+
 /// n points, each new one uniform within distance `step` (<= rc) of a uniformly chosen earlier one and
 /// kept inside [0,W)×[0,H): the unit-disk graph with radius rc >= step is connected by construction.
 inline std::vector<point> deploy_connected(std::size_t n, double w, double h, double step, std::uint64_t seed) {
@@ -106,10 +114,7 @@ inline std::vector<point> deploy_connected(std::size_t n, double w, double h, do
   rng r(seed);
   std::vector<point> pts;
   if (n == 0) return pts;
-  {  // y first: the order GCC gave the once-unsequenced arguments; fixed now for every compiler
-    const double y = r.uniform(0, h);
-    pts.emplace_back(r.uniform(0, w), y);
-  }
+  pts.push_back(uniform_point(r, 0, w, 0, h));
   while (pts.size() < n) {
     const point& base = pts[r.below(pts.size())];
     const double ang = r.uniform(0, 2 * 3.14159265358979323846), rad = step * std::sqrt(r.uniform01());
@@ -167,8 +172,7 @@ inline std::vector<convex_polygon> deploy_obstacles(rectangle field, std::size_t
   if (count > 0 && !(field.width() > 2 * m && field.height() > 2 * m))
     throw std::invalid_argument("obstacles of size " + std::to_string(size) + " do not fit in the field");
   for (std::size_t tries = 0; centres.size() < count && tries < 100000; ++tries) {
-    const double cy = r.uniform(field.y0 + m, field.y1 - m);  // draws in a fixed order (not as unsequenced arguments)
-    const point c(r.uniform(field.x0 + m, field.x1 - m), cy);
+    const point c = uniform_point(r, field.x0 + m, field.x1 - m, field.y0 + m, field.y1 - m);
     bool far = true;
     for (const auto& d : centres) far = far && distance(c, d) >= 2 * size + gap;
     if (far) centres.push_back(c);

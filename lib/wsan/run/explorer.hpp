@@ -75,9 +75,9 @@ enum class explore_verdict { holds, violated, bound };
 /// conjunction of per-node predicates: each node passes through the same local states) and for message
 /// counts; `sometimes` properties and other `always` properties are refused. Every order of the events of
 /// one node in one tick, and every choice of delay, is still explored.
-/// `dpor` (untimed, unordered, no faults): dynamic partial-order reduction, a stateless depth-first search
-/// in the manner of Flanagan and Godefroid (POPL 2005), with each in-flight copy and pending timer as one
-/// "process". Two events are dependent when they happen at the same node and the earlier one changes
+/// `dpor` (untimed, unordered, no faults): dynamic partial-order reduction, a depth-first search in the
+/// manner of Flanagan and Godefroid (POPL 2005) with sleep sets and a table of explored states (each with
+/// a summary of the races below it), with each in-flight copy and pending timer as one "process". Two events are dependent when they happen at the same node and the earlier one changes
 /// something there; deliveries to different nodes commute. For programs that declare
 /// `ignored_messages_stay_ignored`, a delivery that changes nothing is independent of every later event
 /// (it stays ignored), and is taken alone, as under `noop`. The search explores a persistent set in every
@@ -225,8 +225,8 @@ struct explore_result {
   std::uint64_t states = 0, transitions = 0, quiescent_states = 0, max_depth = 0;
   double seconds = 0;
   bool termination_checked = false;  ///< true when the search proved there is no cycle (DFS, no bound)
-  /// Reduction dpor: complete runs explored (one or more per Mazurkiewicz trace), and distinct states
-  /// among the visited ones (the search itself keeps no visited set; this count is for comparison).
+  /// Reductions dpor and sleep: quiescent states entered (stateless dpor: one or more per Mazurkiewicz
+  /// trace of complete runs), and distinct states among the states entered (`states` counts re-entries).
   std::uint64_t runs = 0, distinct_states = 0;
   /// DFS without bound: the most and fewest messages (broadcasts + sends) over all complete runs.
   std::optional<std::uint64_t> max_messages, min_messages;
@@ -844,7 +844,7 @@ private:
   /// A state of the table. `blob` packs, one byte each: the sleep set it was explored with (the
   /// intersection, if explored again) as positions in the state's canonical process list, then its
   /// summary without the entries of its own processes (one per process, rebuilt on use) as
-  /// (node, symbol count, symbols...). About 200 bytes a state in all, table included.
+  /// (node, symbol count, symbols...). About 140 bytes a state in all, table included (measured).
   struct dpor_cached {
     std::vector<std::uint8_t> blob;
     std::uint64_t most = 0, fewest = 0;
@@ -872,8 +872,7 @@ private:
       b.push_back(std::uint8_t(e.v));
       const std::size_t at = b.size();
       b.push_back(0);
-      for (std::size_t i = 0; i < dpor_max_symbols; ++i)
-        if (sym(e.past, i)) { b.push_back(std::uint8_t(i)); ++b[at]; }
+      any_sym(e.past, [&](std::size_t i) { b.push_back(std::uint8_t(i)); ++b[at]; return false; });
     }
     b.shrink_to_fit();
     return b;
@@ -902,6 +901,14 @@ private:
     b[w] |= std::uint64_t{1} << (std::size_t(i) % 64);
   }
   static bool sym(const dpor_bits& b, std::size_t i) { return (b[i / 64] >> (i % 64)) & 1; }
+  /// Calls f(s) for every symbol s set in b, in increasing order; stops early when f returns true.
+  template <class F>
+  static bool any_sym(const dpor_bits& b, F&& f) {
+    for (std::size_t w = 0; w < b.size(); ++w)
+      for (std::uint64_t x = b[w]; x; x &= x - 1)
+        if (f(w * 64 + std::size_t(std::countr_zero(x)))) return true;
+    return false;
+  }
   static void set_sym(dpor_bits& b, std::size_t i) { b[i / 64] |= std::uint64_t{1} << (i % 64); }
   static void or_syms(dpor_bits& a, const dpor_bits& b) {
     for (std::size_t w = 0; w < a.size(); ++w) a[w] |= b[w];
@@ -935,13 +942,7 @@ private:
   /// processes and last-changed events the symbols name.)
   bool past_contains(const std::vector<dpor_frame>& st, const dpor_frame& top, const dpor_bits& b, std::int64_t i) const {
     const std::size_t n = top.last_useful.size();
-    for (std::size_t w = 0; w < b.size(); ++w)
-      for (std::uint64_t x = b[w]; x; x &= x - 1) {
-        const std::size_t s = w * 64 + std::size_t(std::countr_zero(x));
-        const std::int64_t e = s < n ? top.last_useful[s] : top.pending[s - n].creator;
-        if (in_past(st, e, i)) return true;
-      }
-    return false;
+    return any_sym(b, [&](std::size_t s) { return in_past(st, s < n ? top.last_useful[s] : top.pending[s - n].creator, i); });
   }
 
   /// A race of path event i (the last event that changed a node) with a later process p: the search must
@@ -1012,18 +1013,17 @@ private:
         if (parent_index[std::size_t(e.self)] >= 0) continue;  // a process of the parent: one of its own entries
         x.past = event;
       } else {
-        for (std::size_t w = 0; w < e.past.size(); ++w)
-          for (std::uint64_t b = e.past[w]; b; b &= b - 1) {
-            const std::size_t s = w * 64 + std::size_t(std::countr_zero(b));
-            if (s < n) {
-              if (parent.useful && s == parent.node) or_syms(x.past, event);
-              else set_sym(x.past, s);
-            } else if (parent_index[s - n] >= 0) {
-              set_sym(x.past, n + std::size_t(parent_index[s - n]));
-            } else {
-              or_syms(x.past, event);
-            }
+        any_sym(e.past, [&](std::size_t s) {
+          if (s < n) {
+            if (parent.useful && s == parent.node) or_syms(x.past, event);
+            else set_sym(x.past, s);
+          } else if (parent_index[s - n] >= 0) {
+            set_sym(x.past, n + std::size_t(parent_index[s - n]));
+          } else {
+            or_syms(x.past, event);
           }
+          return false;
+        });
       }
       out.push_back(x);
     }
@@ -1156,14 +1156,13 @@ private:
         stack_bytes -= std::min(stack_bytes, frame_bytes(f));
         dpor_frame done = std::move(st.back());
         st.pop_back();
-        if (done.any_run && done.s.quiescent()) done.most = done.fewest = 0;
         if (caching) {
           dpor_cached& c = cache[done.id];
           cache_bytes -= std::min(cache_bytes, c.blob.capacity());
           std::vector<std::uint8_t> slept;
           std::vector<dpor_entry> sum;
           unpack(c.blob, &slept, &sum);
-          merge_entries(sum, std::vector<dpor_entry>(done.summary));
+          merge_entries(sum, std::move(done.summary));
           c.blob = pack(slept, sum);
           if (done.any_run) {
             c.most = c.any_run ? std::max(c.most, done.most) : done.most;
@@ -1198,13 +1197,9 @@ private:
       const std::int64_t k = std::int64_t(st.size()) - 1;
       // The process it executes (for equal copies, the earliest-created one: fewer happens-before facts,
       // so at most extra backtracking), and what it changes.
-      const bool timer = a.what == action::kind::fire;
       std::size_t which = f.pending.size();
-      for (std::size_t q = 0; q < f.pending.size(); ++q) {
-        const auto& p = f.pending[q];
-        if (p.is_timer != timer || p.to != a.to || (timer ? p.timer != a.timer : (p.from != a.from || !(p.msg == a.msg)))) continue;
-        if (which == f.pending.size() || p.creator < f.pending[which].creator) which = q;
-      }
+      for (std::size_t q = 0; q < f.pending.size(); ++q)
+        if (pending_action(f.pending[q]) == a && (which == f.pending.size() || f.pending[q].creator < f.pending[which].creator)) which = q;
       if (which == f.pending.size()) throw std::logic_error("explorer: dpor action without a process");
       dpor_frame c;
       std::uint64_t sent = 0;
@@ -1251,8 +1246,18 @@ private:
           c.pending.push_back({no_node, v, {}, tm.timer, true, k, 0});
       make_processes(c);
       c.key = fingerprint(c.s);
+      std::uint64_t id = 0;
+      bool fresh = true;
+      if (caching) std::tie(id, fresh) = seen.insert(c.key, cache.size());
+      const bool repeats = caching ? !fresh && cache[id].on_path
+                                   : std::any_of(st.begin(), st.end(), [&](const dpor_frame& x) { return x.key == c.key; });
+      if (repeats) {  // a state repeats on the path: a run that never ends
+        violation("termination");
+        r.counterexample.push_back(a);
+        finish(r, t0);
+        return r;
+      }
       if (caching) {
-        const auto [id, fresh] = seen.insert(c.key, cache.size());
         c.id = id;
         if (fresh) {
           cache.push_back({pack(sleep_positions(c), {}), 0, 0, false, true});
@@ -1260,12 +1265,6 @@ private:
           ++r.distinct_states;
         } else {
           dpor_cached& e = cache[id];
-          if (e.on_path) {  // a state repeats on the path: a run that never ends
-            violation("termination");
-            r.counterexample.push_back(a);
-            finish(r, t0);
-            return r;
-          }
           std::vector<std::uint8_t> slept, now = sleep_positions(c);
           std::vector<dpor_entry> esum;
           unpack(e.blob, &slept, &esum);
@@ -1273,10 +1272,9 @@ private:
           if (covered) {  // explored before with no more pruning than now: reuse its summary and counts
             dpor_frame& parent = st.back();
             if (persistent) {
-              auto sum = esum;
-              merge_entries(sum, own_entries(c));
-              if (opt_.dpor_detect_races) dpor_detect(st, c, opt_.dpor_use_summaries ? sum : own_entries(c));
-              merge_entries(parent.summary, lift(parent, c, sum));
+              merge_entries(esum, own_entries(c));
+              if (opt_.dpor_detect_races) dpor_detect(st, c, opt_.dpor_use_summaries ? esum : own_entries(c));
+              merge_entries(parent.summary, lift(parent, c, esum));
             }
             fold(parent, e.any_run, e.most, e.fewest);
             continue;
@@ -1289,14 +1287,6 @@ private:
           cache_bytes += e.blob.capacity();
           e.on_path = true;
         }
-      } else {
-        for (std::int64_t j = 0; j <= k; ++j)
-          if (st[std::size_t(j)].key == c.key) {  // a state repeats on the path: a run that never ends
-            violation("termination");
-            r.counterexample.push_back(a);
-            finish(r, t0);
-            return r;
-          }
       }
       st.push_back(std::move(c));
       if (!enter()) { finish(r, t0); return r; }
