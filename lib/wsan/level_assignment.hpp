@@ -199,6 +199,8 @@ public:
   static constexpr bool ignored_messages_stay_ignored = true;
   /// For the explorer's symmetry reduction: a node's behaviour depends only on whether it is a target.
   static constexpr bool symmetric_under_automorphisms = true;
+  /// Levels and level messages name no node, so renaming nodes leaves them unchanged.
+  static constexpr bool values_hold_no_node_ids = true;
   std::uint64_t node_class(node_id v) const { return is_target_.at(v); }
 
   /// `targets`: the level-0 nodes of a graph with n nodes.

@@ -72,6 +72,9 @@ public:
     opt_.delay.validate();
     if (!(opt_.loss >= 0 && opt_.loss < 1)) throw std::invalid_argument("loss probability must be in [0, 1)");
   }
+  /// The simulator keeps references to the graph and the program: temporaries would dangle.
+  event_simulator(const graph&&, const P&, const async_options&, Obs&) = delete;
+  event_simulator(const graph&, const P&&, const async_options&, Obs&) = delete;
 
   /// Node v runs on_start at time t (>= 0) instead of 0. Call before the first step.
   void set_start_time(node_id v, double t) {

@@ -37,6 +37,7 @@
 #include <cmath>       // std::ceil
 #include <cstddef>     // std::ptrdiff_t
 #include <cstdint>     // std::uint64_t, std::uint32_t
+#include <cstdlib>     // std::getenv
 #include <stdexcept>   // std::logic_error
 #include <deque>       // std::deque
 #include <functional>  // std::function
@@ -44,6 +45,7 @@
 #include <optional>    // std::optional
 #include <span>        // std::span
 #include <string>      // std::string
+#include <string_view>  // std::string_view
 #include <unordered_set>  // std::unordered_set
 #include <utility>     // std::pair, std::move
 #include <vector>      // std::vector
@@ -95,8 +97,27 @@ template <class P>
 concept declares_ignored_messages_stay_ignored = requires { requires P::ignored_messages_stay_ignored; };
 /// For symmetry reduction: the program behaves the same on nodes of the same class, whatever their names.
 template <class P>
-concept declares_symmetric = requires(const P& p, node_id v) {
-  requires P::symmetric_under_automorphisms;
+concept declares_symmetry_flag = requires { requires P::symmetric_under_automorphisms; };
+/// The program's states, messages and timer ids hold no node name (so renaming nodes leaves them alone).
+template <class P>
+concept declares_no_node_ids = requires { requires P::values_hold_no_node_ids; };
+/// The program renames the node names its states and messages hold: rename(x, perm) replaces every node
+/// name v inside x by perm[v] (perm is a permutation of the nodes; no_node stays no_node). Timer ids are
+/// renamed by `rename_timer(t, perm)` when the program has it, else taken to name no node.
+template <class P>
+concept renames_node_ids = requires(const P& p, const typename P::state& s, const typename P::message& m, std::span<const node_id> perm) {
+  { p.rename(s, perm) } -> std::same_as<typename P::state>;
+  { p.rename(m, perm) } -> std::same_as<typename P::message>;
+};
+template <class P>
+concept renames_timer_ids = requires(const P& p, timer_id t, std::span<const node_id> perm) {
+  { p.rename_timer(t, perm) } -> std::convertible_to<timer_id>;
+};
+/// Everything symmetry reduction needs: the declaration, node classes, and either the statement that no
+/// value holds a node name or the renaming of the names they hold (issue: a state holding a `parent` that
+/// is compared unrenamed makes the orbit key wrong, and the search then misses states).
+template <class P>
+concept declares_symmetric = declares_symmetry_flag<P> && (declares_no_node_ids<P> || renames_node_ids<P>) && requires(const P& p, node_id v) {
   { p.node_class(v) } -> std::convertible_to<std::uint64_t>;
 };
 
@@ -145,6 +166,21 @@ struct explore_options {
   /// Reductions dpor and sleep: a deliberately wrong independence relation (events at one node commute),
   /// only for the tests that show a broken sleep set is caught. Never set it otherwise.
   bool testing_wrong_independence = false;
+  /// Reduction dpor: forget that an event which cancels a pending timer races with that timer's firing
+  /// (the defect found by an outside audit), only for the tests that show the campaign catches it.
+  bool testing_ignore_disabling = false;
+  /// Symmetry: hash node states and messages unrenamed even when the program renames node ids (the
+  /// defect found by an outside audit), only for the tests that show the campaign catches it.
+  bool testing_symmetry_without_renaming = false;
+  /// Keep every visited state in full and compare it with `==` on every fingerprint hit (with symmetry:
+  /// up to the automorphisms); two different states with one fingerprint throw std::logic_error naming
+  /// the component whose hash_value failed to tell them apart. Costs the memory of every state. Also
+  /// switched on by the environment variable WSAN_EXPLORE_CHECK_FINGERPRINTS=1 (the test suite runs its
+  /// explorer cases once that way).
+  bool check_fingerprints = false;
+  /// Keep every quiescent state reached in the result (explore_result::quiescent), for comparisons
+  /// across reductions and for users who want the terminal states themselves.
+  bool keep_quiescent_states = false;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.
@@ -231,7 +267,11 @@ struct explore_result {
   /// DFS without bound: the most and fewest messages (broadcasts + sends) over all complete runs.
   std::optional<std::uint64_t> max_messages, min_messages;
   std::vector<explore_action<typename P::message>> counterexample;  ///< from the initial state
+  /// The state the counterexample ends in (the violating state; for termination the repeated state).
+  std::optional<global_state<P>> violating_state;
   std::vector<std::uint64_t> quiescent_fingerprints;                ///< sorted (first 64 bits)
+  std::vector<global_state<P>> quiescent;                           ///< explore_options::keep_quiescent_states
+  std::uint64_t fingerprint_checks = 0;  ///< check_fingerprints: fingerprint hits compared in full
 };
 
 template <node_program P>
@@ -243,8 +283,17 @@ public:
   using property = explore_property<P>;
   using result = explore_result<P>;
 
-  explorer(const graph& g, const P& p, explore_options opt = {}, std::span<const char> dead = {})
-      : g_(&g), p_(&p), opt_(opt) {
+  static_assert(!declares_symmetry_flag<P> || declares_no_node_ids<P> || renames_node_ids<P>,
+                "explorer: the program declares symmetric_under_automorphisms but neither declares "
+                "values_hold_no_node_ids = true nor renames node ids (state rename(const state&, std::span<const node_id>) "
+                "and message rename(const message&, std::span<const node_id>)); symmetry would be unsound for a "
+                "state or message that holds a node name");
+
+  /// The explorer keeps a copy of the program and a reference to the graph, which must outlive it (an
+  /// explorer of a temporary graph does not compile).
+  explorer(const graph& g, P p, explore_options opt = {}, std::span<const char> dead = {})
+      : g_(&g), p_(std::move(p)), opt_(opt) {
+    if (const char* e = std::getenv("WSAN_EXPLORE_CHECK_FINGERPRINTS"); e && *e && std::string_view(e) != "0") opt_.check_fingerprints = true;
     dead_.assign(dead.begin(), dead.end());
     if (opt_.reduction == explore_reduction::noop && !declares_ignored_messages_stay_ignored<P>)
       throw std::invalid_argument("explorer: reduction noop needs a program that declares ignored_messages_stay_ignored");
@@ -267,7 +316,7 @@ public:
       if constexpr (declares_symmetric<P>) {
         if (g.num_nodes() > 9) throw std::invalid_argument("explorer: symmetry reduction computes automorphisms by brute force: at most 9 nodes");
         std::vector<std::uint64_t> cls(g.num_nodes());
-        for (node_id v = 0; v < g.num_nodes(); ++v) cls[v] = p.node_class(v) * 2 + (v < dead_.size() && dead_[v] ? 1 : 0);
+        for (node_id v = 0; v < g.num_nodes(); ++v) cls[v] = p_.node_class(v) * 2 + (v < dead_.size() && dead_[v] ? 1 : 0);
         for (auto& perm : automorphisms(g)) {
           bool keeps = true, identity = true;
           for (node_id v = 0; v < g.num_nodes(); ++v) {
@@ -281,6 +330,7 @@ public:
       }
     }
   }
+  explorer(const graph&& g, P p, explore_options opt = {}, std::span<const char> dead = {}) = delete;
 
   /// The actions explored from s: all enabled ones, or one no-op delivery under reduction `noop`.
   std::vector<action> expand(const gstate& s) const {
@@ -316,12 +366,12 @@ public:
     for (node_id v = 0; v < n && v < dead_.size(); ++v)
       if (dead_[v]) s.alive[v] = 0;
     s.nodes.reserve(n);
-    for (node_id v = 0; v < n; ++v) s.nodes.push_back(p_->initial_state(v));
+    for (node_id v = 0; v < n; ++v) s.nodes.push_back(p_.initial_state(v));
     for (node_id v = 0; v < n; ++v) {
       if (!s.alive[v]) continue;
       outbox_.clear();
       context<message> ctx(v, outbox_);
-      p_->on_start(s.nodes[v], ctx);
+      p_.on_start(s.nodes[v], ctx);
       apply_effects(s, v);
     }
     canonicalise(s);
@@ -387,7 +437,7 @@ public:
         if (t.alive[m.to]) {
           outbox_.clear();
           context<message> ctx(m.to, outbox_);
-          p_->on_message(t.nodes[m.to], m.from, m.msg, ctx);
+          p_.on_message(t.nodes[m.to], m.from, m.msg, ctx);
           apply_effects(t, m.to);
         }
         break;
@@ -406,7 +456,7 @@ public:
         t.timers.erase(it);
         outbox_.clear();
         context<message> ctx(a.to, outbox_);
-        p_->on_timer(t.nodes[a.to], a.timer, ctx);
+        p_.on_timer(t.nodes[a.to], a.timer, ctx);
         apply_effects(t, a.to);
         break;
       }
@@ -437,12 +487,93 @@ public:
 
   /// The key under which a state is stored: its fingerprint, or with symmetry reduction the least
   /// fingerprint over the automorphisms (the same for every state of an orbit).
+  ///
+  /// Two ways, one result. A program whose values hold no node name (`values_hold_no_node_ids`) takes the
+  /// shortcut: each node's and copy's hash is computed once and only the names the explorer itself keeps
+  /// (positions, link ends, timer owners) are permuted — valid because renaming leaves such values
+  /// unchanged. Any other program pays for the real thing: the fingerprint of every renamed state
+  /// `permuted(s, π)`. `ExplorerSymmetry.ShortcutEqualsTheRenamedFingerprint` checks the two agree.
   std::pair<std::uint64_t, std::uint64_t> visit_key(const gstate& s) const {
     if (aut_.empty()) return fingerprint(s);
-    const auto h = hashes_of(s);
-    auto best = fingerprint_under(s, h, nullptr);
-    for (const auto& p : aut_) best = std::min(best, fingerprint_under(s, h, p.data()));
+    if (declares_no_node_ids<P> || opt_.testing_symmetry_without_renaming) {
+      const auto h = hashes_of(s);
+      auto best = fingerprint_under(s, h, nullptr);
+      for (const auto& p : aut_) best = std::min(best, fingerprint_under(s, h, p.data()));
+      return best;
+    }
+    auto best = fingerprint(s);
+    for (const auto& p : aut_) best = std::min(best, fingerprint(permuted(s, p)));
     return best;
+  }
+
+  /// The state s with every node v renamed perm[v]: node states and messages through the program's
+  /// renaming (identity for programs that declare values_hold_no_node_ids), link ends, timer owners (and
+  /// timer ids, when the program renames them), actuators and the tick cursor.
+  gstate permuted(const gstate& s, std::span<const node_id> perm) const {
+    const std::size_t n = s.nodes.size();
+    if (perm.size() != n) throw std::invalid_argument("explorer: a renaming must name every node");
+    auto name = [&](node_id v) { return v == no_node ? no_node : perm[v]; };
+    gstate t = s;
+    for (node_id v = 0; v < n; ++v) {
+      t.nodes[perm[v]] = rename_value(s.nodes[v], perm);
+      t.alive[perm[v]] = s.alive[v];
+    }
+    for (auto& m : t.msgs) {
+      m.from = name(m.from);
+      m.to = name(m.to);
+      m.msg = rename_value(m.msg, perm);
+    }
+    for (auto& tm : t.timers) {
+      tm.node = name(tm.node);
+      if constexpr (renames_timer_ids<P>) tm.timer = timer_id(p_.rename_timer(tm.timer, perm));
+    }
+    for (auto& a : t.actuators) a.first = name(a.first);
+    t.cursor = s.cursor == 0 ? 0 : name(s.cursor);
+    canonicalise(t);
+    return t;
+  }
+
+  /// Equality of global states as the explorer means it: node states and flags equal, the in-flight
+  /// copies equal as a multiset per link (unordered) or a sequence per link (fifo), timers, actuators and
+  /// counters equal (the drop count only when it is bounded, as in the fingerprint).
+  bool same_state(const gstate& a, const gstate& b) const { return first_difference(a, b).empty(); }
+
+  /// Empty when same_state(a, b); else which component differs (for the collision report).
+  std::string first_difference(const gstate& a, const gstate& b) const {
+    if (a.nodes.size() != b.nodes.size()) return "the number of nodes";
+    for (node_id v = 0; v < a.nodes.size(); ++v) {
+      if (!(a.nodes[v] == b.nodes[v]))
+        return "the state of node " + std::to_string(v) + (hash_value(a.nodes[v]) == hash_value(b.nodes[v]) ? " (two different states with one hash_value)" : "");
+      if (a.alive[v] != b.alive[v]) return "node " + std::to_string(v) + "'s alive flag";
+    }
+    if (a.msgs.size() != b.msgs.size()) return "the number of copies in flight";
+    const bool fifo = opt_.semantics == network_semantics::fifo;
+    std::vector<char> used(b.msgs.size(), 0);
+    for (std::size_t i = 0; i < a.msgs.size(); ++i) {
+      const auto& m = a.msgs[i];
+      std::size_t pos = 0;
+      for (std::size_t k = 0; k < i; ++k) pos += a.msgs[k].from == m.from && a.msgs[k].to == m.to;
+      bool found = false;
+      std::size_t bpos = 0;
+      for (std::size_t j = 0; j < b.msgs.size() && !found; ++j) {
+        if (b.msgs[j].from != m.from || b.msgs[j].to != m.to) continue;
+        const bool here = !fifo || bpos == pos;
+        ++bpos;
+        if (here && !used[j] && b.msgs[j] == m) { used[j] = 1; found = true; }
+      }
+      if (!found) {
+        for (const auto& x : b.msgs)
+          if (x.from == m.from && x.to == m.to && !(x.msg == m.msg) && hash_value(x.msg) == hash_value(m.msg))
+            return "the copies in flight on link " + std::to_string(m.from) + "->" + std::to_string(m.to) + " (two different messages with one hash_value)";
+        return "the copies in flight on link " + std::to_string(m.from) + "->" + std::to_string(m.to);
+      }
+    }
+    if (a.timers != b.timers) return "the pending timers";
+    if (a.actuators != b.actuators) return "the active actuators";
+    if (a.crashes != b.crashes || a.duplicates != b.duplicates) return "the crash or duplicate counters";
+    if (opt_.lossy && opt_.max_drops != ~0u && a.drops != b.drops) return "the drop counter";
+    if (a.cursor != b.cursor) return "the tick cursor";
+    return {};
   }
 
   /// Automorphisms used by the symmetry reduction (empty when it is off).
@@ -479,6 +610,40 @@ public:
 
 private:
   using fp = std::pair<std::uint64_t, std::uint64_t>;
+
+  template <class V>
+  V rename_value(const V& x, std::span<const node_id> perm) const {
+    if constexpr (renames_node_ids<P>) return p_.rename(x, perm);
+    else return x;
+  }
+
+  /// check_fingerprints: every visited state in full, by id, compared on every fingerprint hit.
+  struct fingerprint_store {
+    const explorer* x;
+    bool on;
+    std::vector<gstate> states;
+    std::uint64_t* checks;
+    std::size_t total = 0;
+    void fresh(std::uint64_t id, const gstate& s) {
+      if (!on) return;
+      if (id != states.size()) throw std::logic_error("explorer: fingerprint store out of step");
+      states.push_back(s);
+      total += x->state_bytes(s);
+    }
+    void hit(std::uint64_t id, const gstate& s) {
+      if (!on) return;
+      ++*checks;
+      const gstate& old = states.at(id);
+      if (x->same_state(old, s)) return;
+      for (const auto& p : x->aut_)
+        if (x->same_state(old, x->permuted(s, p))) return;
+      throw std::logic_error("explorer: fingerprint collision: two different states have one fingerprint; they differ in " +
+                             x->first_difference(old, s) +
+                             ". A hash_value that ignores a member does this: derive it with wsan::hash_fields (wsan/value_hash.hpp)");
+    }
+    std::size_t bytes() const { return total; }
+  };
+  fingerprint_store make_store(result& r) const { return {this, opt_.check_fingerprints, {}, &r.fingerprint_checks}; }
 
   /// Per-component hashes that do not depend on node names (so permutations can reuse them).
   struct component_hashes {
@@ -636,6 +801,12 @@ private:
     return false;
   }
 
+  void note_quiescent(result& r, const fp& key, const gstate& s) const {
+    ++r.quiescent_states;
+    r.quiescent_fingerprints.push_back(key.first);
+    if (opt_.keep_quiescent_states) r.quiescent.push_back(s);
+  }
+
   static void finish(result& r, const std::chrono::steady_clock::time_point& t0) {
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::sort(r.quiescent_fingerprints.begin(), r.quiescent_fingerprints.end());
@@ -656,17 +827,21 @@ private:
       std::reverse(path.begin(), path.end());
       return path;
     };
+    auto store = make_store(r);
     auto visit = [&](gstate&& s, std::uint64_t parent, const action& via, std::uint64_t depth) -> bool {
-      const auto [id, fresh] = seen.insert(visit_key(s), rec.size());
-      if (!fresh) return true;
+      const auto key = visit_key(s);
+      const auto [id, fresh] = seen.insert(key, rec.size());
+      if (!fresh) { store.hit(id, s); return true; }
+      store.fresh(id, s);
       rec.push_back({parent, via, depth});
       ++r.states;
       r.max_depth = std::max(r.max_depth, depth);
-      if (s.quiescent()) { ++r.quiescent_states; r.quiescent_fingerprints.push_back(visit_key(s).first); }
+      if (s.quiescent()) note_quiescent(r, key, s);
       if (const property* bad = chk.check(s)) {
         r.verdict = explore_verdict::violated;
         r.violated = bad->name;
         r.counterexample = path_to(id);
+        r.violating_state = s;
         return false;
       }
       frontier_bytes += state_bytes(s);
@@ -680,7 +855,7 @@ private:
       frontier_bytes -= std::min(frontier_bytes, state_bytes(s));
       const std::uint64_t depth = rec[id].depth + 1;
       for (const auto& a : expand(s)) {
-        if (out_of_budget(r, seen.bytes() + rec.size() * sizeof(record) + frontier_bytes, depth, t0)) {
+        if (out_of_budget(r, seen.bytes() + rec.size() * sizeof(record) + frontier_bytes + store.bytes(), depth, t0)) {
           r.verdict = explore_verdict::bound;
           finish(r, t0);
           return r;
@@ -717,16 +892,18 @@ private:
       for (std::size_t i = 0; i + 1 < stack.size(); ++i) path.push_back(stack[i].acts[stack[i].next - 1]);
       return path;
     };
+    auto store = make_store(r);
     auto enter = [&](gstate&& s) -> int {  // 1 pushed, 0 already seen (id in last_id), -1 violation
       const auto f = visit_key(s);
       const auto [id, fresh] = seen.insert(f, on_stack.size());
       last_id = id;
-      if (!fresh) return 0;
+      if (!fresh) { store.hit(id, s); return 0; }
+      store.fresh(id, s);
       on_stack.push_back(1);
       most.push_back(0);
       fewest.push_back(none);
       ++r.states;
-      if (s.quiescent()) { ++r.quiescent_states; r.quiescent_fingerprints.push_back(f.first); }
+      if (s.quiescent()) note_quiescent(r, f, s);
       auto acts = expand(s);
       stack_bytes += state_bytes(s) + acts.capacity() * sizeof(action);
       stack.push_back({id, std::move(s), std::move(acts), 0, 0});
@@ -735,6 +912,7 @@ private:
         r.verdict = explore_verdict::violated;
         r.violated = bad->name;
         r.counterexample = path_of_stack();
+        r.violating_state = stack.back().s;
         return -1;
       }
       return 1;
@@ -751,7 +929,7 @@ private:
         if (!stack.empty()) fold(stack.back().id, id, stack.back().pending_sent);
         continue;
       }
-      if (out_of_budget(r, seen.bytes() + on_stack.size() * 17 + stack_bytes, stack.size(), t0)) { bounded = true; break; }
+      if (out_of_budget(r, seen.bytes() + on_stack.size() * 17 + stack_bytes + store.bytes(), stack.size(), t0)) { bounded = true; break; }
       const action a = top.acts[top.next++];
       ++r.transitions;
       std::uint64_t sent = 0;
@@ -768,6 +946,7 @@ private:
             r.violated = "termination";
             r.counterexample = path_of_stack();
             r.counterexample.push_back(a);
+            r.violating_state = replay(r.counterexample);
             finish(r, t0);
             return r;
           }
@@ -1084,18 +1263,24 @@ private:
       r.verdict = explore_verdict::violated;
       r.violated = std::move(name);
       r.counterexample = path();
+      r.violating_state = st.back().s;
     };
+    auto store = make_store(r);
     // A new top of the path: check it, detect races, choose its first action. False: stop (violation).
     auto enter = [&]() -> bool {
       dpor_frame& f = st.back();
       ++r.states;
       r.max_depth = std::max<std::uint64_t>(r.max_depth, st.size() - 1);
-      if (!caching && seen.insert(f.key, 0).second) ++r.distinct_states;
+      if (!caching) {
+        const auto [id, fresh] = seen.insert(f.key, r.distinct_states);
+        if (fresh) { store.fresh(id, f.s); ++r.distinct_states; }
+        else store.hit(id, f.s);
+      }
       stack_bytes += frame_bytes(f);
       if (const property* bad = chk.check(f.s)) { violation(bad->name); return false; }
       if (f.s.quiescent()) {
         ++r.runs;
-        quiescent.insert(f.key.first);
+        if (quiescent.insert(f.key.first).second && opt_.keep_quiescent_states) r.quiescent.push_back(f.s);
         f.any_run = true;
         return true;
       }
@@ -1141,7 +1326,7 @@ private:
       for (const auto& tm : root.s.timers) root.pending.push_back({no_node, tm.node, {}, tm.timer, true, -1, 0});
       make_processes(root);
       root.key = fingerprint(root.s);
-      if (caching) { seen.insert(root.key, 0); cache.push_back({pack({}, {}), 0, 0, false, true}); r.distinct_states = 1; }
+      if (caching) { seen.insert(root.key, 0); store.fresh(0, root.s); cache.push_back({pack({}, {}), 0, 0, false, true}); r.distinct_states = 1; }
       st.push_back(std::move(root));
     }
     const std::uint64_t start_sent = initial_messages();
@@ -1187,7 +1372,7 @@ private:
         else fold(parent, done.any_run, done.most, done.fewest);
         continue;
       }
-      if (out_of_budget(r, seen.bytes() + cache.size() * sizeof(dpor_cached) + cache_bytes + quiescent.size() * 16 + stack_bytes, st.size(), t0)) {
+      if (out_of_budget(r, seen.bytes() + cache.size() * sizeof(dpor_cached) + cache_bytes + quiescent.size() * 16 + stack_bytes + store.bytes(), st.size(), t0)) {
         bounded = true;
         break;
       }
@@ -1238,8 +1423,15 @@ private:
         if (it != before.end()) { before.erase(it); continue; }
         c.pending.push_back({m.from, m.to, m.msg, 0, false, k, hash_value(m.msg)});
       }
-      std::erase_if(c.pending, [&](const dpor_pending& p) {  // timers the event cancelled
-        return p.is_timer && p.to == v && std::none_of(c.s.timers.begin(), c.s.timers.end(), [&](const auto& tm) { return tm.node == v && tm.timer == p.timer; });
+      // Timers the event cancelled. An event that disables another is dependent with it: the cancelled
+      // firing races with this event, and the race is decided here — the firing was enabled in this
+      // state, so Flanagan and Godefroid's rule adds it to this state's backtrack set. (Without this, a
+      // run in which the timer fires first is never tried once the cancelling event is explored: the
+      // disabled process is gone from every later state, so no later race check can see it.)
+      std::erase_if(c.pending, [&](const dpor_pending& p) {
+        const bool cancelled = p.is_timer && p.to == v && std::none_of(c.s.timers.begin(), c.s.timers.end(), [&](const auto& tm) { return tm.node == v && tm.timer == p.timer; });
+        if (cancelled && persistent && opt_.dpor_detect_races && !opt_.testing_ignore_disabling) add_once(f.backtrack, pending_action(p));
+        return cancelled;
       });
       for (const auto& tm : c.s.timers)
         if (tm.node == v && std::none_of(c.pending.begin(), c.pending.end(), [&](const dpor_pending& p) { return p.is_timer && p.to == v && p.timer == tm.timer; }))
@@ -1248,12 +1440,17 @@ private:
       c.key = fingerprint(c.s);
       std::uint64_t id = 0;
       bool fresh = true;
-      if (caching) std::tie(id, fresh) = seen.insert(c.key, cache.size());
+      if (caching) {
+        std::tie(id, fresh) = seen.insert(c.key, cache.size());
+        if (fresh) store.fresh(id, c.s);
+        else store.hit(id, c.s);
+      }
       const bool repeats = caching ? !fresh && cache[id].on_path
                                    : std::any_of(st.begin(), st.end(), [&](const dpor_frame& x) { return x.key == c.key; });
       if (repeats) {  // a state repeats on the path: a run that never ends
         violation("termination");
         r.counterexample.push_back(a);
+        r.violating_state = c.s;
         finish(r, t0);
         return r;
       }
@@ -1313,7 +1510,7 @@ private:
   }
 
   const graph* g_;
-  const P* p_;
+  P p_;
   explore_options opt_;
   std::vector<char> dead_;
   std::vector<std::vector<node_id>> aut_;  ///< non-identity automorphisms preserving node classes

@@ -26,6 +26,9 @@ class round_driver : public detail::driver_base<P, Obs> {
 
 public:
   round_driver(const graph& g, const P& p, Obs& obs) : base(g, p, obs) {}
+  /// The driver keeps references to the graph and the program: temporaries would dangle.
+  round_driver(const graph&&, const P&, Obs&) = delete;
+  round_driver(const graph&, const P&&, Obs&) = delete;
 
   /// Node v stops at the start of round r (before any delivery of that round).
   void crash_at(node_id v, std::uint64_t round) { crashes_[round].push_back(v); }

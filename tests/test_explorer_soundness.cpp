@@ -1,0 +1,685 @@
+// The explorer's soundness: symmetry with node names in states, dpor with disabling events, fingerprints
+// checked in full, values hashed from their members, and the differential campaign of every reduction
+// against the unreduced search on random programs over every small connected graph
+// (proofs/explorer.md, "Soundness audit" and "Differential campaign").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <numeric>
+#include <set>
+#include <string>
+#include <type_traits>
+
+#include "examples/echo/echo.hpp"
+#include "support/random_program.hpp"
+#include "wsan/level_assignment.hpp"
+#include "wsan/run/event_sim.hpp"
+#include "wsan/run/explorer.hpp"
+#include "wsan/run/rounds.hpp"
+#include "wsan/value_hash.hpp"
+
+using namespace wsan;
+
+namespace {
+
+bool is_connected(const graph& g) {
+  std::vector<std::uint32_t> comp;
+  return connected_components(g, comp) == 1;
+}
+graph grid_graph(std::size_t w, std::size_t h) {
+  std::vector<std::pair<node_id, node_id>> e;
+  for (std::size_t y = 0; y < h; ++y)
+    for (std::size_t x = 0; x < w; ++x) {
+      const node_id v = node_id(y * w + x);
+      if (x + 1 < w) e.emplace_back(v, v + 1);
+      if (y + 1 < h) e.emplace_back(v, node_id(v + w));
+    }
+  return graph::from_edges(w * h, e);
+}
+/// Node 0 joined to n - 1 leaves.
+graph star_graph(std::size_t n) {
+  std::vector<std::pair<node_id, node_id>> e;
+  for (node_id v = 1; v < n; ++v) e.emplace_back(0, v);
+  return graph::from_edges(n, e);
+}
+
+/// Every connected graph with n nodes, one per isomorphism class (brute-force canonical form: the least
+/// edge mask over all relabellings). n <= 6.
+std::vector<graph> connected_graphs(std::size_t n) {
+  std::vector<std::pair<node_id, node_id>> pairs;
+  for (node_id j = 1; j < n; ++j)
+    for (node_id i = 0; i < j; ++i) pairs.emplace_back(i, j);
+  std::vector<std::vector<int>> index(n, std::vector<int>(n, -1));
+  for (std::size_t k = 0; k < pairs.size(); ++k) index[pairs[k].first][pairs[k].second] = index[pairs[k].second][pairs[k].first] = int(k);
+  std::vector<std::vector<node_id>> perms;
+  std::vector<node_id> p(n);
+  std::iota(p.begin(), p.end(), node_id{0});
+  do perms.push_back(p); while (std::next_permutation(p.begin(), p.end()));
+  std::set<std::uint64_t> seen;
+  std::vector<graph> out;
+  for (std::uint64_t mask = 0; mask < (std::uint64_t{1} << pairs.size()); ++mask) {
+    std::uint64_t least = mask;
+    for (const auto& q : perms) {
+      std::uint64_t img = 0;
+      for (std::size_t k = 0; k < pairs.size(); ++k)
+        if (mask >> k & 1) img |= std::uint64_t{1} << index[q[pairs[k].first]][q[pairs[k].second]];
+      least = std::min(least, img);
+    }
+    if (least != mask || !seen.insert(mask).second) continue;
+    std::vector<std::pair<node_id, node_id>> e;
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      if (mask >> k & 1) e.push_back(pairs[k]);
+    graph g = graph::from_edges(n, e);
+    if (n == 1 || is_connected(g)) out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::string graph_name(const graph& g) {
+  std::string s = std::to_string(g.num_nodes()) + " nodes {";
+  for (const auto& [u, v] : g.edge_list()) s += std::to_string(u) + "-" + std::to_string(v) + " ";
+  return s + "}";
+}
+
+}  // namespace
+
+TEST(ExplorerSoundness, TheGraphEnumerationHasTheKnownCounts) {
+  // OEIS A001349: connected graphs on 1..6 nodes.
+  EXPECT_EQ(connected_graphs(1).size(), 1u);
+  EXPECT_EQ(connected_graphs(2).size(), 1u);
+  EXPECT_EQ(connected_graphs(3).size(), 2u);
+  EXPECT_EQ(connected_graphs(4).size(), 6u);
+  EXPECT_EQ(connected_graphs(5).size(), 21u);
+}
+
+// ---- hash_fields -------------------------------------------------------------------------------------
+
+namespace {
+struct inner {
+  int a = 0;
+  double b = 0;
+  friend bool operator==(const inner&, const inner&) = default;
+};
+struct many {
+  std::uint8_t x = 0;
+  node_id who = no_node;
+  std::vector<int> list;
+  std::array<std::uint16_t, 3> arr{};
+  std::optional<int> maybe;
+  inner in;
+  std::pair<int, bool> pr;
+  bool flag = false;
+  friend bool operator==(const many&, const many&) = default;
+};
+}  // namespace
+
+TEST(ValueHash, EveryMemberCountsAndEqualValuesHashAlike) {
+  static_assert(detail::member_count<inner>() == 2);
+  static_assert(detail::member_count<many>() == 8);
+  const many base;
+  EXPECT_EQ(hash_fields(base), hash_fields(many{}));
+  // Changing any one member changes the hash.
+  std::vector<many> variants(8, base);
+  variants[0].x = 1;
+  variants[1].who = 3;
+  variants[2].list = {1};
+  variants[3].arr[2] = 1;
+  variants[4].maybe = 0;
+  variants[5].in.b = 0.5;
+  variants[6].pr.second = true;
+  variants[7].flag = true;
+  std::set<std::uint64_t> hashes{hash_fields(base)};
+  for (const auto& v : variants) {
+    EXPECT_FALSE(v == base);
+    hashes.insert(hash_fields(v));
+  }
+  EXPECT_EQ(hashes.size(), 9u);
+  // +0 and -0 compare equal and hash alike.
+  inner pz{1, 0.0}, nz{1, -0.0};
+  EXPECT_TRUE(pz == nz);
+  EXPECT_EQ(hash_fields(pz), hash_fields(nz));
+}
+
+// ---- The explorer owns what it needs: no explorer or driver of a temporary ----------------------------
+
+TEST(ExplorerSoundness, NoExplorerOrDriverOfATemporaryCompiles) {
+  using P = level_assignment_program;
+  static_assert(!std::is_constructible_v<explorer<P>, graph, P>, "an explorer of a temporary graph must not compile");
+  static_assert(std::is_constructible_v<explorer<P>, const graph&, P>);
+  static_assert(!std::is_constructible_v<round_driver<P>, graph, const P&, null_observer&>);
+  static_assert(!std::is_constructible_v<round_driver<P>, const graph&, P, null_observer&>);
+  static_assert(std::is_constructible_v<round_driver<P>, const graph&, const P&, null_observer&>);
+  static_assert(!std::is_constructible_v<event_simulator<P>, graph, const P&, const async_options&, null_observer&>);
+  static_assert(!std::is_constructible_v<event_simulator<P>, const graph&, P, const async_options&, null_observer&>);
+  // The explorer copies the program: a temporary program is fine and stays alive.
+  const auto g = cycle_graph(5);
+  const std::vector<node_id> t{0};
+  explorer<P> x(g, P(5, t));
+  EXPECT_EQ(x.run({}).verdict, explore_verdict::holds);
+}
+
+// ---- dpor and disabling events -------------------------------------------------------------------------
+
+namespace {
+/// The outside audit's program: each node arms timer 0 at start; a node whose timer fires, if not yet
+/// done, broadcasts and is done; the first message a node receives makes it done and cancels its timer.
+/// "Both fire" is reachable (both timers fire before either message arrives).
+struct cancel_race {
+  struct state {
+    bool done = false, fired = false;
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state& s) { return hash_fields(s); }
+  };
+  struct message {
+    friend bool operator==(const message&, const message&) = default;
+    friend std::uint64_t hash_value(const message&) { return 1; }
+  };
+  state initial_state(node_id) const { return {}; }
+  void on_start(state&, context<message>& ctx) const { ctx.set_timer(0, 1); }
+  void on_timer(state& s, timer_id, context<message>& ctx) const {
+    if (s.done) return;
+    s.done = s.fired = true;
+    ctx.broadcast({});
+  }
+  void on_message(state& s, node_id, const message&, context<message>& ctx) const {
+    if (s.done) return;
+    s.done = true;
+    ctx.cancel_timer(0);
+  }
+};
+explorer<cancel_race>::property at_most_one_fired() {
+  return explorer<cancel_race>::property::at_quiescence("at most one node fired", [](const global_state<cancel_race>& s) {
+    return std::count_if(s.nodes.begin(), s.nodes.end(), [](const auto& x) { return x.fired; }) <= 1;
+  });
+}
+}  // namespace
+
+TEST(ExplorerDporDisabling, ACancelledTimerRacesWithTheEventThatCancelsIt) {
+  const auto g = path_graph(2);
+  const auto full = explorer<cancel_race>(g, {}, {.search = search_order::dfs}).run({at_most_one_fired()});
+  ASSERT_EQ(full.verdict, explore_verdict::violated);
+  for (bool caching : {true, false}) {
+    SCOPED_TRACE(caching ? "stateful" : "stateless");
+    explore_options o{.search = search_order::dfs, .reduction = explore_reduction::dpor};
+    o.dpor_state_caching = caching;
+    const explorer<cancel_race> x(g, {}, o);
+    const auto r = x.run({at_most_one_fired()});
+    EXPECT_EQ(r.verdict, explore_verdict::violated);
+    ASSERT_TRUE(r.violating_state.has_value());
+    EXPECT_TRUE(r.violating_state->nodes[0].fired && r.violating_state->nodes[1].fired);
+    EXPECT_TRUE(x.same_state(x.replay(r.counterexample), *r.violating_state));
+    // The broken variant (the code before the fix) says "holds": the test can fail.
+    o.testing_ignore_disabling = true;
+    EXPECT_EQ(explorer<cancel_race>(g, {}, o).run({at_most_one_fired()}).verdict, explore_verdict::holds);
+  }
+  // Every connected graph with up to 5 nodes: the quiescent states of dpor equal those of the full search.
+  for (std::size_t n = 2; n <= 5; ++n)
+    for (const auto& h : connected_graphs(n)) {
+      SCOPED_TRACE(graph_name(h));
+      const auto a = explorer<cancel_race>(h, {}, {.search = search_order::dfs}).run({});
+      const auto b = explorer<cancel_race>(h, {}, {.search = search_order::dfs, .reduction = explore_reduction::dpor}).run({});
+      EXPECT_EQ(a.quiescent_fingerprints, b.quiescent_fingerprints);
+      EXPECT_EQ(a.max_messages, b.max_messages);
+      EXPECT_EQ(a.min_messages, b.min_messages);
+    }
+}
+
+// ---- Symmetry with node names in the state --------------------------------------------------------------
+
+namespace {
+template <class P>
+using prop_t = typename explorer<P>::property;
+
+/// Every reachable state of the unreduced system, by a plain BFS over the explorer's own actions.
+template <class P>
+std::vector<global_state<P>> all_states(const explorer<P>& x, std::size_t limit = 2'000'000) {
+  std::map<std::pair<std::uint64_t, std::uint64_t>, std::size_t> seen;
+  std::vector<global_state<P>> out{x.initial_state()};
+  seen[x.fingerprint(out[0])] = 0;
+  for (std::size_t i = 0; i < out.size() && out.size() < limit; ++i)
+    for (const auto& a : x.actions(out[i])) {
+      auto t = x.apply(out[i], a);
+      if (seen.emplace(x.fingerprint(t), out.size()).second) out.push_back(std::move(t));
+    }
+  return out;
+}
+
+/// The states a symmetric BFS under x's visit key expands (the first representative of each key), as
+/// the explorer's BFS does.
+template <class P>
+std::vector<global_state<P>> states_visited_by_key(const explorer<P>& x, std::size_t limit = 2'000'000) {
+  std::set<std::pair<std::uint64_t, std::uint64_t>> seen;
+  std::vector<global_state<P>> out{x.initial_state()};
+  seen.insert(x.visit_key(out[0]));
+  for (std::size_t i = 0; i < out.size() && out.size() < limit; ++i)
+    for (const auto& a : x.actions(out[i])) {
+      auto t = x.apply(out[i], a);
+      if (seen.insert(x.visit_key(t)).second) out.push_back(std::move(t));
+    }
+  return out;
+}
+
+/// The number of orbits among `states` under x's automorphisms, by the key x computes.
+template <class P>
+std::size_t orbits(const explorer<P>& x, const std::vector<global_state<P>>& states) {
+  std::set<std::pair<std::uint64_t, std::uint64_t>> keys;
+  for (const auto& s : states) keys.insert(x.visit_key(s));
+  return keys.size();
+}
+
+template <bool B>
+prop_t<echo::echo_wave<B>> decides_after_everyone() {
+  return prop_t<echo::echo_wave<B>>::always("initiator decides only after every node echoed", [](const global_state<echo::echo_wave<B>>& s) {
+    bool decided = false;
+    for (node_id v = 0; v < s.nodes.size(); ++v)
+      if (s.nodes[v].parent == no_node && s.nodes[v].reached) decided = s.nodes[v].done;
+    if (!decided) return true;
+    return std::all_of(s.nodes.begin(), s.nodes.end(), [](const auto& x) { return x.done; });
+  });
+}
+}  // namespace
+
+namespace {
+struct named_graph {
+  std::string name;
+  graph g;
+};
+void expect_every_orbit_covered(const std::vector<named_graph>& nets) {
+  using E = echo::echo_wave<false>;
+  for (const auto& [name, g] : nets) {
+    SCOPED_TRACE(name);
+    const E p(g, 0);
+    const explorer<E> plain(g, p);
+    const explorer<E> sym(g, p, {.symmetry = true});
+    const auto states = all_states(plain);
+    const std::size_t true_orbits = orbits(sym, states);
+    const auto r = sym.run({decides_after_everyone<false>()});
+    EXPECT_EQ(r.verdict, explore_verdict::holds);
+    EXPECT_EQ(r.states, true_orbits) << "the symmetric search must visit exactly one state per reachable orbit";
+    // The old key (node states hashed unrenamed) is not an orbit invariant: it merges states of
+    // different orbits (and splits others), and the search under it never reaches some orbits.
+    explore_options broken{.symmetry = true};
+    broken.testing_symmetry_without_renaming = true;
+    const explorer<E> bx(g, p, broken);
+    const std::size_t covered = orbits(sym, states_visited_by_key(bx));
+    std::cout << name << ": " << states.size() << " states, " << true_orbits << " orbits; the unrenamed key reaches " << covered << " of them\n";
+    if (name == "K4" || name == "K5") EXPECT_LT(covered, true_orbits);
+    EXPECT_LE(covered, true_orbits);
+  }
+}
+}  // namespace
+
+TEST(ExplorerSymmetry, EveryTrueOrbitOfTheEchoWaveIsCovered) {
+  // K4: 1 689 states, 299 orbits (the outside audit's count); the unrenamed key reaches 291.
+  expect_every_orbit_covered({{"K4", complete_graph(4)}, {"C6", cycle_graph(6)}, {"star5", star_graph(5)}});
+}
+
+TEST(ExplorerSymmetrySlow, EveryTrueOrbitOfTheEchoWaveOnK5IsCovered) {
+  // K5: 676 262 states, 28 678 orbits; the unrenamed key reaches 28 462.
+  expect_every_orbit_covered({{"K5", complete_graph(5)}});
+}
+
+TEST(ExplorerSymmetry, ShortcutKeyOfProgramsWithoutNodeNamesEqualsTheRenamedFingerprint) {
+  // For a program that declares values_hold_no_node_ids the explorer permutes cached hashes instead of
+  // renaming whole states; on every state of K5 and of the 3x3 grid the two keys agree.
+  using P = level_assignment_program;
+  for (const graph& g : {complete_graph(5), grid_graph(3, 3)}) {
+    const std::vector<node_id> t{0};
+    const explorer<P> x(g, P(g.num_nodes(), t), {.symmetry = true});
+    ASSERT_FALSE(x.symmetries().empty());
+    std::size_t checked = 0;
+    for (const auto& s : all_states(x, 20'000)) {
+      auto slow = x.fingerprint(s);
+      for (const auto& perm : x.symmetries()) slow = std::min(slow, x.fingerprint(x.permuted(s, perm)));
+      ASSERT_EQ(x.visit_key(s), slow);
+      ++checked;
+    }
+    EXPECT_GT(checked, 100u);
+  }
+}
+
+TEST(ExplorerSymmetry, TheBuggyEchoIsCaughtWithAndWithoutSymmetry) {
+  using B = echo::echo_wave<true>;
+  const auto g = grid_graph(3, 3);
+  const B p(g, 0);
+  for (bool sym : {false, true}) {
+    const explorer<B> x(g, p, {.symmetry = sym});
+    const auto r = x.run({decides_after_everyone<true>()});
+    EXPECT_EQ(r.verdict, explore_verdict::violated) << (sym ? "symmetric" : "plain");
+    ASSERT_TRUE(r.violating_state.has_value());
+    EXPECT_TRUE(x.same_state(x.replay(r.counterexample), *r.violating_state));
+  }
+}
+
+namespace {
+/// A program that declares symmetry and holds a node name but gives no renaming must not compile; the
+/// check is a static_assert in explorer<P>, so here we can only test the concepts that drive it.
+struct forgets_renaming {
+  struct state {
+    node_id parent = no_node;
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state& s) { return hash_fields(s); }
+  };
+  using message = level_message;
+  static constexpr bool symmetric_under_automorphisms = true;
+  std::uint64_t node_class(node_id) const { return 0; }
+  state initial_state(node_id) const { return {}; }
+  void on_start(state&, context<message>&) const {}
+  void on_message(state&, node_id, const message&, context<message>&) const {}
+  void on_timer(state&, timer_id, context<message>&) const {}
+};
+}  // namespace
+
+TEST(ExplorerSymmetry, ADeclarationWithoutRenamingIsRefused) {
+  static_assert(declares_symmetry_flag<forgets_renaming>);
+  static_assert(!declares_symmetric<forgets_renaming>);
+  static_assert(declares_symmetric<echo::echo_wave<false>>);
+  static_assert(declares_symmetric<level_assignment_program>);
+}
+
+// ---- Fingerprints checked in full -----------------------------------------------------------------------
+
+namespace {
+/// The echo wave with a hand-written hash that forgets `parent`.
+struct forgetful_echo : echo::echo_wave<false> {
+  using base = echo::echo_wave<false>;
+  using base::base;
+  struct state : base::state {
+    friend std::uint64_t hash_value(const state& s) { return hash_mix(hash_mix(s.heard, s.reached), s.done); }
+  };
+  using message = base::message;
+  state initial_state(node_id v) const { return {base::initial_state(v)}; }
+  void on_start(state& s, context<message>& ctx) const { base::on_start(s, ctx); }
+  void on_message(state& s, node_id f, const message& m, context<message>& ctx) const { base::on_message(s, f, m, ctx); }
+  void on_timer(state& s, timer_id t, context<message>& ctx) const { base::on_timer(s, t, ctx); }
+  state rename(const state& s, std::span<const node_id> perm) const { return {base::rename(s, perm)}; }
+  message rename(const message& m, std::span<const node_id> perm) const { return base::rename(m, perm); }
+};
+}  // namespace
+
+TEST(ExplorerFingerprints, AHashThatForgetsAMemberShrinksTheSpaceAndTheCheckingModeSaysSo) {
+  const auto g = complete_graph(4);
+  const auto good = explorer<echo::echo_wave<false>>(g, echo::echo_wave<false>(g, 0)).run({});
+  const auto bad = explorer<forgetful_echo>(g, forgetful_echo(g, 0)).run({});
+  std::cout << "K4 echo: " << good.states << " states; with a hash that forgets `parent`: " << bad.states << "\n";
+  EXPECT_LT(bad.states, good.states);
+  for (auto search : {search_order::bfs, search_order::dfs}) {
+    explore_options o{.search = search};
+    o.check_fingerprints = true;
+    try {
+      (void)explorer<forgetful_echo>(g, forgetful_echo(g, 0), o).run({});
+      ADD_FAILURE() << "the checking mode did not report the collision";
+    } catch (const std::logic_error& e) {
+      EXPECT_NE(std::string(e.what()).find("two different states with one hash_value"), std::string::npos) << e.what();
+    }
+    // The correct program passes the check, with every hit compared.
+    const auto ok = explorer<echo::echo_wave<false>>(g, echo::echo_wave<false>(g, 0), o).run({});
+    EXPECT_EQ(ok.states, good.states);
+    EXPECT_GT(ok.fingerprint_checks, 0u);
+  }
+  // Under dpor and with symmetry too.
+  explore_options d{.search = search_order::dfs, .reduction = explore_reduction::dpor};
+  d.check_fingerprints = true;
+  EXPECT_THROW((void)explorer<forgetful_echo>(g, forgetful_echo(g, 0), d).run({}), std::logic_error);
+  explore_options s{.symmetry = true};
+  s.check_fingerprints = true;
+  EXPECT_THROW((void)explorer<forgetful_echo>(g, forgetful_echo(g, 0), s).run({}), std::logic_error);
+  EXPECT_NO_THROW((void)explorer<echo::echo_wave<false>>(g, echo::echo_wave<false>(g, 0), s).run({}));
+}
+
+// ---- The differential campaign: every reduction against the unreduced search on random programs ----------
+
+namespace {
+using wsan::testing::random_program;
+using wsan::testing::random_program_spec;
+
+/// A deliberately broken reduction, to show that the campaign catches it (all false: the real ones).
+struct mutation {
+  bool ignore_disabling = false, symmetry_without_renaming = false, wrong_independence = false, no_races = false;
+  std::string name() const {
+    return ignore_disabling ? "dpor ignores disabling" : symmetry_without_renaming ? "symmetry without renaming" : wrong_independence ? "wrong independence" : no_races ? "dpor without races" : "none";
+  }
+};
+
+struct campaign {
+  std::uint64_t cases = 0, skipped = 0, comparisons = 0, violated_props = 0, nonterminating = 0;
+  std::vector<std::string> disagreements;
+  void disagree(const std::string& s) {
+    if (disagreements.size() < 12) disagreements.push_back(s);
+    else if (disagreements.size() == 12) disagreements.push_back("...");
+  }
+  std::size_t count = 0;
+};
+
+constexpr std::uint64_t campaign_max_states = 40'000;
+
+explore_options mutated(explore_options o, const mutation& m) {
+  o.testing_ignore_disabling = m.ignore_disabling;
+  o.testing_symmetry_without_renaming = m.symmetry_without_renaming;
+  o.testing_wrong_independence = m.wrong_independence;
+  o.dpor_detect_races = !m.no_races;
+  o.max_states = campaign_max_states;
+  return o;
+}
+
+template <class P>
+struct variant {
+  std::string name;
+  explore_options opt;
+  bool counts = true;         ///< compares exact message counts and termination
+  bool always_props = true;   ///< preserves always properties
+  bool symmetric = false;     ///< quiescent sets compared up to symmetry
+};
+
+template <class P>
+std::vector<variant<P>> variants_for(const graph&, const mutation& m, std::uint64_t ref_states) {
+  using S = search_order;
+  using R = explore_reduction;
+  std::vector<variant<P>> v;
+  v.push_back({"bfs", mutated({.search = S::bfs}, m), false, true, false});
+  if constexpr (declares_ignored_messages_stay_ignored<P>) v.push_back({"noop", mutated({.search = S::dfs, .reduction = R::noop}, m)});
+  v.push_back({"sleep", mutated({.search = S::dfs, .reduction = R::sleep}, m)});
+  v.push_back({"dpor", mutated({.search = S::dfs, .reduction = R::dpor}, m), true, false, false});
+  if (ref_states <= 3000) {
+    auto o = mutated({.search = S::dfs, .reduction = R::dpor}, m);
+    o.dpor_state_caching = false;
+    v.push_back({"dpor-stateless", o, true, false, false});
+  }
+  if constexpr (declares_symmetric<P>) {
+    v.push_back({"symmetry", mutated({.search = S::dfs, .symmetry = true}, m), true, true, true});
+    if constexpr (declares_ignored_messages_stay_ignored<P>)
+      v.push_back({"symmetry+noop", mutated({.search = S::dfs, .reduction = R::noop, .symmetry = true}, m), true, true, true});
+  }
+  return v;
+}
+
+template <class P>
+std::set<std::uint64_t> fps(const explore_result<P>& r) {
+  return {r.quiescent_fingerprints.begin(), r.quiescent_fingerprints.end()};
+}
+
+/// Compares every reduction with the unreduced depth-first search on one program and graph.
+template <class P>
+void compare_program(const graph& g, const P& p, const random_program_spec& spec, const mutation& mut, campaign& c) {
+  using X = explorer<P>;
+  using prop = typename X::property;
+  const std::string where = spec.describe() + " on " + graph_name(g);
+  explore_options ro{.search = search_order::dfs, .max_states = campaign_max_states, .check_termination = true};
+  ro.keep_quiescent_states = true;
+  const auto ref = X(g, p, ro).run({});
+  if (ref.verdict == explore_verdict::bound) { ++c.skipped; return; }
+  ++c.cases;
+  const bool terminates = ref.verdict == explore_verdict::holds;
+  if (!terminates) ++c.nonterminating;
+  // Random properties, invariant under the automorphisms that fix node 0 (node 0's class is its own).
+  std::mt19937_64 rng(spec.seed * 31 + g.num_edges());
+  const std::uint8_t a = std::uint8_t(rng() % spec.levels), b = std::uint8_t(rng() % spec.levels);
+  const std::size_t k = rng() % (g.num_nodes() + 1);
+  const prop q = prop::at_quiescence("count(s==a) != k", [a, k](const global_state<P>& s) {
+    return std::size_t(std::count_if(s.nodes.begin(), s.nodes.end(), [a](const auto& x) { return x.s == a; })) != k;
+  });
+  const prop al = prop::always("not (s0==a and some other s==b)", [a, b](const global_state<P>& s) {
+    if (s.nodes[0].s != a) return true;
+    return std::none_of(s.nodes.begin() + 1, s.nodes.end(), [b](const auto& x) { return x.s == b; });
+  });
+  const auto ref_q = terminates ? X(g, p, ro).run({q}) : ref;
+  const auto ref_a = terminates ? X(g, p, ro).run({al}) : ref;
+  if (ref_q.verdict == explore_verdict::violated || ref_a.verdict == explore_verdict::violated) ++c.violated_props;
+  for (const auto& var : variants_for<P>(g, mut, ref.states)) {
+    if (!terminates && !var.counts) continue;  // BFS does not look for cycles (and the space may be infinite)
+    auto opt = var.opt;
+    opt.keep_quiescent_states = var.symmetric;
+    const X x(g, p, opt);
+    const std::string tag = where + " [" + var.name + "]: ";
+    ++c.comparisons;
+    try {
+    const auto r = x.run({});
+    if (r.verdict == explore_verdict::bound) { c.disagree(tag + "bound (" + r.bound_reason + ") where the full search finished"); continue; }
+    if (!terminates) {
+      if (var.counts && r.violated != "termination") c.disagree(tag + "misses the infinite run");
+      continue;
+    }
+    if (r.verdict != explore_verdict::holds) { c.disagree(tag + "reports " + r.violated + " on a terminating program"); continue; }
+    if (var.symmetric) {
+      // Orbits of quiescent states, each side's states keyed by the correct symmetric explorer.
+      const X canon(g, p, {.symmetry = true});
+      std::set<std::pair<std::uint64_t, std::uint64_t>> want, got;
+      for (const auto& s : ref.quiescent) want.insert(canon.visit_key(s));
+      for (const auto& s : r.quiescent) got.insert(canon.visit_key(s));
+      if (got != want) c.disagree(tag + std::to_string(got.size()) + " quiescent orbits instead of " + std::to_string(want.size()));
+    } else if (fps(r) != fps(ref)) {
+      c.disagree(tag + std::to_string(fps(r).size()) + " quiescent states instead of " + std::to_string(fps(ref).size()));
+    }
+    if (var.counts && (r.max_messages != ref.max_messages || r.min_messages != ref.min_messages))
+      c.disagree(tag + "message counts " + std::to_string(r.max_messages.value_or(0)) + "/" + std::to_string(r.min_messages.value_or(0)) + " instead of " +
+                 std::to_string(ref.max_messages.value_or(0)) + "/" + std::to_string(ref.min_messages.value_or(0)));
+    // The properties: the same verdict, and a counterexample that really ends in a violation.
+    auto check_prop = [&](const prop& pr, const explore_result<P>& want_r) {
+      const auto got = x.run({pr});
+      if (got.verdict != want_r.verdict) { c.disagree(tag + "\"" + pr.name + "\" " + to_string(got.verdict) + " instead of " + to_string(want_r.verdict)); return; }
+      if (got.verdict == explore_verdict::violated) {
+        const auto end = x.replay(got.counterexample);
+        if (pr.holds(end) || (pr.when == prop::kind::at_quiescence && !end.quiescent())) c.disagree(tag + "a counterexample that does not violate \"" + pr.name + "\"");
+      }
+    };
+    check_prop(q, ref_q);
+    if (var.always_props) check_prop(al, ref_a);
+    } catch (const std::exception& e) {
+      c.disagree(tag + "throws: " + e.what());
+    }
+  }
+}
+
+/// The timed mode: tick-order against the unreduced timed search.
+template <class P>
+void compare_timed(const graph& g, const P& p, const random_program_spec& spec, campaign& c) {
+  using X = explorer<P>;
+  using prop = typename X::property;
+  const std::string where = spec.describe() + " timed on " + graph_name(g);
+  explore_options ro{.search = search_order::dfs, .max_states = campaign_max_states, .timed = true, .delta = 2};
+  const auto ref = X(g, p, ro).run({});
+  if (ref.verdict != explore_verdict::holds) { ++c.skipped; return; }
+  ++c.cases;
+  const std::uint8_t a = std::uint8_t(spec.seed % spec.levels);
+  prop local = prop::always("no node of class 0 at level a", [a](const global_state<P>& s) {
+    for (node_id v = 1; v < s.nodes.size(); ++v)
+      if (s.nodes[v].s == a) return false;
+    return true;
+  });
+  local.node_local = true;
+  const auto ref_l = X(g, p, ro).run({local});
+  auto o = ro;
+  o.reduction = explore_reduction::tick_order;
+  const X x(g, p, o);
+  const auto r = x.run({});
+  ++c.comparisons;
+  if (r.verdict != explore_verdict::holds || fps(r).size() == 0) { c.disagree(where + " [tick-order]: " + to_string(r.verdict)); return; }
+  // tick-order keeps a cursor in the state: compare the quiescent states (cursor 0 there) and the counts.
+  if (fps(r) != fps(ref)) c.disagree(where + " [tick-order]: " + std::to_string(fps(r).size()) + " quiescent states instead of " + std::to_string(fps(ref).size()));
+  if (r.max_messages != ref.max_messages || r.min_messages != ref.min_messages) c.disagree(where + " [tick-order]: message counts differ");
+  if (x.run({local}).verdict != ref_l.verdict) c.disagree(where + " [tick-order]: node-local property verdict differs");
+}
+
+template <bool Mono, bool Sym, bool Rec>
+void run_family(campaign& c, const mutation& m, std::size_t max_n, std::uint64_t seeds, std::uint64_t seed0, bool may_loop, bool timed) {
+  using P = random_program<Mono, Sym, Rec>;
+  for (std::size_t n = 2; n <= max_n; ++n) {
+    const auto graphs = connected_graphs(n);
+    for (std::uint64_t seed = seed0; seed < seed0 + seeds; ++seed) {
+      random_program_spec spec;
+      spec.seed = seed;
+      spec.levels = 2 + unsigned(seed % 2);
+      spec.kinds = 1 + unsigned(seed % 2);
+      spec.timers = unsigned(seed % 3);
+      spec.may_loop = may_loop;
+      spec.timed_delays = timed;
+      const P p(spec);
+      for (const auto& g : graphs) {
+        if (timed) compare_timed(g, p, spec, c);
+        else compare_program(g, p, spec, m, c);
+      }
+    }
+  }
+}
+
+/// The whole campaign under one mutation; returns it. `scale` 1 is the CI size.
+campaign run_campaign(const mutation& m, std::size_t max_n, std::uint64_t seeds) {
+  campaign c;
+  run_family<true, true, true>(c, m, max_n, seeds, 1, false, false);      // monotone, symmetric, names in values
+  run_family<true, true, false>(c, m, max_n, seeds, 101, false, false);   // monotone, symmetric, no names
+  run_family<false, false, false>(c, m, max_n, seeds, 201, false, false); // arbitrary tables, no declarations
+  run_family<false, true, true>(c, m, max_n, seeds, 301, false, false);   // arbitrary, symmetric, names
+  run_family<true, false, true>(c, m, max_n, seeds, 401, true, false);    // monotone with looping timers
+  return c;
+}
+
+std::uint64_t campaign_seeds(std::uint64_t dflt) {
+  if (const char* e = std::getenv("WSAN_CAMPAIGN_SEEDS")) return std::strtoull(e, nullptr, 10);
+  return dflt;
+}
+
+void print(const campaign& c, const std::string& what) {
+  std::cout << what << ": " << c.cases << " cases (" << c.nonterminating << " with infinite runs, " << c.violated_props << " with a violated property), "
+            << c.comparisons << " comparisons, " << c.skipped << " skipped at the state bound, " << c.disagreements.size() << " disagreements\n";
+  for (const auto& d : c.disagreements) std::cout << "  " << d << "\n";
+}
+}  // namespace
+
+TEST(ExplorerCampaign, EveryReductionAgreesWithTheFullSearchOnRandomProgramsUpToFourNodes) {
+  const std::uint64_t seeds = campaign_seeds(12);
+  std::cout << "seeds per family: " << seeds << " (WSAN_CAMPAIGN_SEEDS)\n";
+  const auto c = run_campaign({}, 4, seeds);
+  print(c, "campaign n<=4");
+  EXPECT_TRUE(c.disagreements.empty());
+  EXPECT_GT(c.cases, 200u);
+  EXPECT_GT(c.nonterminating, 0u);
+  EXPECT_GT(c.violated_props, 0u);
+}
+
+TEST(ExplorerCampaignSlow, EveryReductionAgreesWithTheFullSearchOnRandomProgramsOnEveryGraphUpToFiveNodes) {
+  const std::uint64_t seeds = campaign_seeds(4);
+  const auto c = run_campaign({}, 5, seeds);
+  print(c, "campaign n<=5");
+  EXPECT_TRUE(c.disagreements.empty());
+}
+
+TEST(ExplorerCampaign, TickOrderAgreesWithTheFullTimedSearch) {
+  campaign c;
+  run_family<true, false, false>(c, {}, 4, campaign_seeds(12), 501, false, true);
+  run_family<false, false, true>(c, {}, 4, campaign_seeds(12), 601, false, true);
+  print(c, "timed campaign n<=4");
+  EXPECT_TRUE(c.disagreements.empty());
+  EXPECT_GT(c.cases, 50u);
+}
+
+TEST(ExplorerCampaign, CatchesEveryDeliberatelyBrokenReduction) {
+  for (const mutation m : {mutation{.ignore_disabling = true}, mutation{.symmetry_without_renaming = true}, mutation{.wrong_independence = true},
+                           mutation{.no_races = true}}) {
+    const auto c = run_campaign(m, 4, campaign_seeds(12));
+    print(c, "broken: " + m.name());
+    EXPECT_FALSE(c.disagreements.empty()) << m.name() << " was not caught";
+  }
+}
