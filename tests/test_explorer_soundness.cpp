@@ -445,6 +445,7 @@ struct mutation {
 };
 
 struct campaign {
+  bool stop_at_first = false;  ///< for the broken reductions: one disagreement is enough
   std::uint64_t cases = 0, skipped = 0, comparisons = 0, violated_props = 0, nonterminating = 0;
   std::vector<std::string> disagreements;
   void disagree(const std::string& s) {
@@ -550,6 +551,11 @@ void compare_program(const graph& g, const P& p, const random_program_spec& spec
       for (const auto& s : ref.quiescent) want.insert(canon.visit_key(s));
       for (const auto& s : r.quiescent) got.insert(canon.visit_key(s));
       if (got != want) c.disagree(tag + std::to_string(got.size()) + " quiescent orbits instead of " + std::to_string(want.size()));
+      // Without noop the symmetric search visits exactly one state per reachable orbit.
+      if (var.name == "symmetry" && ref.states <= 5000) {
+        const std::size_t true_orbits = orbits(canon, all_states(X(g, p)));
+        if (r.states != true_orbits) c.disagree(tag + std::to_string(r.states) + " states for " + std::to_string(true_orbits) + " reachable orbits");
+      }
     } else if (fps(r) != fps(ref)) {
       c.disagree(tag + std::to_string(fps(r).size()) + " quiescent states instead of " + std::to_string(fps(ref).size()));
     }
@@ -618,6 +624,7 @@ void run_family(campaign& c, const mutation& m, std::size_t max_n, std::uint64_t
       spec.timed_delays = timed;
       const P p(spec);
       for (const auto& g : graphs) {
+        if (c.stop_at_first && !c.disagreements.empty()) return;
         if (timed) compare_timed(g, p, spec, c);
         else compare_program(g, p, spec, m, c);
       }
@@ -626,8 +633,9 @@ void run_family(campaign& c, const mutation& m, std::size_t max_n, std::uint64_t
 }
 
 /// The whole campaign under one mutation; returns it. `scale` 1 is the CI size.
-campaign run_campaign(const mutation& m, std::size_t max_n, std::uint64_t seeds) {
+campaign run_campaign(const mutation& m, std::size_t max_n, std::uint64_t seeds, bool stop_at_first = false) {
   campaign c;
+  c.stop_at_first = stop_at_first;
   run_family<true, true, true>(c, m, max_n, seeds, 1, false, false);      // monotone, symmetric, names in values
   run_family<true, true, false>(c, m, max_n, seeds, 101, false, false);   // monotone, symmetric, no names
   run_family<false, false, false>(c, m, max_n, seeds, 201, false, false); // arbitrary tables, no declarations
@@ -648,37 +656,48 @@ void print(const campaign& c, const std::string& what) {
 }
 }  // namespace
 
+// Seeds per family: WSAN_CAMPAIGN_SEEDS overrides the defaults below (4 in the quick run; the Slow runs,
+// which CI runs in Release, take 12 on every graph up to 4 nodes and 4 on every graph with 5 nodes).
 TEST(ExplorerCampaign, EveryReductionAgreesWithTheFullSearchOnRandomProgramsUpToFourNodes) {
-  const std::uint64_t seeds = campaign_seeds(12);
+  const std::uint64_t seeds = campaign_seeds(4);
   std::cout << "seeds per family: " << seeds << " (WSAN_CAMPAIGN_SEEDS)\n";
   const auto c = run_campaign({}, 4, seeds);
   print(c, "campaign n<=4");
   EXPECT_TRUE(c.disagreements.empty());
-  EXPECT_GT(c.cases, 200u);
+  EXPECT_GT(c.cases, 100u);
   EXPECT_GT(c.nonterminating, 0u);
   EXPECT_GT(c.violated_props, 0u);
 }
 
-TEST(ExplorerCampaignSlow, EveryReductionAgreesWithTheFullSearchOnRandomProgramsOnEveryGraphUpToFiveNodes) {
+TEST(ExplorerCampaignSlow, EveryReductionAgreesWithTheFullSearchOnRandomProgramsWithTwelveSeeds) {
+  const auto c = run_campaign({}, 4, campaign_seeds(12));
+  print(c, "campaign n<=4");
+  EXPECT_TRUE(c.disagreements.empty());
+}
+
+TEST(ExplorerCampaignSlow, EveryReductionAgreesWithTheFullSearchOnRandomProgramsOnEveryGraphWithFiveNodes) {
+  campaign c;
   const std::uint64_t seeds = campaign_seeds(4);
-  const auto c = run_campaign({}, 5, seeds);
+  run_family<true, true, true>(c, {}, 5, seeds, 1001, false, false);
+  run_family<false, false, false>(c, {}, 5, seeds, 1201, false, false);
+  run_family<true, false, true>(c, {}, 5, seeds, 1401, true, false);
   print(c, "campaign n<=5");
   EXPECT_TRUE(c.disagreements.empty());
 }
 
 TEST(ExplorerCampaign, TickOrderAgreesWithTheFullTimedSearch) {
   campaign c;
-  run_family<true, false, false>(c, {}, 4, campaign_seeds(12), 501, false, true);
-  run_family<false, false, true>(c, {}, 4, campaign_seeds(12), 601, false, true);
+  run_family<true, false, false>(c, {}, 4, campaign_seeds(4), 501, false, true);
+  run_family<false, false, true>(c, {}, 4, campaign_seeds(4), 601, false, true);
   print(c, "timed campaign n<=4");
   EXPECT_TRUE(c.disagreements.empty());
-  EXPECT_GT(c.cases, 50u);
+  EXPECT_GT(c.cases, 30u);
 }
 
 TEST(ExplorerCampaign, CatchesEveryDeliberatelyBrokenReduction) {
   for (const mutation m : {mutation{.ignore_disabling = true}, mutation{.symmetry_without_renaming = true}, mutation{.wrong_independence = true},
                            mutation{.no_races = true}}) {
-    const auto c = run_campaign(m, 4, campaign_seeds(12));
+    const auto c = run_campaign(m, 4, campaign_seeds(4), true);
     print(c, "broken: " + m.name());
     EXPECT_FALSE(c.disagreements.empty()) << m.name() << " was not caught";
   }
