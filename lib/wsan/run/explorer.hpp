@@ -23,7 +23,10 @@
 //   active actuators, crash and duplicate counters. It is identified by a 128-bit fingerprint that is a
 //   *sum* of per-component hashes, so it does not depend on the order in which the multiset is stored.
 //   Only fingerprints are kept for visited states (like SPIN's hash-compact): the probability that two
-//   distinct states collide among N visited is about N²/2¹²⁹ for ideal hashing — 1.5·10⁻²³ at 10⁸ states.
+//   distinct states collide among N visited is about N²/2¹²⁹ for ideal hashing, *plus* the chance that
+//   the program's 64-bit hash_value maps two distinct node states or messages alike (each component
+//   enters through it). `check_fingerprints` keeps full states and compares them on every hit; derive
+//   hash_value with wsan::hash_fields so that no member is forgotten.
 // - Quiescent state: nothing in flight and no pending timer (a terminal state of the transition system).
 // - Termination (no infinite run) is checked in DFS: a transition back to a state on the DFS stack is a
 //   cycle, i.e. a run that never ends. BFS reports `termination=unchecked`.
@@ -82,8 +85,12 @@ enum class explore_verdict { holds, violated, bound };
 /// a summary of the races below it), with each in-flight copy and pending timer as one "process". Two events are dependent when they happen at the same node and the earlier one changes
 /// something there; deliveries to different nodes commute. For programs that declare
 /// `ignored_messages_stay_ignored`, a delivery that changes nothing is independent of every later event
-/// (it stays ignored), and is taken alone, as under `noop`. The search explores a persistent set in every
-/// state it visits, hence at least one run of every Mazurkiewicz trace of complete runs: exact for
+/// (it stays ignored), and is taken alone, as under `noop`. An event that cancels a pending timer disables
+/// it; the cancelled firing races with it and is added to the backtrack set of the state before it (an
+/// outside audit found runs missed without this; proofs/explorer.md, "Soundness audit"). Under these
+/// rules, and the refusals below (an event disables only its own node's timers), the search explores a
+/// persistent set in every state it visits, hence at least one run of every Mazurkiewicz trace of
+/// complete runs: exact for
 /// `at_quiescence` properties, the set of quiescent states, termination (an infinite run has an explored
 /// image, which repeats a state on the search path) and the largest and fewest message counts (equivalent
 /// runs send the same messages). `always` and `sometimes` properties are refused.
