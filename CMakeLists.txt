@@ -59,6 +59,11 @@ if(WSAN_SANITIZE)
   target_compile_options(wsan_project_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(wsan_project_options INTERFACE -fsanitize=address,undefined)
 endif()
+# The library alone (configure with WSAN_BUILD_TESTS, _APPS and _BENCH OFF, then cmake --install) needs
+# none of the rest, OMPL included.
+if(NOT (WSAN_BUILD_APPS OR WSAN_BUILD_TESTS OR WSAN_BUILD_BENCH))
+  return()
+endif()
 # --- the OMPL optimal-path baseline: OMPL in one translation unit (baselines/src/ompl_path.cpp) ---
 find_package(ompl REQUIRED)  # lower case; no imported target is shipped
 add_library(wsan_ompl_imported INTERFACE IMPORTED)
@@ -76,6 +81,7 @@ if(WSAN_BUILD_APPS)
 endif()
 if(WSAN_BUILD_TESTS)
   enable_testing()
+  add_subdirectory(examples/echo)
   add_subdirectory(tests)
   add_subdirectory(properties)
 endif()

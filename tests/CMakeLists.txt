@@ -47,3 +47,30 @@ add_test(NAME consumer_add_subdirectory
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh find_package ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer_pkg ${CMAKE_CXX_COMPILER} ${PROJECT_BINARY_DIR})
 set_tests_properties(consumer_add_subdirectory consumer_find_package PROPERTIES LABELS consumer RUN_SERIAL TRUE)
+
+# The README's quick start, compiled and run: tests/readme_snippets.py writes every ```cpp block that starts
+# with "// file: NAME.cpp" at configure time (README.md is a configure dependency, so an edit re-extracts).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(CLI11 REQUIRED CONFIG)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.py ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_BINARY_DIR}/readme
+                OUTPUT_VARIABLE readme_snippets RESULT_VARIABLE readme_rc ERROR_VARIABLE readme_err)
+if(NOT readme_rc EQUAL 0)
+  message(FATAL_ERROR "README code blocks: ${readme_err}")
+endif()
+foreach(snippet IN LISTS readme_snippets)
+  get_filename_component(stem ${snippet} NAME_WE)
+  add_executable(${stem} ${CMAKE_CURRENT_BINARY_DIR}/readme/${snippet})
+  target_link_libraries(${stem} PRIVATE wsan::wsan CLI11::CLI11 wsan_project_options)
+  add_test(NAME readme_${stem} COMMAND ${stem})
+  set_tests_properties(readme_${stem} PROPERTIES LABELS readme)
+endforeach()
+set_tests_properties(readme_readme_quickstart PROPERTIES PASS_REGULAR_EXPRESSION "correct: holds after [0-9]+ states.*buggy: violated")
+
+# examples/echo: the echo wave through explore_main, with its buggy twin (tests/echo_test.sh).
+add_test(NAME example_echo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/echo_test.sh $<TARGET_FILE:echo_explore> ${CMAKE_CURRENT_BINARY_DIR}/echo_work)
+set_tests_properties(example_echo PROPERTIES LABELS example)
+# ... and built on its own against the installed library, as a user's project would be.
+add_test(NAME example_echo_find_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/echo.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/echo_pkg ${CMAKE_CXX_COMPILER} ${PROJECT_BINARY_DIR})
+set_tests_properties(example_echo_find_package PROPERTIES LABELS "consumer;example" RUN_SERIAL TRUE)

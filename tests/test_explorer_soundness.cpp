@@ -306,7 +306,9 @@ void expect_every_orbit_covered(const std::vector<named_graph>& nets) {
     const explorer<E> bx(g, p, broken);
     const std::size_t covered = orbits(sym, states_visited_by_key(bx));
     std::cout << name << ": " << states.size() << " states, " << true_orbits << " orbits; the unrenamed key reaches " << covered << " of them\n";
-    if (name == "K4" || name == "K5") EXPECT_LT(covered, true_orbits);
+    if (name == "K4" || name == "K5") {
+      EXPECT_LT(covered, true_orbits);
+    }
     EXPECT_LE(covered, true_orbits);
   }
 }
@@ -401,6 +403,18 @@ struct forgetful_echo : echo::echo_wave<false> {
 }  // namespace
 
 TEST(ExplorerFingerprints, AHashThatForgetsAMemberShrinksTheSpaceAndTheCheckingModeSaysSo) {
+  // This test needs runs *without* the check: lift the suite-wide switch for its duration.
+  struct env_guard {
+    std::string saved;
+    bool had = false;
+    env_guard() {
+      if (const char* e = std::getenv("WSAN_EXPLORE_CHECK_FINGERPRINTS")) had = true, saved = e;
+      ::unsetenv("WSAN_EXPLORE_CHECK_FINGERPRINTS");
+    }
+    ~env_guard() {
+      if (had) ::setenv("WSAN_EXPLORE_CHECK_FINGERPRINTS", saved.c_str(), 1);
+    }
+  } guard;
   const auto g = complete_graph(4);
   const auto good = explorer<echo::echo_wave<false>>(g, echo::echo_wave<false>(g, 0)).run({});
   const auto bad = explorer<forgetful_echo>(g, forgetful_echo(g, 0)).run({});

@@ -17,6 +17,8 @@
 
 #include <concepts>     // std::equality_comparable, std::same_as
 #include <cstdint>      // std::uint64_t
+#include <stdexcept>    // std::logic_error
+#include <string>       // std::to_string
 #include <string_view>  // std::string_view
 #include <vector>       // std::vector
 
@@ -94,17 +96,56 @@ concept hashable_value = std::equality_comparable<T> && std::copyable<T> && requ
   { hash_value(t) } -> std::convertible_to<std::uint64_t>;
 };
 
-/// The node-program concept.
+/// Parts of the concept, named so that a failed check says which member is missing.
 template <class P>
-concept node_program = requires(const P& p, typename P::state& s, context<typename P::message>& ctx, node_id from,
-                                const typename P::message& m, timer_id t) {
+concept has_state_and_message_types = requires {
   typename P::state;
   typename P::message;
+};
+template <class P>
+concept has_initial_state = requires(const P& p) {
   { p.initial_state(node_id{}) } -> std::same_as<typename P::state>;
-  p.on_start(s, ctx);
+};
+template <class P>
+concept has_on_start = requires(const P& p, typename P::state& s, context<typename P::message>& ctx) { p.on_start(s, ctx); };
+template <class P>
+concept has_on_message = requires(const P& p, typename P::state& s, context<typename P::message>& ctx, node_id from, const typename P::message& m) {
   p.on_message(s, from, m, ctx);
-  p.on_timer(s, t, ctx);
-} && hashable_value<typename P::state> && hashable_value<typename P::message>;
+};
+/// on_timer is optional: a program without timers need not write one.
+template <class P>
+concept has_on_timer = requires(const P& p, typename P::state& s, context<typename P::message>& ctx, timer_id t) { p.on_timer(s, t, ctx); };
+
+/// The node-program concept: state and message types, initial_state, on_start and on_message (on_timer
+/// optional), with hashable, equality-comparable states and messages. `check_node_program<P>()` turns a
+/// failure into a message naming the missing member.
+template <class P>
+concept node_program = has_state_and_message_types<P> && has_initial_state<P> && has_on_start<P> && has_on_message<P> &&
+                       hashable_value<typename P::state> && hashable_value<typename P::message>;
+
+/// static_asserts, one per requirement of node_program, each naming what is missing; returns true.
+/// Write `static_assert(wsan::check_node_program<my_program>());` next to a program.
+template <class P>
+consteval bool check_node_program() {
+  static_assert(has_state_and_message_types<P>, "node program: needs member types P::state and P::message");
+  if constexpr (has_state_and_message_types<P>) {
+    static_assert(has_initial_state<P>, "node program: needs `state initial_state(node_id) const`");
+    static_assert(has_on_start<P>, "node program: needs `void on_start(state&, context<message>&) const`");
+    static_assert(has_on_message<P>, "node program: needs `void on_message(state&, node_id from, const message&, context<message>&) const`");
+    static_assert(std::equality_comparable<typename P::state> && std::equality_comparable<typename P::message>,
+                  "node program: state and message need operator== (e.g. `friend bool operator==(const state&, const state&) = default;`)");
+    static_assert(hashable_value<typename P::state>, "node program: state needs an ADL `std::uint64_t hash_value(const state&)` (wsan::hash_fields derives one)");
+    static_assert(hashable_value<typename P::message>, "node program: message needs an ADL `std::uint64_t hash_value(const message&)` (wsan::hash_fields derives one)");
+  }
+  return true;
+}
+
+/// Calls p.on_timer, or, for a program without one, reports the impossible: a timer it never set fired.
+template <class P>
+void call_on_timer(const P& p, typename P::state& s, timer_id t, context<typename P::message>& ctx) {
+  if constexpr (has_on_timer<P>) p.on_timer(s, t, ctx);
+  else throw std::logic_error("node program without on_timer: timer " + std::to_string(t) + " fired (it set a timer it cannot handle)");
+}
 
 /// 64-bit mixing used by hash_value implementations (splitmix64 finaliser + combine).
 inline std::uint64_t hash_mix(std::uint64_t h, std::uint64_t v) {

@@ -133,4 +133,65 @@ std::uint64_t hash_fields(const T& x) {
   return detail::hash_fields_of(x);
 }
 
+namespace detail {
+template <class T>
+concept has_adl_describe = requires(const T& t) {
+  { describe(t) } -> std::convertible_to<std::string>;
+};
+template <class T>
+std::string text_one(const T& x);
+template <class... M>
+std::string text_members(const M&... m) {
+  std::string out = "{";
+  bool first = true;
+  ((out += (first ? "" : ", ") + text_one(m), first = false), ...);
+  return out + "}";
+}
+template <class T>
+std::string text_fields_of(const T& x) {
+  constexpr std::size_t k = member_count<T>();
+  if constexpr (k == 0) { return "{}"; }
+  else if constexpr (k == 1) { const auto& [a] = x; return text_members(a); }
+  else if constexpr (k == 2) { const auto& [a, b] = x; return text_members(a, b); }
+  else if constexpr (k == 3) { const auto& [a, b, c] = x; return text_members(a, b, c); }
+  else if constexpr (k == 4) { const auto& [a, b, c, d] = x; return text_members(a, b, c, d); }
+  else if constexpr (k == 5) { const auto& [a, b, c, d, e] = x; return text_members(a, b, c, d, e); }
+  else if constexpr (k == 6) { const auto& [a, b, c, d, e, f] = x; return text_members(a, b, c, d, e, f); }
+  else if constexpr (k == 7) { const auto& [a, b, c, d, e, f, g] = x; return text_members(a, b, c, d, e, f, g); }
+  else if constexpr (k == 8) { const auto& [a, b, c, d, e, f, g, h] = x; return text_members(a, b, c, d, e, f, g, h); }
+  else { return "{" + std::to_string(k) + " members}"; }
+}
+template <class T>
+std::string text_one(const T& x) {
+  if constexpr (has_adl_describe<T>) return describe(x);
+  else if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
+  else if constexpr (std::is_same_v<T, std::uint32_t>) return x == std::uint32_t(-1) ? "-" : std::to_string(x);  // no_node, unreached
+  else if constexpr (std::integral<T>) return std::to_string(+x);
+  else if constexpr (std::is_enum_v<T>) return std::to_string(static_cast<long long>(x));
+  else if constexpr (std::floating_point<T>) return std::to_string(x);
+  else if constexpr (std::is_same_v<T, std::string>) return x;
+  else if constexpr (is_std_vector<T>::value || is_std_array<T>::value) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < x.size(); ++i) out += (i ? ", " : "") + text_one(x[i]);
+    return out + "]";
+  } else if constexpr (is_std_optional<T>::value) {
+    return x ? text_one(*x) : std::string("none");
+  } else if constexpr (is_tuple_like<T>::value) {
+    return std::apply([](const auto&... e) { return text_members(e...); }, x);
+  } else if constexpr (std::is_aggregate_v<T>) {
+    return text_fields_of(x);
+  } else {
+    return "?";
+  }
+}
+}  // namespace detail
+
+/// A one-line text of a value for counterexample traces: the value's own ADL `describe(x)` when it has
+/// one, else its members in braces, e.g. "{0, 2, true, false}" (32-bit all-ones, no_node and unreached,
+/// print as "-"). The default formatter of the explorer's traces.
+template <class T>
+std::string value_text(const T& x) {
+  return detail::text_one(x);
+}
+
 }  // namespace wsan

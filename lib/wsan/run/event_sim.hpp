@@ -150,7 +150,7 @@ public:
         {
           this->outbox_.clear();
           context<message> ctx(e.to, this->outbox_);
-          this->p_->on_timer(this->states_[e.to], e.timer, ctx);
+          call_on_timer(*this->p_, this->states_[e.to], e.timer, ctx);
           flush(e.to);
         }
         break;

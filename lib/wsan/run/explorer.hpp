@@ -463,7 +463,7 @@ public:
         t.timers.erase(it);
         outbox_.clear();
         context<message> ctx(a.to, outbox_);
-        p_.on_timer(t.nodes[a.to], a.timer, ctx);
+        call_on_timer(p_, t.nodes[a.to], a.timer, ctx);
         apply_effects(t, a.to);
         break;
       }

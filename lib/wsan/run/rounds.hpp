@@ -75,7 +75,7 @@ public:
           this->obs_->on_timer(t.node, t.timer);
           this->outbox_.clear();
           context<message> ctx(t.node, this->outbox_);
-          this->p_->on_timer(this->states_[t.node], t.timer, ctx);
+          call_on_timer(*this->p_, this->states_[t.node], t.timer, ctx);
           flush(t.node);
         }
       }
