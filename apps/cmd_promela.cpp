@@ -61,7 +61,9 @@ int run_promela(const promela_args& a) {
         m << "  :: atomic { " << link(u, v) << "?x ->\n       if\n       :: lv[" << v << "] > x + 1 -> lv[" << v << "] = x + 1;\n";
         std::ostringstream b;
         broadcast(b, v, "lv[" + std::to_string(v) + "]", 0, "          ");
-        m << b.str() << "       :: else -> skip\n       fi }\n";
+        // x is reset before the step ends, so that it is not part of SPIN's state between steps (the
+        // explorer keeps no receive buffer; without the reset a 6-cycle has 1 395 SPIN states, not 961 + 4).
+        m << b.str() << "       :: else -> skip\n       fi;\n       x = 0 }\n";
       } else {
         for (std::size_t l = 0; l + 1 < n; ++l) {
           m << "  :: atomic { " << link(u, v) << "_" << l << " > 0 -> " << link(u, v) << "_" << l << "--;\n       if\n       :: lv[" << v

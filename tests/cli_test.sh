@@ -54,6 +54,9 @@ echo '{"width":10,"height":10,"rc":1,"edges":[[0,1],[1,2],[2,3],[3,0]],"nodes":4
 check "promela model" bash -c "'$wsan' promela levels --scenario c4.json --out c4.pml >/dev/null && grep -q 'proctype node_3' c4.pml && grep -q 'assert(lv\[0\] == 0' c4.pml"
 if command -v spin >/dev/null && command -v gcc >/dev/null; then
   check "SPIN agrees with the explorer on a 4-cycle (193 states + 4 for init)" bash -c "mkdir -p spin && cd spin && spin -a ../c4.pml >/dev/null && gcc -O2 -DSAFETY -o pan pan.c && ./pan >pan.out 2>&1 && grep -q 'errors: 0' pan.out && grep -q '^ *197 states, stored' pan.out"
+  # fifo: the receive variable must not be part of SPIN's state (it was: 1 395 states instead of 961 + 4).
+  echo '{"width":10,"height":10,"rc":1,"edges":[[0,1],[1,2],[2,3],[3,4],[4,5],[5,0]],"nodes":6,"targets":[0],"ugvs":[{"id":"u1","node":5}]}' >c6.json
+  check "SPIN agrees with the explorer on a 6-cycle under fifo (961 states + 4)" bash -c "'$wsan' explore levels --scenario c6.json --semantics fifo | grep -qx states=961 && '$wsan' promela levels --scenario c6.json --semantics fifo --out c6.pml >/dev/null && mkdir -p spin6 && cd spin6 && spin -a ../c6.pml >/dev/null && gcc -O2 -DSAFETY -DNOREDUCE -o pan pan.c && ./pan >pan.out 2>&1 && grep -q 'errors: 0' pan.out && grep -q '^ *965 states, stored' pan.out"
 fi
 check "explore rejects an unknown program" expect_exit 2 "unknown program" "$wsan" explore leaders --scenario c5.json
 
