@@ -307,6 +307,11 @@ TEST(Explorer, SometimesAndAlwaysProperties) {
                                   return s.nodes[1].l >= 1 && s.nodes[2].l >= 2;
                                 })});
   EXPECT_EQ(r.verdict, explore_verdict::holds);
+  // The witness of "sometimes": a shortest path to a state where it holds (0->1, then 1->2).
+  ASSERT_EQ(r.witnesses.size(), 1u);
+  EXPECT_EQ(r.witnesses[0].first, "node 2 reached");
+  EXPECT_EQ(r.witnesses[0].second.size(), 2u);
+  EXPECT_EQ(x_t(g, p).replay(r.witnesses[0].second).nodes[2].l, 2u);
   const auto never = x_t(g, p).run({x_t::property::sometimes("node 2 at level 1", [](const S& s) { return s.nodes[2].l == 1; })});
   EXPECT_EQ(never.verdict, explore_verdict::violated);
   EXPECT_EQ(never.violated, "node 2 at level 1");
@@ -420,6 +425,19 @@ TEST(ExplorerTimed, ATimeoutIsSafeExactlyWhenItExceedsTheRoundTrip) {
   // Untimed, a timer races with every message: even a huge timeout can fire first.
   const auto r = X(g, ping_program{1000}).run({never_times_out});
   EXPECT_EQ(r.verdict, explore_verdict::violated);
+  // Timers at quiescence (SPIN's `timeout`): the timer fires only once nothing is in flight, i.e. after the
+  // answer, so even the shortest timeout is safe; and the mode is refused where it would be unsound.
+  for (auto search : {search_order::bfs, search_order::dfs}) {
+    explore_options o{.search = search};
+    o.timers_at_quiescence = true;
+    EXPECT_EQ(X(g, ping_program{1}, o).run({never_times_out}).verdict, explore_verdict::holds);
+  }
+  explore_options bad{.search = search_order::dfs, .reduction = explore_reduction::dpor};
+  bad.timers_at_quiescence = true;
+  EXPECT_THROW(X(g, ping_program{1}, bad), std::invalid_argument);
+  explore_options timed{.timed = true};
+  timed.timers_at_quiescence = true;
+  EXPECT_THROW(X(g, ping_program{1}, timed), std::invalid_argument);
 }
 
 TEST(ExplorerTimed, Algorithm2HoldsAndCountsArePinned) {

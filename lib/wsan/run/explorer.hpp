@@ -156,6 +156,12 @@ struct explore_options {
   /// copies carry their age and timers their remaining ticks.
   bool timed = false;
   std::uint32_t delta = 1;
+  /// Untimed: a pending timer may fire only when no copy is in flight (SPIN's usual reading of
+  /// `timeout`: timers are slower than any message). The setting in which timeout-based protocols such
+  /// as Algorithm 6 are usually stated; without it every timer races with every message. Refused with
+  /// timed mode (which has real time) and with dpor and sleep (a delivery to one node would enable a
+  /// timer at another, which their independence relation does not allow).
+  bool timers_at_quiescence = false;
   /// Symmetry reduction: states equal up to an automorphism of the graph that preserves every node's
   /// class (P::node_class) are one state. Needs a program that declares `symmetric_under_automorphisms`
   /// (its behaviour does not depend on node names beyond their class) and properties invariant under
@@ -276,6 +282,9 @@ struct explore_result {
   std::vector<explore_action<typename P::message>> counterexample;  ///< from the initial state
   /// The state the counterexample ends in (the violating state; for termination the repeated state).
   std::optional<global_state<P>> violating_state;
+  /// For each `sometimes` property that holds: a path from the initial state to a state satisfying it
+  /// (BFS: a shortest one), by property name.
+  std::vector<std::pair<std::string, std::vector<explore_action<typename P::message>>>> witnesses;
   std::vector<std::uint64_t> quiescent_fingerprints;                ///< sorted (first 64 bits)
   std::vector<global_state<P>> quiescent;                           ///< explore_options::keep_quiescent_states
   std::uint64_t fingerprint_checks = 0;  ///< check_fingerprints: fingerprint hits compared in full
@@ -307,6 +316,9 @@ public:
     if (opt_.reduction == explore_reduction::noop && opt_.max_duplicates > 0)
       throw std::invalid_argument("explorer: reduction noop cannot be combined with duplicates (a skipped copy could be duplicated)");
     if (opt_.timed && opt_.delta == 0) throw std::invalid_argument("explorer: timed mode needs delta >= 1");
+    if (opt_.timers_at_quiescence && opt_.timed) throw std::invalid_argument("explorer: timers at quiescence is an untimed model (timed mode has its own clock)");
+    if (opt_.timers_at_quiescence && (opt_.reduction == explore_reduction::dpor || opt_.reduction == explore_reduction::sleep))
+      throw std::invalid_argument("explorer: reductions dpor and sleep assume deliveries to different nodes commute, which timers at quiescence breaks");
     if (opt_.reduction == explore_reduction::tick_order && !opt_.timed)
       throw std::invalid_argument("explorer: reduction tick-order needs timed mode (untimed, events of one node can enable events of another at once)");
     if (opt_.reduction == explore_reduction::dpor || opt_.reduction == explore_reduction::sleep) {
@@ -404,8 +416,9 @@ public:
       if (opt_.lossy && s.drops < opt_.max_drops) out.push_back({K::drop, m.from, m.to, 0, fifo ? pos : 0, m.age, m.msg});
       if (s.duplicates < opt_.max_duplicates) out.push_back({K::duplicate, m.from, m.to, 0, fifo ? pos : 0, m.age, m.msg});
     }
-    for (const auto& tm : s.timers)
-      if (!opt_.timed || tm.remaining == 0) out.push_back({K::fire, no_node, tm.node, tm.timer, 0, 0, {}});
+    if (!opt_.timers_at_quiescence || s.msgs.empty())
+      for (const auto& tm : s.timers)
+        if (!opt_.timed || tm.remaining == 0) out.push_back({K::fire, no_node, tm.node, tm.timer, 0, 0, {}});
     if (opt_.timed && !s.quiescent()) {  // time may pass unless a copy is at its deadline or a timer is due
       const bool urgent = std::any_of(s.msgs.begin(), s.msgs.end(), [&](const auto& m) { return m.age >= opt_.delta; }) ||
                           std::any_of(s.timers.begin(), s.timers.end(), [](const auto& tm) { return tm.remaining == 0; });
@@ -771,13 +784,15 @@ private:
   struct checker {
     const std::vector<property>* props;
     std::vector<char> sometimes_seen;
+    std::vector<std::size_t> newly_seen;  ///< sometimes properties first satisfied by the last state checked
     explicit checker(const std::vector<property>& p) : props(&p), sometimes_seen(p.size(), 0) {}
     /// The first violated always/at_quiescence property, or nullptr.
     const property* check(const gstate& s) {
+      newly_seen.clear();
       for (std::size_t i = 0; i < props->size(); ++i) {
         const auto& pr = (*props)[i];
         if (pr.when == property::kind::sometimes) {
-          if (!sometimes_seen[i] && pr.holds(s)) sometimes_seen[i] = 1;
+          if (!sometimes_seen[i] && pr.holds(s)) sometimes_seen[i] = 1, newly_seen.push_back(i);
           continue;
         }
         if (pr.when == property::kind::at_quiescence && !s.quiescent()) continue;
@@ -844,7 +859,9 @@ private:
       ++r.states;
       r.max_depth = std::max(r.max_depth, depth);
       if (s.quiescent()) note_quiescent(r, key, s);
-      if (const property* bad = chk.check(s)) {
+      const property* bad = chk.check(s);
+      for (std::size_t i : chk.newly_seen) r.witnesses.emplace_back(props[i].name, path_to(id));
+      if (bad) {
         r.verdict = explore_verdict::violated;
         r.violated = bad->name;
         r.counterexample = path_to(id);
@@ -915,7 +932,9 @@ private:
       stack_bytes += state_bytes(s) + acts.capacity() * sizeof(action);
       stack.push_back({id, std::move(s), std::move(acts), 0, 0});
       r.max_depth = std::max<std::uint64_t>(r.max_depth, stack.size() - 1);
-      if (const property* bad = chk.check(stack.back().s)) {
+      const property* bad = chk.check(stack.back().s);
+      for (std::size_t i : chk.newly_seen) r.witnesses.emplace_back(props[i].name, path_of_stack());
+      if (bad) {
         r.verdict = explore_verdict::violated;
         r.violated = bad->name;
         r.counterexample = path_of_stack();
@@ -1284,7 +1303,9 @@ private:
         else store.hit(id, f.s);
       }
       stack_bytes += frame_bytes(f);
-      if (const property* bad = chk.check(f.s)) { violation(bad->name); return false; }
+      const property* bad = chk.check(f.s);
+      for (std::size_t i : chk.newly_seen) r.witnesses.emplace_back(props[i].name, path());
+      if (bad) { violation(bad->name); return false; }
       if (f.s.quiescent()) {
         ++r.runs;
         if (quiescent.insert(f.key.first).second && opt_.keep_quiescent_states) r.quiescent.push_back(f.s);

@@ -145,7 +145,7 @@ inline std::string fingerprint_hex(std::pair<std::uint64_t, std::uint64_t> f) {
 
 struct explore_cli_args {
   std::string graph, search = "bfs", reduction = "none", semantics = "unordered", out;
-  bool symmetry = false, lossy = false, timed = false, check_fingerprints = false, trace = false;
+  bool symmetry = false, lossy = false, timed = false, timers_at_quiescence = false, check_fingerprints = false, trace = false;
   unsigned max_drops = ~0u, crashes = 0, duplicates = 0, delta = 1;
   std::uint64_t max_states = 10'000'000, max_memory_mib = 4096;
   double max_seconds = 1e300;
@@ -164,6 +164,7 @@ inline explore_options options_of(const explore_cli_args& a) {
   o.max_duplicates = a.duplicates;
   o.timed = a.timed;
   o.delta = a.delta;
+  o.timers_at_quiescence = a.timers_at_quiescence;
   o.max_states = a.max_states;
   o.max_memory_mib = a.max_memory_mib;
   o.max_seconds = a.max_seconds;
@@ -173,7 +174,7 @@ inline explore_options options_of(const explore_cli_args& a) {
 
 inline nlohmann::json options_json(const explore_cli_args& a) {
   return {{"search", a.search}, {"reduction", a.reduction}, {"semantics", a.semantics}, {"symmetry", a.symmetry}, {"lossy", a.lossy},
-          {"max_drops", a.max_drops}, {"crashes", a.crashes}, {"duplicates", a.duplicates}, {"timed", a.timed}, {"delta", a.delta}};
+          {"max_drops", a.max_drops}, {"crashes", a.crashes}, {"duplicates", a.duplicates}, {"timed", a.timed}, {"delta", a.delta}, {"timers_at_quiescence", a.timers_at_quiescence}};
 }
 
 /// The semantic options back from a counterexample file (the ones that decide which actions exist).
@@ -194,6 +195,7 @@ inline explore_cli_args args_from_json(const nlohmann::json& j, const std::strin
   get("duplicates", a.duplicates);
   get("timed", a.timed);
   get("delta", a.delta);
+  get("timers_at_quiescence", a.timers_at_quiescence);
   if (a.semantics != "unordered" && a.semantics != "fifo") throw std::runtime_error(file + ": options.semantics must be unordered or fifo");
   if (a.timed && a.delta == 0) throw std::runtime_error(file + ": options.delta must be >= 1");
   return a;
@@ -261,6 +263,7 @@ int explore_main(int argc, char** argv, const explore_main_config<P>& cfg) {
   ex->add_option("--duplicates", a.duplicates);
   ex->add_flag("--timed", a.timed);
   ex->add_option("--delta", a.delta)->check(CLI::Range(1u, 1000u));
+  ex->add_flag("--timers-at-quiescence", a.timers_at_quiescence, "Untimed: a timer fires only when no message is in flight (SPIN's timeout)");
   ex->add_option("--max-states", a.max_states)->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
   ex->add_option("--max-memory-mib", a.max_memory_mib)->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 24));
   ex->add_option("--max-seconds", a.max_seconds)->check(CLI::PositiveNumber);
@@ -309,6 +312,10 @@ int explore_main(int argc, char** argv, const explore_main_config<P>& cfg) {
       if (r.max_messages) std::cout << "\nmax_messages=" << *r.max_messages << "\nmin_messages=" << *r.min_messages;
       if (a.check_fingerprints) std::cout << "\nfingerprint_checks=" << r.fingerprint_checks;
       std::cout << "\nseconds=" << r.seconds << "\n";
+      for (const auto& [name, path] : r.witnesses) {  // an example run for each "sometimes" property
+        std::cout << "witness=" << name << "\nwitness_steps=" << path.size() << "\n";
+        if (a.trace) print_trace(x, path, true);
+      }
       if (r.verdict == explore_verdict::violated) {
         std::cout << "counterexample_steps=" << r.counterexample.size() << "\n";
         const auto end = print_trace(x, r.counterexample, a.trace);
