@@ -716,3 +716,83 @@ TEST(ExplorerCampaign, CatchesEveryDeliberatelyBrokenReduction) {
     EXPECT_FALSE(c.disagreements.empty()) << m.name() << " was not caught";
   }
 }
+
+// ---- Liveness: eventually and leads-to ----------------------------------------------------------------
+
+namespace {
+/// A token bounces between nodes 0 and 1 for ever; node 0 also arms a timer whose firing makes it done.
+/// Every fair run fires the timer, but the run that only bounces the token never does: without a
+/// fairness assumption "eventually done" is violated, by a lasso.
+struct bounce_or_timer {
+  struct state {
+    bool done = false;
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state& s) { return hash_fields(s); }
+  };
+  struct message {
+    friend bool operator==(const message&, const message&) = default;
+    friend std::uint64_t hash_value(const message&) { return 7; }
+  };
+  state initial_state(node_id) const { return {}; }
+  void on_start(state&, context<message>& ctx) const {
+    if (ctx.self() == 0) ctx.send(1, {}), ctx.set_timer(0, 1);
+  }
+  void on_message(state&, node_id from, const message& m, context<message>& ctx) const { ctx.send(from, m); }
+  void on_timer(state& s, timer_id, context<message>&) const { s.done = true; }
+};
+}  // namespace
+
+TEST(ExplorerLiveness, EventuallyAndLeadsToHoldOnAlgorithm2AndTheEchoWave) {
+  using P = level_assignment_program;
+  const auto g = cycle_graph(5);
+  const std::vector<node_id> t{0};
+  using S = global_state<P>;
+  const explorer<P> x(g, P(5, t));
+  const auto r = x.run({explorer<P>::property::eventually("node 2 gets level 2", [](const S& s) { return s.nodes[2].l == 2; }),
+                        explorer<P>::property::leads_to("level 3 at node 2 leads to level 2", [](const S& s) { return s.nodes[2].l == 3; },
+                                                        [](const S& s) { return s.nodes[2].l == 2; })});
+  EXPECT_EQ(r.verdict, explore_verdict::holds);
+  using E = echo::echo_wave<false>;
+  const auto grid = grid_graph(3, 2);
+  const auto e = explorer<E>(grid, E(grid, 0)).run({explorer<E>::property::eventually("the initiator decides", [](const global_state<E>& s) { return s.nodes[0].done; })});
+  EXPECT_EQ(e.verdict, explore_verdict::holds);
+}
+
+TEST(ExplorerLiveness, AFiniteRunWithoutTheGoalIsACounterexample) {
+  // A level mutant that forgets to rebroadcast: on the 5-path node 2 never gets a level.
+  struct forgets : level_assignment_program {
+    using level_assignment_program::level_assignment_program;
+    void on_message(state& s, node_id, const message& m, context<message>&) const {
+      if (m.l != unreached && s.l > m.l + 1) s.l = m.l + 1;
+    }
+  };
+  const auto g = path_graph(5);
+  const std::vector<node_id> t{0};
+  const explorer<forgets> x(g, forgets(5, t));
+  const auto r = x.run({explorer<forgets>::property::eventually("node 2 gets a level", [](const global_state<forgets>& s) { return s.nodes[2].l != unreached; })});
+  ASSERT_EQ(r.verdict, explore_verdict::violated);
+  EXPECT_FALSE(r.lasso_start.has_value());
+  EXPECT_TRUE(x.replay(r.counterexample).quiescent());
+  // Reductions are refused for liveness.
+  EXPECT_THROW(explorer<level_assignment_program>(g, level_assignment_program(5, t), {.search = search_order::dfs, .reduction = explore_reduction::noop})
+                   .run({explorer<level_assignment_program>::property::eventually("x", [](const auto&) { return true; })}),
+               std::invalid_argument);
+}
+
+TEST(ExplorerLiveness, NoFairnessIsAssumedAndAnInfiniteRunIsALasso) {
+  const auto g = path_graph(2);
+  using X = explorer<bounce_or_timer>;
+  const X x(g, {});
+  const auto r = x.run({X::property::eventually("node 0 done", [](const global_state<bounce_or_timer>& s) { return s.nodes[0].done; })});
+  ASSERT_EQ(r.verdict, explore_verdict::violated);
+  ASSERT_TRUE(r.lasso_start.has_value());
+  ASSERT_LT(*r.lasso_start, r.counterexample.size());
+  // The cycle returns to the state it starts from, and nobody is done along it.
+  const std::span<const X::action> path(r.counterexample);
+  const auto stem_end = x.replay(path.first(*r.lasso_start));
+  const auto loop_end = x.replay(path);
+  EXPECT_TRUE(x.same_state(stem_end, loop_end));
+  EXPECT_FALSE(loop_end.nodes[0].done);
+  // The safety part of the same program holds ("done" is reachable): only the unfair run fails.
+  EXPECT_EQ(x.run({X::property::sometimes("node 0 done", [](const global_state<bounce_or_timer>& s) { return s.nodes[0].done; })}).verdict, explore_verdict::holds);
+}
