@@ -1,0 +1,269 @@
+// wsan/run/explorer_model.hpp — the vocabulary of the interleaving explorer (run/explorer.hpp): network
+// semantics, search orders, reductions and their declarations, options, actions, global states,
+// properties and results. Split from the search so that each part can be read alone; the model itself
+// is described at the top of run/explorer.hpp and in proofs/explorer.md.
+#pragma once
+
+#include <cstdint>     // std::uint64_t, std::uint32_t
+#include <functional>  // std::function
+#include <optional>    // std::optional
+#include <span>        // std::span
+#include <string>      // std::string
+#include <utility>     // std::pair, std::move
+#include <vector>      // std::vector
+
+#include "wsan/program.hpp"
+#include "wsan/topology.hpp"
+
+namespace wsan {
+
+enum class network_semantics { unordered, fifo };
+enum class search_order { bfs, dfs };
+enum class explore_verdict { holds, violated, bound };
+/// Reductions. `none`: every enabled action from every state. `noop`: when some delivery leaves its
+/// receiver's state unchanged and has no effect, it is the only action explored from that state (an
+/// ample set of one). Sound — the same quiescent states and the same verdicts for `at_quiescence`
+/// properties and for `always` properties that read node states only — for programs whose ignored
+/// messages stay ignored: a delivery that changes nothing would change nothing in every later state of
+/// the receiver. Programs declare this with `static constexpr bool ignored_messages_stay_ignored = true`;
+/// tests compare both reductions on many networks. Such a delivery removes a copy and adds none, so it
+/// closes no cycle (the cycle proviso holds).
+/// `tick_order` (timed mode only): within one tick, the events of different nodes are taken in node
+/// order — every event of node v before any of node w > v (a cursor in the state; a tick resets it). It is
+/// a persistent-set reduction: in timed mode an event of one node cannot enable or disable an event of
+/// another node in the same tick (copies it sends are delivered at least one tick later, timers it sets
+/// fire at least one tick later), so every interleaving of a tick equals its node-sorted version, node by
+/// node. Exact for `at_quiescence` properties, for `always` properties declared `node_local` (a
+/// conjunction of per-node predicates: each node passes through the same local states) and for message
+/// counts; `sometimes` properties and other `always` properties are refused. Every order of the events of
+/// one node in one tick, and every choice of delay, is still explored.
+/// `dpor` (untimed, unordered, no faults): dynamic partial-order reduction, a depth-first search in the
+/// manner of Flanagan and Godefroid (POPL 2005) with sleep sets and a table of explored states (each with
+/// a summary of the races below it), with each in-flight copy and pending timer as one "process". Two events are dependent when they happen at the same node and the earlier one changes
+/// something there; deliveries to different nodes commute. For programs that declare
+/// `ignored_messages_stay_ignored`, a delivery that changes nothing is independent of every later event
+/// (it stays ignored), and is taken alone, as under `noop`. An event that cancels a pending timer disables
+/// it; the cancelled firing races with it and is added to the backtrack set of the state before it (an
+/// outside audit found runs missed without this; proofs/explorer.md, "Soundness audit"). Under these
+/// rules, and the refusals below (an event disables only its own node's timers), the search explores a
+/// persistent set in every state it visits, hence at least one run of every Mazurkiewicz trace of
+/// complete runs: exact for
+/// `at_quiescence` properties, the set of quiescent states, termination (an infinite run has an explored
+/// image, which repeats a state on the search path) and the largest and fewest message counts (equivalent
+/// runs send the same messages). `always` and `sometimes` properties are refused.
+/// `sleep` (same restrictions): sleep sets alone, with the same table of explored states. Every reachable
+/// state is still visited (so every property is preserved, including `always`, `sometimes` and those that
+/// read the in-flight copies); what is pruned is the re-execution of orders of independent events that a
+/// sibling already covers. It is the baseline against which dpor's persistent sets are measured.
+enum class explore_reduction { none, noop, tick_order, dpor, sleep };
+
+template <class P>
+concept declares_ignored_messages_stay_ignored = requires { requires P::ignored_messages_stay_ignored; };
+/// For symmetry reduction: the program behaves the same on nodes of the same class, whatever their names.
+template <class P>
+concept declares_symmetry_flag = requires { requires P::symmetric_under_automorphisms; };
+/// The program's states, messages and timer ids hold no node name (so renaming nodes leaves them alone).
+template <class P>
+concept declares_no_node_ids = requires { requires P::values_hold_no_node_ids; };
+/// The program renames the node names its states and messages hold: rename(x, perm) replaces every node
+/// name v inside x by perm[v] (perm is a permutation of the nodes; no_node stays no_node). Timer ids are
+/// renamed by `rename_timer(t, perm)` when the program has it, else taken to name no node.
+template <class P>
+concept renames_node_ids = requires(const P& p, const typename P::state& s, const typename P::message& m, std::span<const node_id> perm) {
+  { p.rename(s, perm) } -> std::same_as<typename P::state>;
+  { p.rename(m, perm) } -> std::same_as<typename P::message>;
+};
+template <class P>
+concept renames_timer_ids = requires(const P& p, timer_id t, std::span<const node_id> perm) {
+  { p.rename_timer(t, perm) } -> std::convertible_to<timer_id>;
+};
+/// Everything symmetry reduction needs: the declaration, node classes, and either the statement that no
+/// value holds a node name or the renaming of the names they hold (issue: a state holding a `parent` that
+/// is compared unrenamed makes the orbit key wrong, and the search then misses states).
+template <class P>
+concept declares_symmetric = declares_symmetry_flag<P> && (declares_no_node_ids<P> || renames_node_ids<P>) && requires(const P& p, node_id v) {
+  { p.node_class(v) } -> std::convertible_to<std::uint64_t>;
+};
+
+inline const char* to_string(network_semantics s) { return s == network_semantics::fifo ? "fifo" : "unordered"; }
+inline const char* to_string(search_order s) { return s == search_order::dfs ? "dfs" : "bfs"; }
+inline const char* to_string(explore_reduction r) {
+  return r == explore_reduction::noop ? "noop" : r == explore_reduction::tick_order ? "tick-order" : r == explore_reduction::dpor ? "dpor" : r == explore_reduction::sleep ? "sleep" : "none";
+}
+inline const char* to_string(explore_verdict v) {
+  return v == explore_verdict::holds ? "holds" : v == explore_verdict::violated ? "violated" : "bound";
+}
+
+struct explore_options {
+  network_semantics semantics = network_semantics::unordered;
+  search_order search = search_order::bfs;
+  explore_reduction reduction = explore_reduction::none;
+  bool lossy = false;                 ///< drop actions
+  unsigned max_drops = ~0u;           ///< lossy: at most this many drops per run ("k losses" proofs)
+  unsigned max_crashes = 0;           ///< crash actions, at most this many per run
+  unsigned max_duplicates = 0;        ///< duplicate actions, at most this many per run
+  std::uint64_t max_states = 10'000'000;
+  std::uint64_t max_depth = ~std::uint64_t{0};
+  std::uint64_t max_memory_mib = 4096;  ///< estimate of the explorer's own tables and frontier
+  double max_seconds = 1e300;
+  bool check_termination = true;      ///< DFS only: report cycles (infinite runs) as violations
+  /// Timed mode: discrete ticks; a copy is delivered 1..`delta` ticks after its send, a timer of delay d
+  /// fires exactly max(1, ⌈d⌉) ticks after it is set (as in the rounds driver), and every ordering of the
+  /// events of one tick is explored. Time itself is not part of the state (programs never read a clock):
+  /// copies carry their age and timers their remaining ticks.
+  bool timed = false;
+  std::uint32_t delta = 1;
+  /// Untimed: a pending timer may fire only when no copy is in flight (SPIN's usual reading of
+  /// `timeout`: timers are slower than any message). The setting in which timeout-based protocols such
+  /// as Algorithm 6 are usually stated; without it every timer races with every message. Refused with
+  /// timed mode (which has real time) and with dpor and sleep (a delivery to one node would enable a
+  /// timer at another, which their independence relation does not allow).
+  bool timers_at_quiescence = false;
+  /// Symmetry reduction: states equal up to an automorphism of the graph that preserves every node's
+  /// class (P::node_class) are one state. Needs a program that declares `symmetric_under_automorphisms`
+  /// (its behaviour does not depend on node names beyond their class) and properties invariant under
+  /// those automorphisms. Brute-force automorphisms: at most 9 nodes.
+  bool symmetry = false;
+  /// Reduction dpor: detect races and backtrack (always true in use; false only lets the tests show that
+  /// the search then misses runs, i.e. that they can catch a broken reduction).
+  bool dpor_detect_races = true;
+  /// Reduction dpor: keep a table of explored states with a summary of the race partners below each
+  /// (stateful DPOR). False: the stateless search, which may explore a state many times.
+  bool dpor_state_caching = true;
+  /// Reduction dpor, stateful: detect races with the race partners summarised below a cached state
+  /// (always true in use; false only lets the tests show that the summaries are needed).
+  bool dpor_use_summaries = true;
+  /// Reductions dpor and sleep: a deliberately wrong independence relation (events at one node commute),
+  /// only for the tests that show a broken sleep set is caught. Never set it otherwise.
+  bool testing_wrong_independence = false;
+  /// Reduction dpor: forget that an event which cancels a pending timer races with that timer's firing
+  /// (the defect found by an outside audit), only for the tests that show the campaign catches it.
+  bool testing_ignore_disabling = false;
+  /// Symmetry: hash node states and messages unrenamed even when the program renames node ids (the
+  /// defect found by an outside audit), only for the tests that show the campaign catches it.
+  bool testing_symmetry_without_renaming = false;
+  /// Keep every visited state in full and compare it with `==` on every fingerprint hit (with symmetry:
+  /// up to the automorphisms); two different states with one fingerprint throw std::logic_error naming
+  /// the component whose hash_value failed to tell them apart. Costs the memory of every state. Also
+  /// switched on by the environment variable WSAN_EXPLORE_CHECK_FINGERPRINTS=1 (the test suite runs its
+  /// explorer cases once that way).
+  bool check_fingerprints = false;
+  /// Keep every quiescent state reached in the result (explore_result::quiescent), for comparisons
+  /// across reductions and for users who want the terminal states themselves.
+  bool keep_quiescent_states = false;
+};
+
+/// One action, described by content (not by index), so that a path replays on any representative.
+template <class Msg>
+struct explore_action {
+  enum class kind : std::uint8_t { deliver, fire, drop, duplicate, crash, tick } what = kind::deliver;
+  node_id from = no_node, to = no_node;  ///< deliver/drop/duplicate: the link; fire/crash: `to` is the node
+  timer_id timer = 0;
+  std::uint32_t position = 0;  ///< fifo drop/duplicate: the copy's position on its link (0 = head)
+  std::uint32_t age = 0;       ///< timed mode: the copy's age in ticks (copies of different ages differ)
+  Msg msg{};
+  friend bool operator==(const explore_action&, const explore_action&) = default;
+
+  const char* name() const {
+    switch (what) {
+      case kind::deliver: return "deliver";
+      case kind::fire: return "fire";
+      case kind::drop: return "drop";
+      case kind::duplicate: return "duplicate";
+      case kind::crash: return "crash";
+      case kind::tick: return "tick";
+    }
+    return "?";
+  }
+};
+
+/// The global state of the explored system.
+template <node_program P>
+struct global_state {
+  using message = typename P::message;
+  struct in_flight {
+    node_id from, to;
+    message msg;
+    std::uint32_t age = 0;  ///< timed mode: ticks since the send
+    friend bool operator==(const in_flight&, const in_flight&) = default;
+  };
+  struct pending_timer {
+    node_id node;
+    timer_id timer;
+    std::uint32_t remaining = 0;  ///< timed mode: ticks until it fires (0: due now)
+    friend bool operator==(const pending_timer&, const pending_timer&) = default;
+    friend auto operator<=>(const pending_timer&, const pending_timer&) = default;
+  };
+  std::vector<typename P::state> nodes;
+  std::vector<char> alive;
+  std::vector<in_flight> msgs;                              ///< fifo: in send order (per link order matters)
+  std::vector<pending_timer> timers;                        ///< pending, sorted
+  std::vector<std::pair<node_id, frequency>> actuators;     ///< active, sorted (amplitude not tracked)
+  std::uint32_t crashes = 0, duplicates = 0, drops = 0;
+  node_id cursor = 0;  ///< reduction tick_order: the lowest node that may still act in this tick
+
+  bool quiescent() const { return msgs.empty() && timers.empty(); }
+};
+
+/// A named property over global states.
+template <node_program P>
+struct explore_property {
+  enum class kind { always, at_quiescence, sometimes, eventually, leads_to } when = kind::always;
+  std::string name;
+  std::function<bool(const global_state<P>&)> holds;
+  /// Set when `holds` reads the in-flight copies: such properties are not preserved by reductions.
+  bool reads_messages = false;
+  /// Set when `holds` is a conjunction of per-node predicates (needed by reduction tick_order for
+  /// `always` properties).
+  bool node_local = false;
+  /// leads_to: the premise p of "p leads to q" (q is `holds`).
+  std::function<bool(const global_state<P>&)> trigger = {};
+
+  static explore_property always(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::always, std::move(n), std::move(f)}; }
+  static explore_property at_quiescence(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::at_quiescence, std::move(n), std::move(f)}; }
+  /// "Some run reaches a state where f holds" (violated when no explored state satisfies it).
+  static explore_property sometimes(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::sometimes, std::move(n), std::move(f)}; }
+  /// Liveness: "every maximal run reaches a state where f holds". No fairness is assumed: every run
+  /// counts, including infinite runs that starve an enabled delivery or timer for ever, and runs that
+  /// end (quiescence) count as maximal. Checked on the product of the state graph with a one-bit
+  /// monitor; a counterexample is a finite run ending in a quiescent state, or a lasso (a stem and a
+  /// cycle, explore_result::lasso_start) along which f never holds. Reduction none only.
+  static explore_property eventually(std::string n, std::function<bool(const global_state<P>&)> f) { return {kind::eventually, std::move(n), std::move(f)}; }
+  /// Liveness: "every reachable state where p holds is followed, on every maximal run from it, by a state
+  /// where q holds" (p leads to q; the same fairness-free reading as `eventually`).
+  static explore_property leads_to(std::string n, std::function<bool(const global_state<P>&)> p, std::function<bool(const global_state<P>&)> q) {
+    explore_property x{kind::leads_to, std::move(n), std::move(q)};
+    x.trigger = std::move(p);
+    return x;
+  }
+  bool liveness() const { return when == kind::eventually || when == kind::leads_to; }
+};
+
+template <node_program P>
+struct explore_result {
+  explore_verdict verdict = explore_verdict::holds;
+  std::string violated;              ///< the property's name (or "termination")
+  std::string bound_reason;          ///< which limit was hit, when verdict == bound
+  std::uint64_t states = 0, transitions = 0, quiescent_states = 0, max_depth = 0;
+  double seconds = 0;
+  bool termination_checked = false;  ///< true when the search proved there is no cycle (DFS, no bound)
+  /// Reductions dpor and sleep: quiescent states entered (stateless dpor: one or more per Mazurkiewicz
+  /// trace of complete runs), and distinct states among the states entered (`states` counts re-entries).
+  std::uint64_t runs = 0, distinct_states = 0;
+  /// DFS without bound: the most and fewest messages (broadcasts + sends) over all complete runs.
+  std::optional<std::uint64_t> max_messages, min_messages;
+  std::vector<explore_action<typename P::message>> counterexample;  ///< from the initial state
+  /// The state the counterexample ends in (the violating state; for termination the repeated state).
+  std::optional<global_state<P>> violating_state;
+  /// For each `sometimes` property that holds: a path from the initial state to a state satisfying it
+  /// (BFS: a shortest one), by property name.
+  std::vector<std::pair<std::string, std::vector<explore_action<typename P::message>>>> witnesses;
+  /// Liveness counterexamples that are lassos: the cycle is counterexample[*lasso_start ..], and it
+  /// leads back to the state before counterexample[*lasso_start].
+  std::optional<std::size_t> lasso_start;
+  std::vector<std::uint64_t> quiescent_fingerprints;                ///< sorted (first 64 bits)
+  std::vector<global_state<P>> quiescent;                           ///< explore_options::keep_quiescent_states
+  std::uint64_t fingerprint_checks = 0;  ///< check_fingerprints: fingerprint hits compared in full
+};
+
+}  // namespace wsan
