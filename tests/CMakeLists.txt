@@ -74,3 +74,5 @@ set_tests_properties(example_echo PROPERTIES LABELS example)
 add_test(NAME example_echo_find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/echo.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/echo_pkg ${CMAKE_CXX_COMPILER} ${PROJECT_BINARY_DIR})
 set_tests_properties(example_echo_find_package PROPERTIES LABELS "consumer;example" RUN_SERIAL TRUE)
+add_test(NAME consumer_library_only COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/library_only.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/library_only)
+set_tests_properties(consumer_library_only PROPERTIES LABELS consumer)

@@ -215,8 +215,13 @@ TEST(ExplorerDporDisabling, ACancelledTimerRacesWithTheEventThatCancelsIt) {
     o.testing_ignore_disabling = true;
     EXPECT_EQ(explorer<cancel_race>(g, {}, o).run({at_most_one_fired()}).verdict, explore_verdict::holds);
   }
-  // Every connected graph with up to 5 nodes: the quiescent states of dpor equal those of the full search.
-  for (std::size_t n = 2; n <= 5; ++n)
+}
+
+namespace {
+/// Every connected graph with min_n..max_n nodes: the quiescent states and counts of dpor equal those of
+/// the full search for the cancel race.
+void expect_cancel_race_agrees(std::size_t min_n, std::size_t max_n) {
+  for (std::size_t n = min_n; n <= max_n; ++n)
     for (const auto& h : connected_graphs(n)) {
       SCOPED_TRACE(graph_name(h));
       const auto a = explorer<cancel_race>(h, {}, {.search = search_order::dfs}).run({});
@@ -226,6 +231,11 @@ TEST(ExplorerDporDisabling, ACancelledTimerRacesWithTheEventThatCancelsIt) {
       EXPECT_EQ(a.min_messages, b.min_messages);
     }
 }
+}  // namespace
+
+TEST(ExplorerDporDisabling, TheCancelRaceAgreesWithTheFullSearchOnEveryGraphUpToFourNodes) { expect_cancel_race_agrees(2, 4); }
+
+TEST(ExplorerDporDisablingSlow, TheCancelRaceAgreesWithTheFullSearchOnEveryGraphWithFiveNodes) { expect_cancel_race_agrees(5, 5); }
 
 // ---- Symmetry with node names in the state --------------------------------------------------------------
 
@@ -540,8 +550,13 @@ void compare_program(const graph& g, const P& p, const random_program_spec& spec
     if (s.nodes[0].s != a) return true;
     return std::none_of(s.nodes.begin() + 1, s.nodes.end(), [b](const auto& x) { return x.s == b; });
   });
+  prop local = prop::always("no node but 0 at level b", [b](const global_state<P>& s) {
+    return std::none_of(s.nodes.begin() + 1, s.nodes.end(), [b](const auto& x) { return x.s == b; });
+  });
+  local.node_local = true;  // a conjunction of per-node predicates (node 0's is "true")
   const auto ref_q = terminates ? X(g, p, ro).run({q}) : ref;
   const auto ref_a = terminates ? X(g, p, ro).run({al}) : ref;
+  const auto ref_l = terminates ? X(g, p, ro).run({local}) : ref;
   if (ref_q.verdict == explore_verdict::violated || ref_a.verdict == explore_verdict::violated) ++c.violated_props;
   for (const auto& var : variants_for<P>(g, mut, ref.states)) {
     if (!terminates && !var.counts) continue;  // BFS does not look for cycles (and the space may be infinite)
@@ -586,6 +601,7 @@ void compare_program(const graph& g, const P& p, const random_program_spec& spec
       }
     };
     check_prop(q, ref_q);
+    check_prop(local, ref_l);  // node-local invariants: every variant, dpor included
     if (var.always_props) check_prop(al, ref_a);
     } catch (const std::exception& e) {
       c.disagree(tag + "throws: " + e.what());
@@ -795,4 +811,51 @@ TEST(ExplorerLiveness, NoFairnessIsAssumedAndAnInfiniteRunIsALasso) {
   EXPECT_FALSE(loop_end.nodes[0].done);
   // The safety part of the same program holds ("done" is reachable): only the unfair run fails.
   EXPECT_EQ(x.run({X::property::sometimes("node 0 done", [](const global_state<bounce_or_timer>& s) { return s.nodes[0].done; })}).verdict, explore_verdict::holds);
+}
+
+// ---- The node's own neighbour list -----------------------------------------------------------------------
+
+namespace {
+/// Each node learns its degree from context::neighbours() and tells its neighbours; a node counts the
+/// messages it receives. Under every driver each node's count must equal its degree.
+struct degree_count {
+  struct state {
+    std::uint32_t degree = 0, heard = 0;
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state& s) { return hash_fields(s); }
+  };
+  struct message {
+    friend bool operator==(const message&, const message&) = default;
+    friend std::uint64_t hash_value(const message&) { return 3; }
+  };
+  state initial_state(node_id) const { return {}; }
+  void on_start(state& s, context<message>& ctx) const {
+    s.degree = std::uint32_t(ctx.neighbours().size());
+    for (node_id u : ctx.neighbours()) ctx.send(u, {});
+  }
+  void on_message(state& s, node_id, const message&, context<message>&) const { ++s.heard; }
+};
+static_assert(check_node_program<degree_count>());  // no on_timer: it is optional
+}  // namespace
+
+TEST(ProgramContext, EveryDriverGivesANodeItsNeighboursAndOnTimerIsOptional) {
+  const auto g = grid_graph(3, 2);
+  null_observer obs;
+  const degree_count p;
+  round_driver<degree_count> rounds(g, p, obs);
+  rounds.run(100);
+  event_simulator<degree_count> sim(g, p, {delay_model::fixed(1), 0, 1}, obs);
+  sim.run();
+  const explorer<degree_count> x(g, degree_count{});
+  const auto r = x.run({explorer<degree_count>::property::at_quiescence("heard = degree", [&](const global_state<degree_count>& s) {
+    for (node_id v = 0; v < s.nodes.size(); ++v)
+      if (s.nodes[v].heard != g.degree(v) || s.nodes[v].degree != g.degree(v)) return false;
+    return true;
+  })});
+  EXPECT_EQ(r.verdict, explore_verdict::holds);
+  for (node_id v = 0; v < g.num_nodes(); ++v) {
+    EXPECT_EQ(rounds.states()[v].heard, g.degree(v));
+    EXPECT_EQ(sim.states()[v].degree, g.degree(v));
+    EXPECT_EQ(sim.states()[v].heard, g.degree(v));
+  }
 }

@@ -17,6 +17,7 @@
 
 #include <concepts>     // std::equality_comparable, std::same_as
 #include <cstdint>      // std::uint64_t
+#include <span>         // std::span
 #include <stdexcept>    // std::logic_error
 #include <string>       // std::to_string
 #include <string_view>  // std::string_view
@@ -49,9 +50,14 @@ struct effect {
 template <class Msg>
 class context {
 public:
-  context(node_id self, std::vector<effect<Msg>>& out) : self_(self), out_(&out) {}
+  context(node_id self, std::vector<effect<Msg>>& out, std::span<const node_id> neighbours = {}) : self_(self), out_(&out), neighbours_(neighbours) {}
 
   node_id self() const { return self_; }
+  /// The node's neighbours in the communication graph, as a neighbour-discovery phase would give them
+  /// (alive or not; sorted by id). Names only, never positions or distances. Empty for a mobile node (the
+  /// UGV, whose neighbourhood changes as it moves) and where a driver grants no such knowledge. A program
+  /// that declares symmetry must not depend on the order of this list.
+  std::span<const node_id> neighbours() const { return neighbours_; }
 
   /// One radio transmission heard by every alive neighbour within r_c (counts as one message).
   void broadcast(const Msg& m) { out_->push_back(effect<Msg>{effect_kind::broadcast, no_node, 0, 0, 0, {}, m}); }
@@ -71,6 +77,7 @@ public:
 private:
   node_id self_;
   std::vector<effect<Msg>>* out_;
+  std::span<const node_id> neighbours_;
 };
 
 /// Program composition: replays the effects a sub-program recorded in its own outbox on the outer

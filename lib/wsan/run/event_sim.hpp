@@ -125,7 +125,7 @@ public:
       case event_kind::start:
         if (this->alive_[e.to]) {
           this->outbox_.clear();
-          context<message> ctx(e.to, this->outbox_);
+          context<message> ctx(e.to, this->outbox_, this->g_->neighbours(e.to));
           this->p_->on_start(this->states_[e.to], ctx);
           flush(e.to);
           last_ = now_;
@@ -138,7 +138,7 @@ public:
         this->obs_->on_deliver(e.from, e.to, e.msg);
         {
           this->outbox_.clear();
-          context<message> ctx(e.to, this->outbox_);
+          context<message> ctx(e.to, this->outbox_, this->g_->neighbours(e.to));
           this->p_->on_message(this->states_[e.to], e.from, e.msg, ctx);
           flush(e.to);
         }
@@ -149,7 +149,7 @@ public:
         this->obs_->on_timer(e.to, e.timer);
         {
           this->outbox_.clear();
-          context<message> ctx(e.to, this->outbox_);
+          context<message> ctx(e.to, this->outbox_, this->g_->neighbours(e.to));
           call_on_timer(*this->p_, this->states_[e.to], e.timer, ctx);
           flush(e.to);
         }

@@ -163,7 +163,7 @@ public:
     for (node_id v = 0; v < n; ++v) {
       if (!s.alive[v]) continue;
       outbox_.clear();
-      context<message> ctx(v, outbox_);
+      context<message> ctx(v, outbox_, g_->neighbours(v));
       p_.on_start(s.nodes[v], ctx);
       apply_effects(s, v);
     }
@@ -230,7 +230,7 @@ public:
         t.msgs.erase(t.msgs.begin() + std::ptrdiff_t(i));
         if (t.alive[m.to]) {
           outbox_.clear();
-          context<message> ctx(m.to, outbox_);
+          context<message> ctx(m.to, outbox_, g_->neighbours(m.to));
           p_.on_message(t.nodes[m.to], m.from, m.msg, ctx);
           apply_effects(t, m.to);
         }
@@ -249,7 +249,7 @@ public:
         if (it == t.timers.end() || (opt_.timed && it->remaining != 0)) throw std::logic_error("explorer: fire of a timer not due");
         t.timers.erase(it);
         outbox_.clear();
-        context<message> ctx(a.to, outbox_);
+        context<message> ctx(a.to, outbox_, g_->neighbours(a.to));
         call_on_timer(p_, t.nodes[a.to], a.timer, ctx);
         apply_effects(t, a.to);
         break;
@@ -400,9 +400,13 @@ public:
         if (pr.when == property::kind::sometimes || (pr.when == property::kind::always && !pr.node_local))
           throw std::invalid_argument("explorer: reduction tick-order preserves at-quiescence properties and node-local invariants only; \"" + pr.name + "\" is neither");
     if (opt_.reduction == explore_reduction::dpor) {
+      // Node-local invariants are preserved too: equivalent runs order the events of one node alike (they
+      // are dependent) and no-op deliveries change no node, so every node passes through the same local
+      // states in the explored run as in any run of its trace; and every finite run of a terminating
+      // program is a prefix of a complete run, whose trace dpor represents.
       for (const auto& pr : props)
-        if (pr.when != property::kind::at_quiescence)
-          throw std::invalid_argument("explorer: reduction dpor preserves at-quiescence properties only; \"" + pr.name + "\" is not one");
+        if (pr.when != property::kind::at_quiescence && !(pr.when == property::kind::always && pr.node_local))
+          throw std::invalid_argument("explorer: reduction dpor preserves at-quiescence properties and node-local invariants only; \"" + pr.name + "\" is neither");
       return run_dpor(props);
     }
     return opt_.search == search_order::dfs ? run_dfs(props) : run_bfs(props);

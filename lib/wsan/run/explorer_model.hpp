@@ -50,7 +50,7 @@ enum class explore_verdict { holds, violated, bound };
 /// complete runs: exact for
 /// `at_quiescence` properties, the set of quiescent states, termination (an infinite run has an explored
 /// image, which repeats a state on the search path) and the largest and fewest message counts (equivalent
-/// runs send the same messages). `always` and `sometimes` properties are refused.
+/// runs send the same messages), and `always` properties declared node_local; other `always` and `sometimes` properties are refused.
 /// `sleep` (same restrictions): sleep sets alone, with the same table of explored states. Every reachable
 /// state is still visited (so every property is preserved, including `always`, `sometimes` and those that
 /// read the in-flight copies); what is pruned is the re-execution of orders of independent events that a

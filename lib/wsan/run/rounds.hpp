@@ -43,7 +43,7 @@ public:
       for (node_id v = 0; v < this->g_->num_nodes(); ++v) {
         if (!this->alive_[v]) continue;
         this->outbox_.clear();
-        context<message> ctx(v, this->outbox_);
+        context<message> ctx(v, this->outbox_, this->g_->neighbours(v));
         this->p_->on_start(this->states_[v], ctx);
         flush(v);
       }
@@ -74,7 +74,7 @@ public:
           active = true;
           this->obs_->on_timer(t.node, t.timer);
           this->outbox_.clear();
-          context<message> ctx(t.node, this->outbox_);
+          context<message> ctx(t.node, this->outbox_, this->g_->neighbours(t.node));
           call_on_timer(*this->p_, this->states_[t.node], t.timer, ctx);
           flush(t.node);
         }
@@ -122,7 +122,7 @@ private:
     ++deliveries_;
     this->obs_->on_deliver(from, to, m);
     this->outbox_.clear();
-    context<message> ctx(to, this->outbox_);
+    context<message> ctx(to, this->outbox_, this->g_->neighbours(to));
     this->p_->on_message(this->states_[to], from, m, ctx);
     flush(to);
   }
