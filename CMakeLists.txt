@@ -59,9 +59,9 @@ if(WSAN_SANITIZE)
   target_compile_options(wsan_project_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(wsan_project_options INTERFACE -fsanitize=address,undefined)
 endif()
-# The library alone (configure with WSAN_BUILD_TESTS, _APPS and _BENCH OFF, then cmake --install) needs
-# none of the rest, OMPL included.
-if(NOT (WSAN_BUILD_APPS OR WSAN_BUILD_TESTS OR WSAN_BUILD_BENCH))
+# The library alone (configure with WSAN_BUILD_TESTS, _APPS and _BENCH OFF and without WSAN_FUZZ, then
+# cmake --install) needs none of the rest, OMPL included.
+if(NOT (WSAN_BUILD_APPS OR WSAN_BUILD_TESTS OR WSAN_BUILD_BENCH OR WSAN_FUZZ))
   return()
 endif()
 # --- the OMPL optimal-path baseline: OMPL in one translation unit (baselines/src/ompl_path.cpp) ---

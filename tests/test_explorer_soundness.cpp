@@ -366,7 +366,7 @@ TEST(ExplorerSymmetry, TheBuggyEchoIsCaughtWithAndWithoutSymmetry) {
   }
 }
 
-namespace {
+namespace soundness_fixtures {  // named, not anonymous: only the concepts below use its members
 /// A program that declares symmetry and holds a node name but gives no renaming must not compile; the
 /// check is a static_assert in explorer<P>, so here we can only test the concepts that drive it.
 struct forgets_renaming {
@@ -383,7 +383,8 @@ struct forgets_renaming {
   void on_message(state&, node_id, const message&, context<message>&) const {}
   void on_timer(state&, timer_id, context<message>&) const {}
 };
-}  // namespace
+}  // namespace soundness_fixtures
+using soundness_fixtures::forgets_renaming;
 
 TEST(ExplorerSymmetry, ADeclarationWithoutRenamingIsRefused) {
   static_assert(declares_symmetry_flag<forgets_renaming>);
