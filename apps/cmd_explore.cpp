@@ -86,12 +86,6 @@ scenario load(const std::string& file, bool strict) {
   return sc;
 }
 
-std::string hex(std::pair<std::uint64_t, std::uint64_t> f) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%016llx%016llx", (unsigned long long)f.first, (unsigned long long)f.second);
-  return buf;
-}
-
 }  // namespace
 
 int run_explore(const explore_args& a) {
@@ -127,11 +121,11 @@ int run_explore(const explore_args& a) {
     const auto end = x.replay(r.counterexample);
     std::cout << "\nfinal_levels=";
     for (node_id v = 0; v < n; ++v) std::cout << (v ? "," : "") << level_text(end.nodes[v].l);
-    std::cout << "\nfinal_fingerprint=" << hex(x.fingerprint(end));
+    std::cout << "\nfinal_fingerprint=" << fingerprint_hex(x.fingerprint(end));
     if (!a.counterexample.empty()) {
       nlohmann::json j{{"generator", "wsan explore"}, {"wsan_version", WSAN_VERSION}, {"program", "levels"},
                        {"scenario", std::filesystem::absolute(a.scenario).lexically_normal().string()},
-                       {"options", options_json(a, o)}, {"violated", r.violated}, {"final_fingerprint", hex(x.fingerprint(end))},
+                       {"options", options_json(a, o)}, {"violated", r.violated}, {"final_fingerprint", fingerprint_hex(x.fingerprint(end))},
                        {"steps", nlohmann::json::array()}};
       for (const auto& s : r.counterexample) j["steps"].push_back(action_json(s));
       detail::write_file_atomically(a.counterexample, [&](std::ostream& out) { out << j.dump(1) << "\n"; });
@@ -215,7 +209,7 @@ int run_replay(const replay_args& a) {
   }
   const auto prop = levels_property(w);
   const bool violated = s.quiescent() && !prop.holds(s);
-  const std::string fp = hex(x.fingerprint(s));
+  const std::string fp = fingerprint_hex(x.fingerprint(s));
   const bool same = rc.saved_fingerprint.empty() || rc.saved_fingerprint == fp;
   std::cout << "steps=" << k << "\nquiescent=" << (s.quiescent() ? "true" : "false") << "\nlevels==bfs=" << (violated ? "violated" : "holds")
             << "\nfinal_fingerprint=" << fp << "\nmatches_saved_state=" << (same ? "true" : "false")

@@ -29,23 +29,6 @@ bool is_connected(const graph& g) {
   std::vector<std::uint32_t> comp;
   return connected_components(g, comp) == 1;
 }
-graph grid_graph(std::size_t w, std::size_t h) {
-  std::vector<std::pair<node_id, node_id>> e;
-  for (std::size_t y = 0; y < h; ++y)
-    for (std::size_t x = 0; x < w; ++x) {
-      const node_id v = node_id(y * w + x);
-      if (x + 1 < w) e.emplace_back(v, v + 1);
-      if (y + 1 < h) e.emplace_back(v, node_id(v + w));
-    }
-  return graph::from_edges(w * h, e);
-}
-/// Node 0 joined to n - 1 leaves.
-graph star_graph(std::size_t n) {
-  std::vector<std::pair<node_id, node_id>> e;
-  for (node_id v = 1; v < n; ++v) e.emplace_back(0, v);
-  return graph::from_edges(n, e);
-}
-
 /// Every connected graph with n nodes, one per isomorphism class (brute-force canonical form: the least
 /// edge mask over all relabellings). n <= 6.
 std::vector<graph> connected_graphs(std::size_t n) {
@@ -243,18 +226,52 @@ namespace {
 template <class P>
 using prop_t = typename explorer<P>::property;
 
-/// Every reachable state of the unreduced system, by a plain BFS over the explorer's own actions.
+/// The explicit reachable state graph of the unreduced system (a plain BFS over the explorer's own
+/// actions): states, successor indices, and whether it is complete (false when `limit` was reached).
+template <class P>
+struct state_graph {
+  std::vector<global_state<P>> states;
+  std::vector<std::vector<std::size_t>> succ;
+  bool complete = true;
+};
+template <class P>
+state_graph<P> explicit_graph(const explorer<P>& x, std::size_t limit) {
+  std::map<std::pair<std::uint64_t, std::uint64_t>, std::size_t> seen;
+  state_graph<P> sg;
+  sg.states.push_back(x.initial_state());
+  seen[x.fingerprint(sg.states[0])] = 0;
+  for (std::size_t i = 0; i < sg.states.size(); ++i) {
+    if (sg.states.size() >= limit) { sg.complete = false; break; }
+    sg.succ.emplace_back();
+    for (const auto& a : x.actions(sg.states[i])) {
+      auto t = x.apply(sg.states[i], a);
+      const auto [it, fresh] = seen.emplace(x.fingerprint(t), sg.states.size());
+      if (fresh) sg.states.push_back(std::move(t));
+      sg.succ[i].push_back(it->second);
+    }
+  }
+  return sg;
+}
 template <class P>
 std::vector<global_state<P>> all_states(const explorer<P>& x, std::size_t limit = 2'000'000) {
-  std::map<std::pair<std::uint64_t, std::uint64_t>, std::size_t> seen;
-  std::vector<global_state<P>> out{x.initial_state()};
-  seen[x.fingerprint(out[0])] = 0;
-  for (std::size_t i = 0; i < out.size() && out.size() < limit; ++i)
-    for (const auto& a : x.actions(out[i])) {
-      auto t = x.apply(out[i], a);
-      if (seen.emplace(x.fingerprint(t), out.size()).second) out.push_back(std::move(t));
+  return explicit_graph(x, limit).states;
+}
+
+/// The states from which some maximal run never meets q, computed independently of the explorer's
+/// liveness search: the greatest fixpoint of B = {s : not q(s), and s is terminal or has a successor in B}.
+template <class P, class Q>
+std::vector<char> avoids_forever(const state_graph<P>& sg, Q q) {
+  const std::size_t n = sg.states.size();
+  std::vector<char> in(n);
+  for (std::size_t i = 0; i < n; ++i) in[i] = !q(sg.states[i]);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!in[i] || sg.succ[i].empty()) continue;
+      if (std::none_of(sg.succ[i].begin(), sg.succ[i].end(), [&](std::size_t j) { return in[j] != 0; })) in[i] = 0, changed = true;
     }
-  return out;
+  }
+  return in;
 }
 
 /// The states a symmetric BFS under x's visit key expands (the first representative of each key), as
@@ -463,9 +480,10 @@ using wsan::testing::random_program_spec;
 
 /// A deliberately broken reduction, to show that the campaign catches it (all false: the real ones).
 struct mutation {
-  bool ignore_disabling = false, symmetry_without_renaming = false, wrong_independence = false, no_races = false;
+  bool ignore_disabling = false, symmetry_without_renaming = false, wrong_independence = false, no_races = false, liveness_without_cycles = false;
   std::string name() const {
-    return ignore_disabling ? "dpor ignores disabling" : symmetry_without_renaming ? "symmetry without renaming" : wrong_independence ? "wrong independence" : no_races ? "dpor without races" : "none";
+    return ignore_disabling ? "dpor ignores disabling" : symmetry_without_renaming ? "symmetry without renaming" : wrong_independence ? "wrong independence"
+         : no_races ? "dpor without races" : liveness_without_cycles ? "liveness without cycles" : "none";
   }
 };
 
@@ -487,6 +505,7 @@ explore_options mutated(explore_options o, const mutation& m) {
   o.testing_symmetry_without_renaming = m.symmetry_without_renaming;
   o.testing_wrong_independence = m.wrong_independence;
   o.dpor_detect_races = !m.no_races;
+  o.testing_liveness_without_cycles = m.liveness_without_cycles;
   o.max_states = campaign_max_states;
   return o;
 }
@@ -501,10 +520,17 @@ struct variant {
 };
 
 template <class P>
-std::vector<variant<P>> variants_for(const graph&, const mutation& m, std::uint64_t ref_states) {
+std::vector<variant<P>> variants_for(const graph&, const mutation& m, std::uint64_t ref_states, bool tq) {
   using S = search_order;
   using R = explore_reduction;
   std::vector<variant<P>> v;
+  if (tq) {  // timers at quiescence: dpor and sleep refuse it; the rest must agree with the full search
+    v.push_back({"bfs", mutated({.search = S::bfs}, m), false, true, false});
+    if constexpr (declares_ignored_messages_stay_ignored<P>) v.push_back({"noop", mutated({.search = S::dfs, .reduction = R::noop}, m)});
+    if constexpr (declares_symmetric<P>) v.push_back({"symmetry", mutated({.search = S::dfs, .symmetry = true}, m), true, true, true});
+    for (auto& x : v) x.opt.timers_at_quiescence = true, x.name += " (timers at quiescence)";
+    return v;
+  }
   v.push_back({"bfs", mutated({.search = S::bfs}, m), false, true, false});
   if constexpr (declares_ignored_messages_stay_ignored<P>) v.push_back({"noop", mutated({.search = S::dfs, .reduction = R::noop}, m)});
   v.push_back({"sleep", mutated({.search = S::dfs, .reduction = R::sleep}, m)});
@@ -527,14 +553,55 @@ std::set<std::uint64_t> fps(const explore_result<P>& r) {
   return {r.quiescent_fingerprints.begin(), r.quiescent_fingerprints.end()};
 }
 
+/// Liveness against the independent fixpoint: "eventually node 0 at level a" and "some other node at
+/// level b leads to node 0 at level a", on spaces small enough to build explicitly (finite or infinite runs).
+template <class P>
+void check_liveness(const graph& g, const P& p, const mutation& mut, campaign& c, const std::string& where, bool tq) {
+  using X = explorer<P>;
+  using S = global_state<P>;
+  explore_options o = mutated({}, mut);
+  o.timers_at_quiescence = tq;
+  const X x(g, p, o);
+  const auto sg = explicit_graph(x, 5000);
+  if (!sg.complete) return;
+  const std::uint8_t a = std::uint8_t(g.num_edges() % 2), b = std::uint8_t(1 + g.num_nodes() % 2);
+  auto q = [a](const S& s) { return s.nodes[0].s == a; };
+  auto trig = [b](const S& s) { return std::any_of(s.nodes.begin() + 1, s.nodes.end(), [b](const auto& n) { return n.s == b; }); };
+  const auto bad = avoids_forever(sg, q);
+  bool leads_fails = false;
+  for (std::size_t i = 0; i < sg.states.size(); ++i) leads_fails = leads_fails || (trig(sg.states[i]) && bad[i]);
+  const std::pair<typename X::property, bool> checks[] = {{X::property::eventually("eventually s0==a", q), bad[0] != 0},
+                                                          {X::property::leads_to("s_v==b leads to s0==a", trig, q), leads_fails}};
+  for (const auto& [pr, fails] : checks) {
+    ++c.comparisons;
+    try {
+      const auto r = x.run({pr});
+      if ((r.verdict == explore_verdict::violated) != fails) {
+        c.disagree(where + " [" + pr.name + "]: " + to_string(r.verdict) + ", the fixpoint says " + (fails ? "violated" : "holds"));
+        continue;
+      }
+      if (fails) {
+        ++c.violated_props;
+        // The counterexample never meets q; a lasso's cycle returns to where it starts.
+        std::vector<typename X::action> path(r.counterexample.begin(), r.counterexample.end());
+        if (r.lasso_start && !x.same_state(x.replay(std::span(path).first(*r.lasso_start)), x.replay(path)))
+          c.disagree(where + " [" + pr.name + "]: the lasso's cycle does not close");
+      }
+    } catch (const std::exception& e) {
+      c.disagree(where + " [" + pr.name + "]: throws: " + e.what());
+    }
+  }
+}
+
 /// Compares every reduction with the unreduced depth-first search on one program and graph.
 template <class P>
-void compare_program(const graph& g, const P& p, const random_program_spec& spec, const mutation& mut, campaign& c) {
+void compare_program(const graph& g, const P& p, const random_program_spec& spec, const mutation& mut, campaign& c, bool tq = false) {
   using X = explorer<P>;
   using prop = typename X::property;
-  const std::string where = spec.describe() + " on " + graph_name(g);
+  const std::string where = spec.describe() + (tq ? " timers at quiescence" : "") + " on " + graph_name(g);
   explore_options ro{.search = search_order::dfs, .max_states = campaign_max_states, .check_termination = true};
   ro.keep_quiescent_states = true;
+  ro.timers_at_quiescence = tq;
   const auto ref = X(g, p, ro).run({});
   if (ref.verdict == explore_verdict::bound) { ++c.skipped; return; }
   ++c.cases;
@@ -559,7 +626,8 @@ void compare_program(const graph& g, const P& p, const random_program_spec& spec
   const auto ref_a = terminates ? X(g, p, ro).run({al}) : ref;
   const auto ref_l = terminates ? X(g, p, ro).run({local}) : ref;
   if (ref_q.verdict == explore_verdict::violated || ref_a.verdict == explore_verdict::violated) ++c.violated_props;
-  for (const auto& var : variants_for<P>(g, mut, ref.states)) {
+  check_liveness(g, p, mut, c, where, tq);
+  for (const auto& var : variants_for<P>(g, mut, ref.states, tq)) {
     if (!terminates && !var.counts) continue;  // BFS does not look for cycles (and the space may be infinite)
     auto opt = var.opt;
     opt.keep_quiescent_states = var.symmetric;
@@ -656,8 +724,12 @@ void run_family(campaign& c, const mutation& m, std::size_t max_n, std::uint64_t
       const P p(spec);
       for (const auto& g : graphs) {
         if (c.stop_at_first && !c.disagreements.empty()) return;
-        if (timed) compare_timed(g, p, spec, c);
-        else compare_program(g, p, spec, m, c);
+        if (timed) {
+          compare_timed(g, p, spec, c);
+        } else {
+          compare_program(g, p, spec, m, c);
+          if (spec.timers > 0) compare_program(g, p, spec, m, c, true);
+        }
       }
     }
   }
@@ -727,7 +799,7 @@ TEST(ExplorerCampaign, TickOrderAgreesWithTheFullTimedSearch) {
 
 TEST(ExplorerCampaign, CatchesEveryDeliberatelyBrokenReduction) {
   for (const mutation m : {mutation{.ignore_disabling = true}, mutation{.symmetry_without_renaming = true}, mutation{.wrong_independence = true},
-                           mutation{.no_races = true}}) {
+                           mutation{.no_races = true}, mutation{.liveness_without_cycles = true}}) {
     const auto c = run_campaign(m, 4, campaign_seeds(4), true);
     print(c, "broken: " + m.name());
     EXPECT_FALSE(c.disagreements.empty()) << m.name() << " was not caught";

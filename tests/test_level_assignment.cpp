@@ -8,11 +8,6 @@
 
 using namespace wsan;
 
-namespace {
-graph grid_graph(std::size_t w, std::size_t h) {
-  return unit_disk_graph(deploy_grid(double(w), double(h), 1.0), 1.0001);
-}
-}  // namespace
 
 static_assert(node_program<level_assignment_program>);
 

@@ -358,6 +358,24 @@ inline graph complete_graph(std::size_t n) {
   return graph::from_edges(n, e);
 }
 
+/// The w×h grid: node (x, y) has id y·w + x and is joined to its right and lower neighbours.
+inline graph grid_graph(std::size_t w, std::size_t h) {
+  std::vector<std::pair<node_id, node_id>> e;
+  for (std::size_t y = 0; y < h; ++y)
+    for (std::size_t x = 0; x < w; ++x) {
+      const node_id v = node_id(y * w + x);
+      if (x + 1 < w) e.emplace_back(v, v + 1);
+      if (y + 1 < h) e.emplace_back(v, node_id(v + w));
+    }
+  return graph::from_edges(w * h, e);
+}
+/// The star: node 0 joined to each of nodes 1..n−1.
+inline graph star_graph(std::size_t n) {
+  std::vector<std::pair<node_id, node_id>> e;
+  for (node_id v = 1; v < n; ++v) e.emplace_back(0, v);
+  return graph::from_edges(n, e);
+}
+
 /// The largest hop distance between two nodes of the same component of the subgraph induced by
 /// `members` (all nodes when empty): the diameter of a connected graph, or the largest cluster
 /// diameter. O(k·(n + m)) for k members (one BFS per member).

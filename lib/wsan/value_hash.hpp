@@ -102,28 +102,35 @@ std::uint64_t combine_members(const M&... m) {
   return h;
 }
 
+/// f(m1, ..., mk) for the k members of aggregate x, bound by one structured binding of exactly k names
+/// (a wrong count does not compile). The one place that lists members; hashing and printing both use it.
+template <class T, class F>
+decltype(auto) apply_members(const T& x, F&& fn) {
+  static_assert(std::is_aggregate_v<T>, "wsan::hash_fields / value_text need an aggregate (a struct with public members and no constructors)");
+  constexpr std::size_t k = member_count<T>();
+  static_assert(k <= 16, "wsan::hash_fields / value_text: at most 16 members (group them into sub-structs)");
+  if constexpr (k == 0) { return fn(); }
+  else if constexpr (k == 1) { const auto& [a] = x; return fn(a); }
+  else if constexpr (k == 2) { const auto& [a, b] = x; return fn(a, b); }
+  else if constexpr (k == 3) { const auto& [a, b, c] = x; return fn(a, b, c); }
+  else if constexpr (k == 4) { const auto& [a, b, c, d] = x; return fn(a, b, c, d); }
+  else if constexpr (k == 5) { const auto& [a, b, c, d, e] = x; return fn(a, b, c, d, e); }
+  else if constexpr (k == 6) { const auto& [a, b, c, d, e, f] = x; return fn(a, b, c, d, e, f); }
+  else if constexpr (k == 7) { const auto& [a, b, c, d, e, f, g] = x; return fn(a, b, c, d, e, f, g); }
+  else if constexpr (k == 8) { const auto& [a, b, c, d, e, f, g, h] = x; return fn(a, b, c, d, e, f, g, h); }
+  else if constexpr (k == 9) { const auto& [a, b, c, d, e, f, g, h, i] = x; return fn(a, b, c, d, e, f, g, h, i); }
+  else if constexpr (k == 10) { const auto& [a, b, c, d, e, f, g, h, i, j] = x; return fn(a, b, c, d, e, f, g, h, i, j); }
+  else if constexpr (k == 11) { const auto& [a, b, c, d, e, f, g, h, i, j, l] = x; return fn(a, b, c, d, e, f, g, h, i, j, l); }
+  else if constexpr (k == 12) { const auto& [a, b, c, d, e, f, g, h, i, j, l, m] = x; return fn(a, b, c, d, e, f, g, h, i, j, l, m); }
+  else if constexpr (k == 13) { const auto& [a, b, c, d, e, f, g, h, i, j, l, m, o] = x; return fn(a, b, c, d, e, f, g, h, i, j, l, m, o); }
+  else if constexpr (k == 14) { const auto& [a, b, c, d, e, f, g, h, i, j, l, m, o, p] = x; return fn(a, b, c, d, e, f, g, h, i, j, l, m, o, p); }
+  else if constexpr (k == 15) { const auto& [a, b, c, d, e, f, g, h, i, j, l, m, o, p, q] = x; return fn(a, b, c, d, e, f, g, h, i, j, l, m, o, p, q); }
+  else { const auto& [a, b, c, d, e, f, g, h, i, j, l, m, o, p, q, r] = x; return fn(a, b, c, d, e, f, g, h, i, j, l, m, o, p, q, r); }
+}
+
 template <class T>
 std::uint64_t hash_fields_of(const T& x) {
-  static_assert(std::is_aggregate_v<T>, "wsan::hash_fields needs an aggregate (a struct with public members and no constructors)");
-  constexpr std::size_t k = member_count<T>();
-  static_assert(k <= 16, "wsan::hash_fields: at most 16 members (group them into sub-structs)");
-  if constexpr (k == 0) { return hash_mix(0xf1e1d5, 0); }
-  else if constexpr (k == 1) { const auto& [a] = x; return combine_members(a); }
-  else if constexpr (k == 2) { const auto& [a, b] = x; return combine_members(a, b); }
-  else if constexpr (k == 3) { const auto& [a, b, c] = x; return combine_members(a, b, c); }
-  else if constexpr (k == 4) { const auto& [a, b, c, d] = x; return combine_members(a, b, c, d); }
-  else if constexpr (k == 5) { const auto& [a, b, c, d, e] = x; return combine_members(a, b, c, d, e); }
-  else if constexpr (k == 6) { const auto& [a, b, c, d, e, f] = x; return combine_members(a, b, c, d, e, f); }
-  else if constexpr (k == 7) { const auto& [a, b, c, d, e, f, g] = x; return combine_members(a, b, c, d, e, f, g); }
-  else if constexpr (k == 8) { const auto& [a, b, c, d, e, f, g, h] = x; return combine_members(a, b, c, d, e, f, g, h); }
-  else if constexpr (k == 9) { const auto& [a, b, c, d, e, f, g, h, i] = x; return combine_members(a, b, c, d, e, f, g, h, i); }
-  else if constexpr (k == 10) { const auto& [a, b, c, d, e, f, g, h, i, j] = x; return combine_members(a, b, c, d, e, f, g, h, i, j); }
-  else if constexpr (k == 11) { const auto& [a, b, c, d, e, f, g, h, i, j, l] = x; return combine_members(a, b, c, d, e, f, g, h, i, j, l); }
-  else if constexpr (k == 12) { const auto& [a, b, c, d, e, f, g, h, i, j, l, m] = x; return combine_members(a, b, c, d, e, f, g, h, i, j, l, m); }
-  else if constexpr (k == 13) { const auto& [a, b, c, d, e, f, g, h, i, j, l, m, o] = x; return combine_members(a, b, c, d, e, f, g, h, i, j, l, m, o); }
-  else if constexpr (k == 14) { const auto& [a, b, c, d, e, f, g, h, i, j, l, m, o, p] = x; return combine_members(a, b, c, d, e, f, g, h, i, j, l, m, o, p); }
-  else if constexpr (k == 15) { const auto& [a, b, c, d, e, f, g, h, i, j, l, m, o, p, q] = x; return combine_members(a, b, c, d, e, f, g, h, i, j, l, m, o, p, q); }
-  else { const auto& [a, b, c, d, e, f, g, h, i, j, l, m, o, p, q, r] = x; return combine_members(a, b, c, d, e, f, g, h, i, j, l, m, o, p, q, r); }
+  return apply_members(x, [](const auto&... m) { return combine_members(m...); });
 }
 }  // namespace detail
 
@@ -149,17 +156,7 @@ std::string text_members(const M&... m) {
 }
 template <class T>
 std::string text_fields_of(const T& x) {
-  constexpr std::size_t k = member_count<T>();
-  if constexpr (k == 0) { return "{}"; }
-  else if constexpr (k == 1) { const auto& [a] = x; return text_members(a); }
-  else if constexpr (k == 2) { const auto& [a, b] = x; return text_members(a, b); }
-  else if constexpr (k == 3) { const auto& [a, b, c] = x; return text_members(a, b, c); }
-  else if constexpr (k == 4) { const auto& [a, b, c, d] = x; return text_members(a, b, c, d); }
-  else if constexpr (k == 5) { const auto& [a, b, c, d, e] = x; return text_members(a, b, c, d, e); }
-  else if constexpr (k == 6) { const auto& [a, b, c, d, e, f] = x; return text_members(a, b, c, d, e, f); }
-  else if constexpr (k == 7) { const auto& [a, b, c, d, e, f, g] = x; return text_members(a, b, c, d, e, f, g); }
-  else if constexpr (k == 8) { const auto& [a, b, c, d, e, f, g, h] = x; return text_members(a, b, c, d, e, f, g, h); }
-  else { return "{" + std::to_string(k) + " members}"; }
+  return apply_members(x, [](const auto&... m) { return text_members(m...); });
 }
 template <class T>
 std::string text_one(const T& x) {

@@ -1398,6 +1398,7 @@ private:
     const std::size_t N = rec.size();
     for (std::size_t v = 0; v < N; ++v)  // a maximal finite run that never reaches q
       if (rec[v].pending && out[v].empty()) return fail(path_to(v));
+    if (opt_.testing_liveness_without_cycles) { finish(r, t0); return r; }
     // Tarjan's SCCs (iterative) over pending nodes and the edges between them.
     constexpr std::uint32_t none = ~std::uint32_t{0};
     std::vector<std::uint32_t> index(N, none), low(N, 0), comp(N, none);

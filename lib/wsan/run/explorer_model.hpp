@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>     // std::uint64_t, std::uint32_t
+#include <cstdio>      // std::snprintf
 #include <functional>  // std::function
 #include <optional>    // std::optional
 #include <span>        // std::span
@@ -151,6 +152,9 @@ struct explore_options {
   /// Keep every quiescent state reached in the result (explore_result::quiescent), for comparisons
   /// across reductions and for users who want the terminal states themselves.
   bool keep_quiescent_states = false;
+  /// Liveness: skip the search for cycles of pending states (so infinite runs without the goal go
+  /// unseen), only for the tests that show the campaign catches it. Never set it otherwise.
+  bool testing_liveness_without_cycles = false;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.
@@ -265,5 +269,12 @@ struct explore_result {
   std::vector<global_state<P>> quiescent;                           ///< explore_options::keep_quiescent_states
   std::uint64_t fingerprint_checks = 0;  ///< check_fingerprints: fingerprint hits compared in full
 };
+
+/// A 128-bit state fingerprint as 32 hex digits (counterexample files record the final state so).
+inline std::string fingerprint_hex(std::pair<std::uint64_t, std::uint64_t> f) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(f.first), static_cast<unsigned long long>(f.second));
+  return buf;
+}
 
 }  // namespace wsan

@@ -61,23 +61,13 @@ inline graph graph_from_spec(const std::string& spec) {
   if (kind == "path") return path_graph(number(arg, 1, max_nodes));
   if (kind == "cycle") return cycle_graph(number(arg, 3, max_nodes));
   if (kind == "complete") return complete_graph(number(arg, 1, max_nodes));
-  if (kind == "star") {
-    const std::size_t n = number(arg, 1, max_nodes);
-    for (node_id v = 1; v < n; ++v) e.emplace_back(0, v);
-    return graph::from_edges(n, e);
-  }
+  if (kind == "star") return star_graph(number(arg, 1, max_nodes));
   if (kind == "grid") {
     const auto x = arg.find('x');
     if (x == std::string::npos) throw std::invalid_argument("graph \"" + spec + "\": expected grid:WxH");
     const std::size_t w = number(arg.substr(0, x), 1, max_nodes), h = number(arg.substr(x + 1), 1, max_nodes);
     if (w * h > max_nodes) throw std::invalid_argument("graph \"" + spec + "\": more than " + std::to_string(max_nodes) + " nodes");
-    for (std::size_t r = 0; r < h; ++r)
-      for (std::size_t c = 0; c < w; ++c) {
-        const node_id v = node_id(r * w + c);
-        if (c + 1 < w) e.emplace_back(v, v + 1);
-        if (r + 1 < h) e.emplace_back(v, node_id(v + w));
-      }
-    return graph::from_edges(w * h, e);
+    return grid_graph(w, h);
   }
   if (kind == "edges") {
     const auto c2 = arg.find(':');
@@ -137,11 +127,6 @@ struct explore_main_config {
 };
 
 namespace detail {
-inline std::string fingerprint_hex(std::pair<std::uint64_t, std::uint64_t> f) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(f.first), static_cast<unsigned long long>(f.second));
-  return buf;
-}
 
 struct explore_cli_args {
   std::string graph, search = "bfs", reduction = "none", semantics = "unordered", out;
@@ -335,7 +320,7 @@ int explore_main(int argc, char** argv, const explore_main_config<P>& cfg) {
             step["state"] = state_json<P>(s);
             j["steps"].push_back(std::move(step));
           }
-          j["final_fingerprint"] = detail::fingerprint_hex(x.fingerprint(s));
+          j["final_fingerprint"] = fingerprint_hex(x.fingerprint(s));
           wsan::detail::write_file_atomically(a.out, [&](std::ostream& f) { f << j.dump(1) << "\n"; });
           std::cout << "counterexample=" << a.out << "\n";
         }
@@ -387,7 +372,7 @@ int explore_main(int argc, char** argv, const explore_main_config<P>& cfg) {
       frame("step " + std::to_string(k) + ": " + text, t, changed);
       s = t;
     }
-    const bool same = !j.contains("final_fingerprint") || j["final_fingerprint"] == detail::fingerprint_hex(x.fingerprint(s));
+    const bool same = !j.contains("final_fingerprint") || j["final_fingerprint"] == fingerprint_hex(x.fingerprint(s));
     const std::string violated = j.value("violated", std::string{});
     bool violates = false;
     if (cfg.properties && violated != "termination")
