@@ -40,6 +40,13 @@ add_library(wsan_baselines INTERFACE)
 target_include_directories(wsan_baselines INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/baselines/include)
 target_link_libraries(wsan_baselines INTERFACE wsan)
 
+# --- nauty, for the explorer's symmetry by canonical labelling (wsan/run/nauty_labeller.hpp; opt-in) ---
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
+add_library(wsan_nauty INTERFACE)
+add_library(wsan::nauty ALIAS wsan_nauty)
+target_link_libraries(wsan_nauty INTERFACE wsan PkgConfig::NAUTY)
+
 # --- the hardware adapter (header-only protocols, hw_adapter/include) ---
 add_library(wsan_hw INTERFACE)
 target_include_directories(wsan_hw INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/hw_adapter/include)

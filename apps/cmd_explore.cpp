@@ -13,6 +13,7 @@
 #include "wsan/detail/atomic_file.hpp"
 #include "wsan/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
+#include "wsan/run/nauty_labeller.hpp"
 #include "wsan/run/levels_counterexample.hpp"
 #include "wsan/scenario.hpp"
 #include "wsan/version.hpp"
@@ -50,6 +51,18 @@ explore_options to_options(const explore_args& a) {
     if (a.symmetry) throw usage_error(r + " cannot be combined with --symmetry");
   }
   if (o.reduction == explore_reduction::tick_order && !a.timed) throw usage_error("--reduction tick-order needs --timed");
+  if (a.absorb) {
+    if (a.timed || a.lossy || a.duplicates > 0) throw usage_error("--absorb is untimed and cannot be combined with --lossy or --duplicates (a dead copy could be dropped or duplicated)");
+    if (o.reduction == explore_reduction::tick_order || o.reduction == explore_reduction::sleep || o.reduction == explore_reduction::dpor)
+      throw usage_error("--absorb cannot be combined with --reduction " + a.reduction + (o.reduction == explore_reduction::dpor ? " (an absorbed copy hides a race dpor needs; proofs/explorer.md)" : ""));
+  }
+  if (a.bags) {
+    if (a.semantics != "unordered") throw usage_error("--bags needs --semantics unordered (a fifo link is ordered by sender)");
+    if (depth_first_only) throw usage_error("--bags cannot be combined with --reduction " + a.reduction);
+  }
+  o.absorb = a.absorb;
+  o.merge_senders = a.bags;
+  if (a.symmetry) o.labeller = nauty_labeller();  // canonical labelling: no node cap
   if (a.max_states == 0) throw usage_error("--max-states must be >= 1");
   if (!(a.max_seconds > 0)) throw usage_error("--max-seconds must be > 0");
   if (a.timed && a.delta == 0) throw usage_error("--delta must be >= 1");
@@ -70,7 +83,8 @@ explore_options to_options(const explore_args& a) {
 
 nlohmann::json options_json(const explore_args& a, const explore_options& o) {
   return {{"semantics", a.semantics}, {"search", to_string(o.search)}, {"lossy", a.lossy}, {"max_drops", a.max_drops}, {"crashes", a.crashes},
-          {"duplicates", a.duplicates}, {"reduction", a.reduction}, {"timed", a.timed}, {"delta", a.delta}, {"symmetry", a.symmetry}};
+          {"duplicates", a.duplicates}, {"reduction", a.reduction}, {"timed", a.timed}, {"delta", a.delta}, {"symmetry", a.symmetry},
+          {"absorb", a.absorb}, {"bags", a.bags}};
 }
 
 x_t::property levels_property(const world& w) {
@@ -114,7 +128,7 @@ int run_explore(const explore_args& a) {
   std::cout << "program=levels\nnodes=" << n << "\nedges=" << w.comm.num_edges() << "\ntargets=" << k
             << "\nsemantics=" << a.semantics << "\nsearch=" << to_string(o.search) << "\nreduction=" << a.reduction << "\nlossy=" << (a.lossy ? "true" : "false") << "\nmax_drops=" << (a.max_drops == ~0u ? std::string("unbounded") : std::to_string(a.max_drops))
             << "\ncrashes=" << a.crashes << "\nduplicates=" << a.duplicates << "\ntimed=" << (a.timed ? "true" : "false")
-            << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nautomorphisms=" << x.symmetries().size() + 1;
+            << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nabsorb=" << (a.absorb ? "true" : "false") << "\nbags=" << (a.bags ? "true" : "false");
   if (a.timed) std::cout << "\ndelta=" << a.delta;
   std::cout << "\nproperty=levels==bfs"
             << "\nstates=" << r.states << "\ntransitions=" << r.transitions << "\nquiescent_states=" << r.quiescent_states
@@ -170,6 +184,8 @@ replayed_counterexample replay_counterexample(const std::string& file, const wor
     ea.timed = jo.value("timed", false);
     ea.reduction = jo.value("reduction", "none");
     ea.symmetry = jo.value("symmetry", false);
+    ea.absorb = jo.value("absorb", false);
+    ea.bags = jo.value("bags", false);
     ea.delta = jo.value("delta", 1u);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file + ": options: " + e.what());

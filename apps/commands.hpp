@@ -61,7 +61,7 @@ int run_levels(const levels_args& a, const world* given = nullptr, std::ostream&
 
 struct explore_args {
   std::string program = "levels", scenario, semantics = "unordered", search, reduction = "none", counterexample;  // search: "" = the default
-  bool lossy = false, strict = false, timed = false, symmetry = false;
+  bool lossy = false, strict = false, timed = false, symmetry = false, absorb = false, bags = false;
   std::uint32_t delta = 1;
   unsigned crashes = 0, duplicates = 0, max_drops = ~0u;
   std::uint64_t max_states = 10'000'000, max_depth = ~std::uint64_t{0}, max_memory_mib = 4096;
@@ -71,13 +71,22 @@ struct explore_args {
 int run_explore(const explore_args& a);
 
 struct prove_args {
-  std::string program = "levels", semantics = "unordered", reduction = "noop", geng = "nauty-geng", out;
-  bool symmetry = true, progress = false, resume = false;
+  std::string program = "levels", semantics = "unordered", reduction = "noop", geng = "nauty-geng", out, shard = "0/1";
+  bool symmetry = true, progress = false, resume = false, absorb = false, bags = false;
   std::size_t min_nodes = 1, max_nodes = 5;
+  std::size_t k = 0;  ///< only target sets of this size (0: every size)
   std::uint64_t max_states_per_case = 2'000'000;
 };
 /// Exit code as for run_explore, over all cases.
 int run_prove(const prove_args& a, std::ostream& out = std::cout);
+
+struct prove_merge_args {
+  std::vector<std::string> shards;
+  std::string out;
+};
+/// Checks that the shard files of one `wsan prove --shard i/N` campaign are complete, disjoint and made
+/// with the same settings, writes the merged table (OUT) and prints the summary. Exit code as run_prove.
+int run_prove_merge(const prove_merge_args& a, std::ostream& out = std::cout);
 
 struct promela_args {
   std::string program = "levels", scenario, semantics = "unordered", out;

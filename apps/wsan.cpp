@@ -400,7 +400,9 @@ int main(int argc, char** argv) {
   explore->add_option("--reduction", ea.reduction, "none | noop (a delivery that changes nothing is taken alone; needs a program whose ignored messages stay ignored) | tick-order (with --timed: the events of one tick in node order) | dpor (dynamic partial-order reduction with sleep sets and a table of explored states; untimed, unordered, no faults; at-quiescence properties) | sleep (sleep sets alone: every state, fewer transitions; same restrictions, every property)")->capture_default_str()->check(CLI::IsMember({"none", "noop", "tick-order", "dpor", "sleep"}));
   explore->add_flag("--lossy", ea.lossy, "Messages may be dropped");
   explore->add_option("--max-drops", ea.max_drops, "With --lossy: at most this many drops per run (default unbounded)");
-  explore->add_flag("--symmetry", ea.symmetry, "Symmetry reduction: states equal up to a graph automorphism that keeps targets are one (at most 9 nodes)");
+  explore->add_flag("--symmetry", ea.symmetry, "Symmetry reduction: states equal up to a graph automorphism that keeps targets are one (canonical labelling by nauty, no node cap)");
+  explore->add_flag("--absorb", ea.absorb, "Absorb dead copies: a copy its receiver would ignore is removed when it is sent or when its receiver starts to ignore it (untimed; no --lossy or --duplicates; combines with --symmetry, --bags and --reduction none|noop; not with dpor)");
+  explore->add_flag("--bags", ea.bags, "Per-destination bags: the copies in flight to a node are one multiset, senders forgotten (Algorithm 2's handler ignores the sender; unordered; not with dpor or sleep)");
   explore->add_flag("--timed", ea.timed, "Discrete time: copies delivered 1..delta ticks after their send, timers at their tick");
   explore->add_option("--delta", ea.delta, "Timed mode: the largest delivery delay in ticks")->capture_default_str();
   explore->add_option("--crashes", ea.crashes, "At most this many node crashes per run")->capture_default_str();
@@ -414,17 +416,25 @@ int main(int argc, char** argv) {
 
   cli::prove_args pa;
   auto* prove = app.add_subcommand("prove", "The explorer on every connected graph up to N nodes (nauty geng) and every target set up to symmetry");
-  prove->add_option("program", pa.program, "The node program: levels (Algorithm 2)")->required();
+  prove->add_option("program", pa.program, "The node program: levels (Algorithm 2)");
   prove->add_option("--min-nodes", pa.min_nodes, "Smallest graph size")->capture_default_str();
   prove->add_option("--max-nodes", pa.max_nodes, "Largest graph size (1..8)")->capture_default_str();
   prove->add_option("--semantics", pa.semantics, "unordered | fifo")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
-  prove->add_option("--reduction", pa.reduction, "none | noop")->capture_default_str()->check(CLI::IsMember({"none", "noop"}));
+  prove->add_option("--reduction", pa.reduction, "none | noop | dpor (with --no-symmetry, unordered, no --bags)")->capture_default_str()->check(CLI::IsMember({"none", "noop", "dpor"}));
+  prove->add_flag("--absorb", pa.absorb, "Absorb dead copies (wsan explore --absorb): the same verdicts and exact broadcast counts, far fewer states");
+  prove->add_flag("--bags", pa.bags, "Per-destination bags, senders forgotten (wsan explore --bags; unordered)");
+  prove->add_option("--k", pa.k, "Only target sets of this size (default: every size)")->check(CLI::Range(std::size_t{1}, std::size_t{8}));
+  prove->add_option("--shard", pa.shard, "I/N: only the cases whose number is I modulo N (N processes cover every case once; wsan prove merge joins them)")->capture_default_str();
   prove->add_option("--max-states-per-case", pa.max_states_per_case, "State limit of each exploration (verdict=bound beyond)")->capture_default_str();
   prove->add_flag("--symmetry,!--no-symmetry", pa.symmetry, "Symmetry reduction (default on)");
   prove->add_flag("--progress", pa.progress, "Report progress on stderr every 50 graphs");
   prove->add_option("--geng", pa.geng, "nauty's geng program")->capture_default_str();
   prove->add_option("--out", pa.out, "Write one CSV row per (graph, target set); each completed size is checkpointed in OUT.n<N>.part");
   prove->add_flag("--resume", pa.resume, "With --out: reuse the checkpoints of the sizes an interrupted run completed");
+  cli::prove_merge_args pma;
+  auto* prove_merge = prove->add_subcommand("merge", "Check that shard files of one campaign are complete, disjoint and made with the same settings; write the joined table");
+  prove_merge->add_option("shards", pma.shards, "The --out files of wsan prove --shard I/N, one per shard")->required();
+  prove_merge->add_option("--out", pma.out, "The joined table (CSV)");
 
   cli::promela_args ma;
   auto* promela = app.add_subcommand("promela", "Write a Promela model of a node program on a scenario, for SPIN (baselines/spin)");
@@ -603,7 +613,11 @@ int main(int argc, char** argv) {
     if (*hw_emu) return cli::run_hw_emulate(hea);
     if (*render) return cli::run_render(rna);
     if (*view) return cli::run_view(vwa);
-    if (*prove) return cli::run_prove(pa);
+    if (*prove_merge) return cli::run_prove_merge(pma);
+    if (*prove) {
+      if (pa.program.empty()) throw cli::usage_error("prove: name the node program (levels), or use prove merge");
+      return cli::run_prove(pa);
+    }
     if (*promela) return cli::run_promela(ma);
     if (*navigate) return cli::run_navigate(na);
     if (*elect) return cli::run_elect(ela);

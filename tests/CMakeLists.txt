@@ -9,7 +9,7 @@ add_executable(wsan_unit_tests
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(GLPK REQUIRED)  # exact/glpk_allocation.hpp (the ILP of Eq. 3.5–3.7)
 find_package(GUDHI REQUIRED)  # test_holes_gudhi.cpp: the cross-check of the Rips homology
-target_link_libraries(wsan_unit_tests PRIVATE wsan::wsan wsan_baselines wsan_baselines_ompl wsan_hw GTest::gtest_main GLPK::GLPK GUDHI::GUDHI wsan_project_options)
+target_link_libraries(wsan_unit_tests PRIVATE wsan::wsan wsan_baselines wsan_baselines_ompl wsan_hw wsan::nauty GTest::gtest_main GLPK::GLPK GUDHI::GUDHI wsan_project_options)
 target_include_directories(wsan_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wsan_unit_tests PRIVATE WSAN_CMAKE_VERSION="${PROJECT_VERSION}")
 gtest_discover_tests(wsan_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -18,6 +18,7 @@
 #include "wsan/level_assignment.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/explorer.hpp"
+#include "wsan/run/nauty_labeller.hpp"
 #include "wsan/run/rounds.hpp"
 #include "wsan/value_hash.hpp"
 
@@ -602,10 +603,12 @@ using wsan::testing::random_program_spec;
 /// A deliberately broken reduction, to show that the campaign catches it (all false: the real ones).
 struct mutation {
   bool ignore_disabling = false, symmetry_without_renaming = false, wrong_independence = false, no_races = false, liveness_without_cycles = false,
-       ignore_visibility = false;
+       ignore_visibility = false, merge_undeclared = false, labeller_without_classes = false, dpor_absorb = false;
   std::string name() const {
     return ignore_disabling ? "dpor ignores disabling" : symmetry_without_renaming ? "symmetry without renaming" : wrong_independence ? "wrong independence"
-         : no_races ? "dpor without races" : liveness_without_cycles ? "liveness without cycles" : ignore_visibility ? "dpor ignores visibility" : "none";
+         : no_races ? "dpor without races" : liveness_without_cycles ? "liveness without cycles" : ignore_visibility ? "dpor ignores visibility"
+         : merge_undeclared ? "bags for a program that reads its sender" : labeller_without_classes ? "canonical labelling without classes"
+         : dpor_absorb ? "absorb with dpor" : "none";
   }
 };
 
@@ -629,6 +632,8 @@ explore_options mutated(explore_options o, const mutation& m) {
   o.dpor_detect_races = !m.no_races;
   o.testing_liveness_without_cycles = m.liveness_without_cycles;
   o.testing_ignore_visibility = m.ignore_visibility;
+  o.testing_merge_senders_undeclared = m.merge_undeclared;
+  o.testing_labeller_without_classes = m.labeller_without_classes;
   o.max_states = campaign_max_states;
   return o;
 }
@@ -642,6 +647,44 @@ struct variant {
   bool symmetric = false;     ///< quiescent sets compared up to symmetry
 };
 
+/// The variants added by issue #21: absorbed dead copies (alone, breadth-first, with dpor), per-destination
+/// bags, and symmetry by canonical labelling (nauty), alone and combined.
+template <class P>
+void add_absorb_bag_nauty_variants(std::vector<variant<P>>& v, const mutation& m, bool tq) {
+  using S = search_order;
+  using R = explore_reduction;
+  auto with = [&](explore_options o, bool absorb, bool bags, bool nauty) {
+    o.absorb = absorb;
+    o.merge_senders = bags;
+    if (nauty) o.symmetry = true, o.labeller = nauty_labeller();
+    return o;
+  };
+  constexpr bool stays = declares_ignored_messages_stay_ignored<P>;
+  constexpr bool ignores_sender = declares_handler_ignores_sender<P>;
+  constexpr bool nauty_ok = declares_symmetric<P> && declares_no_node_ids<P>;
+  if constexpr (stays) {
+    v.push_back({"absorb", with(mutated({.search = S::dfs}, m), true, false, false)});
+    v.push_back({"absorb (bfs)", with(mutated({.search = S::bfs}, m), true, false, false), false, true, false});
+    if (!tq && m.dpor_absorb) {  // refused without the testing flag: the campaign must catch it
+      auto o = with(mutated({.search = S::dfs, .reduction = R::dpor}, m), true, false, false);
+      o.testing_dpor_absorb = true;
+      v.push_back({"absorb+dpor", o});
+    }
+  }
+  if (ignores_sender || m.merge_undeclared) {
+    v.push_back({"bags", with(mutated({.search = S::dfs}, m), false, true, false)});
+    if constexpr (stays) v.push_back({"bags+absorb", with(mutated({.search = S::dfs}, m), true, true, false)});
+  }
+  if constexpr (nauty_ok) {
+    v.push_back({"symmetry (nauty)", with(mutated({.search = S::dfs}, m), false, false, true), true, true, true});
+    if constexpr (stays) v.push_back({"symmetry (nauty)+absorb", with(mutated({.search = S::dfs}, m), true, false, true), true, true, true});
+    if constexpr (stays && ignores_sender) v.push_back({"symmetry (nauty)+absorb+bags", with(mutated({.search = S::dfs}, m), true, true, true), true, true, true});
+  }
+  if (tq)
+    for (auto& x : v)
+      if (!x.opt.timers_at_quiescence) x.opt.timers_at_quiescence = true, x.name += " (timers at quiescence)";
+}
+
 template <class P>
 std::vector<variant<P>> variants_for(const graph&, const mutation& m, std::uint64_t ref_states, bool tq) {
   using S = search_order;
@@ -652,6 +695,7 @@ std::vector<variant<P>> variants_for(const graph&, const mutation& m, std::uint6
     if constexpr (declares_ignored_messages_stay_ignored<P>) v.push_back({"noop", mutated({.search = S::dfs, .reduction = R::noop}, m)});
     if constexpr (declares_symmetric<P>) v.push_back({"symmetry", mutated({.search = S::dfs, .symmetry = true}, m), true, true, true});
     for (auto& x : v) x.opt.timers_at_quiescence = true, x.name += " (timers at quiescence)";
+    add_absorb_bag_nauty_variants<P>(v, m, true);
     return v;
   }
   v.push_back({"bfs", mutated({.search = S::bfs}, m), false, true, false});
@@ -668,6 +712,7 @@ std::vector<variant<P>> variants_for(const graph&, const mutation& m, std::uint6
     if constexpr (declares_ignored_messages_stay_ignored<P>)
       v.push_back({"symmetry+noop", mutated({.search = S::dfs, .reduction = R::noop, .symmetry = true}, m), true, true, true});
   }
+  add_absorb_bag_nauty_variants<P>(v, m, false);
   return v;
 }
 
@@ -799,7 +844,8 @@ void compare_program(const graph& g, const P& p, const random_program_spec& spec
       for (const auto& s : r.quiescent) got.insert(canon.visit_key(s));
       if (got != want) c.disagree(tag + std::to_string(got.size()) + " quiescent orbits instead of " + std::to_string(want.size()));
       // Without noop the symmetric search visits exactly one state per reachable orbit.
-      if (var.name == "symmetry" && ref.states <= 5000) {
+      // (all_states explores without timers at quiescence, so only the variants without it are counted)
+      if ((var.name == "symmetry" || var.name == "symmetry (nauty)") && ref.states <= 5000) {
         const std::size_t true_orbits = orbits(canon, all_states(X(g, p)));
         if (r.states != true_orbits) c.disagree(tag + std::to_string(r.states) + " states for " + std::to_string(true_orbits) + " reachable orbits");
       }
@@ -868,9 +914,9 @@ void compare_timed(const graph& g, const P& p, const random_program_spec& spec, 
   if (x.run({local}).verdict != ref_l.verdict) c.disagree(where + " [tick-order]: node-local property verdict differs");
 }
 
-template <bool Mono, bool Sym, bool Rec>
+template <bool Mono, bool Sym, bool Rec, bool Ign = false>
 void run_family(campaign& c, const mutation& m, std::size_t max_n, std::uint64_t seeds, std::uint64_t seed0, bool may_loop, bool timed) {
-  using P = random_program<Mono, Sym, Rec>;
+  using P = random_program<Mono, Sym, Rec, Ign>;
   for (std::size_t n = 2; n <= max_n; ++n) {
     const auto graphs = connected_graphs(n);
     for (std::uint64_t seed = seed0; seed < seed0 + seeds; ++seed) {
@@ -904,6 +950,7 @@ campaign run_campaign(const mutation& m, std::size_t max_n, std::uint64_t seeds,
   run_family<false, false, false>(c, m, max_n, seeds, 201, false, false); // arbitrary tables, no declarations
   run_family<false, true, true>(c, m, max_n, seeds, 301, false, false);   // arbitrary, symmetric, names
   run_family<true, false, true>(c, m, max_n, seeds, 401, true, false);    // monotone with looping timers
+  run_family<true, true, false, true>(c, m, max_n, seeds, 701, false, false);  // monotone, symmetric, ignores its sender (bags)
   return c;
 }
 
@@ -960,7 +1007,8 @@ TEST(ExplorerCampaign, TickOrderAgreesWithTheFullTimedSearch) {
 
 TEST(ExplorerCampaign, CatchesEveryDeliberatelyBrokenReduction) {
   for (const mutation m : {mutation{.ignore_disabling = true}, mutation{.symmetry_without_renaming = true}, mutation{.wrong_independence = true},
-                           mutation{.no_races = true}, mutation{.liveness_without_cycles = true}, mutation{.ignore_visibility = true}}) {
+                           mutation{.no_races = true}, mutation{.liveness_without_cycles = true}, mutation{.ignore_visibility = true},
+                           mutation{.merge_undeclared = true}, mutation{.labeller_without_classes = true}, mutation{.dpor_absorb = true}}) {
     const auto c = run_campaign(m, 4, campaign_seeds(4), true);
     print(c, "broken: " + m.name());
     EXPECT_FALSE(c.disagreements.empty()) << m.name() << " was not caught";
@@ -1092,4 +1140,160 @@ TEST(ProgramContext, EveryDriverGivesANodeItsNeighboursAndOnTimerIsOptional) {
     EXPECT_EQ(sim.states()[v].degree, g.degree(v));
     EXPECT_EQ(sim.states()[v].heard, g.degree(v));
   }
+}
+
+// ---- Issue #21: absorbed dead copies, per-destination bags, symmetry by canonical labelling -------------
+
+namespace {
+/// The 24-edge RGG of the SPIN table (wsan deploy --nodes 10 --width 100 --height 100 --rc 40 --connected
+/// --targets 1 --ugvs 1 --seed 3): K7 on {0,1,2,3,4,6,7}, node 1 joined to the target 5, which has the
+/// leaves 8 and 9.
+graph spin_rgg() {
+  const std::vector<std::pair<node_id, node_id>> e = {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 6}, {0, 7}, {1, 2}, {1, 3}, {1, 4}, {1, 5}, {1, 6}, {1, 7},
+                                                      {2, 3}, {2, 4}, {2, 6}, {2, 7}, {3, 4}, {3, 6}, {3, 7}, {4, 6}, {4, 7}, {5, 8}, {5, 9}, {6, 7}};
+  return graph::from_edges(10, e);
+}
+
+explore_result<level_assignment_program> explore_levels(const graph& g, std::vector<node_id> targets, explore_options o) {
+  const level_assignment_program p(g.num_nodes(), targets);
+  const auto ref = centralized_levels(g, targets);
+  const explorer<level_assignment_program> x(g, p, o);
+  return x.run({explorer<level_assignment_program>::property::at_quiescence("levels==bfs", [ref](const auto& s) {
+    for (node_id v = 0; v < s.nodes.size(); ++v)
+      if (s.nodes[v].l != ref[v]) return false;
+    return true;
+  })});
+}
+
+/// Node 0 pings its neighbours; a node answers every ping with a pong to node 0 without changing its state
+/// (so a ping is never ignored), and node 0 counts pongs up to 3. Honest about the declarations: no message
+/// that is ignored once becomes useful, and the handler never reads its sender.
+struct ping_pong {
+  struct state {
+    std::uint8_t pongs = 0;
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state& s) { return hash_fields(s); }
+  };
+  struct message {
+    bool pong = false;
+    friend bool operator==(const message&, const message&) = default;
+    friend std::uint64_t hash_value(const message& m) { return hash_fields(m); }
+  };
+  static constexpr bool ignored_messages_stay_ignored = true;
+  static constexpr bool handler_ignores_sender = true;
+  state initial_state(node_id) const { return {}; }
+  void on_start(state&, context<message>& ctx) const {
+    if (ctx.self() == 0) ctx.broadcast({false});
+  }
+  void on_message(state& s, node_id, const message& m, context<message>& ctx) const {
+    if (!m.pong) ctx.send(0, {true});
+    else if (s.pongs < 3) ++s.pongs;
+  }
+  void on_timer(state&, timer_id, context<message>&) const {}
+};
+}  // namespace
+
+TEST(ExplorerAbsorb, ReproducesTheIndependentCountsOnTheSpinRgg) {
+  // The counts of issue #21's table (independent explorers), every run holds with 10..25 broadcasts.
+  const graph g = spin_rgg();
+  struct row { const char* name; bool absorb, bags, symmetry; explore_reduction red; std::uint64_t states; };
+  for (const row& c : {row{"absorbed + symmetry", true, false, true, explore_reduction::none, 8'622},
+                       row{"absorbed, bags + symmetry", true, true, true, explore_reduction::none, 3'543}}) {
+    explore_options o{.search = search_order::dfs, .reduction = c.red};
+    o.absorb = c.absorb, o.merge_senders = c.bags, o.symmetry = c.symmetry;
+    if (c.symmetry) o.labeller = nauty_labeller();
+    const auto r = explore_levels(g, {5}, o);
+    std::cout << c.name << ": " << to_string(r.verdict) << ", " << r.states << " states, " << r.transitions << " transitions, broadcasts "
+              << r.min_messages.value_or(0) << ".." << r.max_messages.value_or(0) << ", " << r.seconds << " s\n";
+    EXPECT_EQ(r.verdict, explore_verdict::holds) << c.name;
+    EXPECT_EQ(r.states, c.states) << c.name;
+    EXPECT_EQ(r.max_messages, 25u) << c.name;
+    EXPECT_EQ(r.min_messages, 10u) << c.name;
+  }
+}
+
+TEST(ExplorerAbsorbSlow, ReproducesTheIndependentCountsWithoutSymmetry) {
+  explore_options o{.search = search_order::dfs};
+  o.absorb = o.merge_senders = true;
+  const auto bags = explore_levels(spin_rgg(), {5}, o);
+  EXPECT_EQ(bags.states, 467'928u);  // the per-destination bag semantics, absorbed
+  EXPECT_EQ(bags.max_messages, 25u);
+  // K8, one target: the exact worst case 1 + 7*8/2 = 29, and the independent explorer's 4 194 150 states.
+  const auto k8 = explore_levels(complete_graph(8), {0}, o);
+  EXPECT_EQ(k8.verdict, explore_verdict::holds);
+  EXPECT_EQ(k8.max_messages, 29u);
+  EXPECT_EQ(k8.states, 4'194'150u);
+}
+
+TEST(ExplorerAbsorb, CanonicalLabellingVisitsOneStatePerOrbitBeyondTheBruteForceCap) {
+  // On graphs the brute force handles, both symmetry keys give the same number of states (one per orbit);
+  // beyond 9 nodes only canonical labelling runs.
+  for (const graph& g : {complete_graph(5), cycle_graph(6), path_graph(7), grid_graph(3, 3)}) {
+    explore_options brute{.search = search_order::dfs, .symmetry = true};
+    brute.absorb = true;
+    explore_options canon = brute;
+    canon.labeller = nauty_labeller();
+    const auto a = explore_levels(g, {0}, brute), b = explore_levels(g, {0}, canon);
+    EXPECT_EQ(a.states, b.states) << graph_name(g);
+    EXPECT_EQ(a.max_messages, b.max_messages);
+    EXPECT_EQ(b.verdict, explore_verdict::holds);
+  }
+  explore_options canon{.search = search_order::dfs, .symmetry = true};
+  canon.absorb = canon.merge_senders = true;
+  canon.labeller = nauty_labeller();
+  const auto r = explore_levels(grid_graph(4, 3), {0}, canon);  // 12 nodes
+  EXPECT_EQ(r.verdict, explore_verdict::holds);
+  EXPECT_EQ(r.max_messages, r.max_messages.value_or(0));
+  explore_options brute{.search = search_order::dfs, .symmetry = true};
+  EXPECT_THROW(explore_levels(grid_graph(4, 3), {0}, brute), std::invalid_argument);
+}
+
+TEST(ExplorerAbsorb, ABrokenAbsorptionThatIgnoresEffectsIsCaught) {
+  // A ping changes no state but sends a pong: absorbing it loses the pongs. The full search and the real
+  // absorption agree; the broken one reaches another quiescent state and fewer messages.
+  const graph g = complete_graph(4);
+  const ping_pong p;
+  explore_options full{.search = search_order::dfs};
+  const auto ref = explorer<ping_pong>(g, p, full).run({});
+  explore_options ab = full;
+  ab.absorb = true;
+  const auto good = explorer<ping_pong>(g, p, ab).run({});
+  ab.testing_absorb_ignoring_effects = true;
+  const auto bad = explorer<ping_pong>(g, p, ab).run({});
+  EXPECT_EQ(fps(good), fps(ref));
+  EXPECT_EQ(good.max_messages, ref.max_messages);
+  EXPECT_EQ(good.min_messages, ref.min_messages);
+  EXPECT_NE(fps(bad), fps(ref));
+  EXPECT_NE(bad.max_messages, ref.max_messages);
+  std::cout << "ping-pong on K4: " << ref.states << " states in full, " << good.states << " absorbed; the broken absorption ends with "
+            << fps(bad).size() << " quiescent states instead of " << fps(ref).size() << "\n";
+}
+
+TEST(ExplorerAbsorb, RefusesWhatItCannotPreserve) {
+  const graph g = complete_graph(3);
+  const level_assignment_program p(3, std::vector<node_id>{0});
+  using X = explorer<level_assignment_program>;
+  auto opt = [](auto f) { explore_options o{.search = search_order::dfs}; o.absorb = true; f(o); return o; };
+  EXPECT_THROW(X(g, p, opt([](auto& o) { o.max_duplicates = 1; })), std::invalid_argument);
+  EXPECT_THROW(X(g, p, opt([](auto& o) { o.lossy = true; })), std::invalid_argument);
+  EXPECT_THROW(X(g, p, opt([](auto& o) { o.timed = true; })), std::invalid_argument);
+  EXPECT_THROW(X(g, p, opt([](auto& o) { o.reduction = explore_reduction::sleep; })), std::invalid_argument);
+  // bags: fifo and dpor refused; a program that does not declare that it ignores its sender refused
+  EXPECT_THROW(X(g, p, opt([](auto& o) { o.merge_senders = true; o.semantics = network_semantics::fifo; })), std::invalid_argument);
+  EXPECT_THROW(X(g, p, opt([](auto& o) { o.merge_senders = true; o.reduction = explore_reduction::dpor; })), std::invalid_argument);
+  using R = random_program<true, true, false>;
+  random_program_spec spec;
+  explore_options bags{.search = search_order::dfs};
+  bags.merge_senders = true;
+  EXPECT_THROW(explorer<R>(g, R(spec), bags), std::invalid_argument);
+  // a property that reads in-flight copies
+  const X x(g, p, opt([](auto&) {}));
+  auto reads = X::property::always("no copy in flight to 2", [](const auto& s) { return std::none_of(s.msgs.begin(), s.msgs.end(), [](const auto& m) { return m.to == 2; }); });
+  reads.reads_messages = true;
+  EXPECT_THROW(x.run({reads}), std::invalid_argument);
+  // canonical labelling needs a program without node names in its values
+  using N = random_program<true, true, true>;
+  explore_options canon{.search = search_order::dfs, .symmetry = true};
+  canon.labeller = nauty_labeller();
+  EXPECT_THROW(explorer<N>(g, N(spec), canon), std::invalid_argument);
 }

@@ -201,6 +201,8 @@ public:
   static constexpr bool symmetric_under_automorphisms = true;
   /// Levels and level messages name no node, so renaming nodes leaves them unchanged.
   static constexpr bool values_hold_no_node_ids = true;
+  /// For the explorer's per-destination bags: on_message never reads its sender.
+  static constexpr bool handler_ignores_sender = true;
   std::uint64_t node_class(node_id v) const { return is_target_.at(v); }
 
   /// `targets`: the level-0 nodes of a graph with n nodes.

@@ -47,8 +47,12 @@ struct random_program_spec {
   }
 };
 
-template <bool Monotone, bool Symmetric, bool RecordSender>
+/// IgnoresSender: no reply effects (replies go to the sender) and no recorded sender, and the program
+/// declares handler_ignores_sender, for the explorer's per-destination bags.
+template <bool Monotone, bool Symmetric, bool RecordSender, bool IgnoresSender = false>
 class random_program {
+  static_assert(!(IgnoresSender && RecordSender), "random_program: a program that records its sender reads it");
+
 public:
   struct state {
     std::uint8_t s = 0;
@@ -66,6 +70,7 @@ public:
   static constexpr bool ignored_messages_stay_ignored = Monotone;
   static constexpr bool symmetric_under_automorphisms = Symmetric;
   static constexpr bool values_hold_no_node_ids = Symmetric && !RecordSender;
+  static constexpr bool handler_ignores_sender = IgnoresSender;
 
   enum class fx : std::uint8_t { none, broadcast, reply, to_heard, set_timer, cancel_timer };
   struct effect_spec {
@@ -87,7 +92,7 @@ public:
       effect_spec e;
       const unsigned r = pick(10);
       if (r < 3) e = {fx::broadcast, std::uint8_t(pick(M)), 1};
-      else if (r < 5) e = {fx::reply, std::uint8_t(pick(M)), 1};
+      else if (r < 5) e = {IgnoresSender ? fx::broadcast : fx::reply, std::uint8_t(pick(M)), 1};
       else if (r < 6 && RecordSender) e = {fx::to_heard, std::uint8_t(pick(M)), 1};
       else if (r < 8 && T > 0 && allow_timer_set) e = {fx::set_timer, std::uint8_t(pick(T)), std::uint8_t(spec.timed_delays ? 1 + pick(2) : 1)};
       else if (r < 9 && T > 0) e = {fx::cancel_timer, std::uint8_t(pick(T)), 1};

@@ -118,9 +118,51 @@ public:
     }
     if (opt_.reduction == explore_reduction::tick_order && opt_.symmetry)
       throw std::invalid_argument("explorer: reduction tick-order cannot be combined with symmetry reduction (the cursor names a node)");
-    if (opt_.symmetry) {
+    if (opt_.absorb) {
+      if (!declares_ignored_messages_stay_ignored<P>)
+        throw std::invalid_argument("explorer: absorbing dead copies needs a program that declares ignored_messages_stay_ignored");
+      if (opt_.max_duplicates > 0 || opt_.lossy)
+        throw std::invalid_argument("explorer: absorbing dead copies cannot be combined with duplicates or loss (a dead copy could be duplicated, or its drop counted)");
+      if (opt_.timed) throw std::invalid_argument("explorer: absorbing dead copies is untimed (use tick-order in timed mode)");
+      if (opt_.reduction == explore_reduction::tick_order || opt_.reduction == explore_reduction::sleep)
+        throw std::invalid_argument("explorer: absorbing dead copies cannot be combined with tick-order or sleep");
+      // A copy absorbed when it is sent never becomes the no-op delivery whose race with the earlier events
+      // at its receiver makes dpor try the send first: combined, they lost runs (a worst case of 24
+      // broadcasts instead of 28 on the 8-node graph GTnv~{ with target 0; proofs/explorer.md).
+      if (opt_.reduction == explore_reduction::dpor && !opt_.testing_dpor_absorb)
+        throw std::invalid_argument("explorer: absorbing dead copies cannot be combined with dpor (an absorbed copy hides the race dpor needs; proofs/explorer.md)");
+    }
+    if (opt_.merge_senders) {
+      if (!declares_handler_ignores_sender<P> && !opt_.testing_merge_senders_undeclared)
+        throw std::invalid_argument("explorer: per-destination bags (merge senders) need a program that declares handler_ignores_sender");
+      if (opt_.semantics != network_semantics::unordered) throw std::invalid_argument("explorer: per-destination bags need unordered semantics (a fifo link is ordered by sender)");
+      if (opt_.reduction == explore_reduction::dpor || opt_.reduction == explore_reduction::sleep)
+        throw std::invalid_argument("explorer: per-destination bags cannot be combined with dpor or sleep (their processes are copies on links)");
+    }
+    if (opt_.labeller && !opt_.symmetry) throw std::invalid_argument("explorer: a canonical labeller is used by symmetry reduction only (set symmetry)");
+    if (opt_.symmetry && opt_.labeller) {
+      if constexpr (!declares_symmetry_flag<P> || !declares_no_node_ids<P>) {
+        throw std::invalid_argument("explorer: symmetry by canonical labelling needs a program that declares symmetric_under_automorphisms and "
+                                    "values_hold_no_node_ids (a program that renames node ids uses the brute-force automorphisms, at most 9 nodes)");
+      } else {
+        for (node_id v = 0; v < g.num_nodes(); ++v) cls_.push_back(p_.node_class(v) * 2 + (v < dead_.size() && dead_[v] ? 1 : 0));
+        // The group of the graph with its classes: when it is trivial every orbit is one state and the
+        // plain fingerprint is the key (most graphs; no labelling per state).
+        std::vector<std::uint64_t> distinct(cls_);
+        std::sort(distinct.begin(), distinct.end());
+        distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+        coloured_digraph d;
+        d.digraph = false;
+        d.n = std::uint32_t(g.num_nodes());
+        for (node_id v = 0; v < g.num_nodes(); ++v) d.cell.push_back(std::uint32_t(std::lower_bound(distinct.begin(), distinct.end(), cls_[v]) - distinct.begin()));
+        for (node_id v = 0; v < g.num_nodes(); ++v)
+          for (node_id u : g.neighbours(v)) d.arcs.push_back({v, u});
+        group_size_ = opt_.labeller(d).group_size;
+        if (opt_.testing_labeller_without_classes) group_size_ = 2;  // the broken variant labels every state
+      }
+    } else if (opt_.symmetry) {
       if constexpr (declares_symmetric<P>) {
-        if (g.num_nodes() > 9) throw std::invalid_argument("explorer: symmetry reduction computes automorphisms by brute force: at most 9 nodes");
+        if (g.num_nodes() > 9) throw std::invalid_argument("explorer: symmetry reduction without a canonical labeller computes automorphisms by brute force: at most 9 nodes (wsan/run/nauty_labeller.hpp has no cap)");
         std::vector<std::uint64_t> cls(g.num_nodes());
         for (node_id v = 0; v < g.num_nodes(); ++v) cls[v] = p_.node_class(v) * 2 + (v < dead_.size() && dead_[v] ? 1 : 0);
         for (auto& perm : automorphisms(g)) {
@@ -180,6 +222,7 @@ public:
       p_.on_start(s.nodes[v], ctx);
       apply_effects(s, v);
     }
+    if (opt_.absorb) std::erase_if(s.msgs, [&](const auto& m) { return dead_copy(s, m); });
     canonicalise(s);
     return s;
   }
@@ -194,7 +237,7 @@ public:
       bool first_copy = true;
       std::uint32_t pos = 0;  // position on its link
       for (std::size_t j = 0; j < i; ++j) {
-        if (s.msgs[j] == m) first_copy = false;
+        if (same_copy(s.msgs[j], m)) first_copy = false;
         if (s.msgs[j].from == m.from && s.msgs[j].to == m.to) ++pos;
       }
       // unordered: identical copies are interchangeable (one action each); fifo: positions matter.
@@ -222,6 +265,8 @@ public:
     gstate t = s;
     using K = typename action::kind;
     std::uint64_t before = messages_sent_;
+    node_id actor = no_node;                // deliver, fire: the node whose handler ran
+    std::size_t first_new = t.msgs.size();  // and the first copy it sent
     const bool fifo = opt_.semantics == network_semantics::fifo;
     // The copy an action refers to: unordered, the first copy equal to a.msg on the link; fifo, the copy
     // at a.position on the link (the head for delivery), which must carry a.msg.
@@ -241,6 +286,8 @@ public:
         if (i == t.msgs.size()) throw std::logic_error("explorer: deliver of a message not in flight");
         const auto m = t.msgs[i];
         t.msgs.erase(t.msgs.begin() + std::ptrdiff_t(i));
+        actor = m.to;
+        first_new = t.msgs.size();
         if (t.alive[m.to]) {
           outbox_.clear();
           context<message> ctx(m.to, outbox_, g_->neighbours(m.to));
@@ -261,6 +308,8 @@ public:
         auto it = std::find_if(t.timers.begin(), t.timers.end(), [&](const auto& tm) { return tm.node == a.to && tm.timer == a.timer; });
         if (it == t.timers.end() || (opt_.timed && it->remaining != 0)) throw std::logic_error("explorer: fire of a timer not due");
         t.timers.erase(it);
+        actor = a.to;
+        first_new = t.msgs.size();
         outbox_.clear();
         context<message> ctx(a.to, outbox_, g_->neighbours(a.to));
         call_on_timer(p_, t.nodes[a.to], a.timer, ctx);
@@ -283,6 +332,18 @@ public:
       }
     }
     if (opt_.reduction == explore_reduction::tick_order) t.cursor = a.what == K::tick || t.quiescent() ? 0 : a.to;  // quiescent: nothing left to order
+    if (opt_.absorb && actor != no_node) {
+      // Only two kinds of copy can have died: those the handler just sent, and those to the node whose
+      // state just changed (every other receiver is as before, and before no stored state held a dead copy).
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < t.msgs.size(); ++i) {
+        const bool suspect = t.msgs[i].to == actor || i >= first_new;
+        if (suspect && dead_copy(t, t.msgs[i])) continue;
+        if (kept != i) t.msgs[kept] = std::move(t.msgs[i]);
+        ++kept;
+      }
+      t.msgs.resize(kept);
+    }
     canonicalise(t);
     if (sent) *sent = messages_sent_ - before;
     return t;
@@ -301,6 +362,7 @@ public:
   /// unchanged. Any other program pays for the real thing: the fingerprint of every renamed state
   /// `permuted(s, π)`. `ExplorerSymmetry.ShortcutEqualsTheRenamedFingerprint` checks the two agree.
   std::pair<std::uint64_t, std::uint64_t> visit_key(const gstate& s) const {
+    if (opt_.labeller && opt_.symmetry) return group_size_ > 1 ? canonical_key(s).first : fingerprint(s);
     if (aut_.empty()) return fingerprint(s);
     if (declares_no_node_ids<P> || opt_.testing_symmetry_without_renaming) {
       const auto h = hashes_of(s);
@@ -363,10 +425,10 @@ public:
       bool found = false;
       std::size_t bpos = 0;
       for (std::size_t j = 0; j < b.msgs.size() && !found; ++j) {
-        if (b.msgs[j].from != m.from || b.msgs[j].to != m.to) continue;
+        if (!same_link(b.msgs[j], m)) continue;
         const bool here = !fifo || bpos == pos;
         ++bpos;
-        if (here && !used[j] && b.msgs[j] == m) { used[j] = 1; found = true; }
+        if (here && !used[j] && same_copy(b.msgs[j], m)) { used[j] = 1; found = true; }
       }
       if (!found) {
         for (const auto& x : b.msgs)
@@ -383,14 +445,16 @@ public:
     return {};
   }
 
-  /// Automorphisms used by the symmetry reduction (empty when it is off).
+  /// Automorphisms used by the symmetry reduction (empty when it is off, or when it uses a canonical labeller).
   const std::vector<std::vector<node_id>>& symmetries() const { return aut_; }
+  /// The order of the automorphism group the symmetry reduction uses (1 when it is off).
+  double symmetry_group_order() const { return opt_.labeller && opt_.symmetry ? group_size_ : double(aut_.size() + (opt_.symmetry ? 1 : 0)); }
 
   /// Explores every reachable state and checks `props`.
   result run(const std::vector<property>& props) const {
     if (std::any_of(props.begin(), props.end(), [](const property& p) { return p.liveness(); })) {
-      if (opt_.reduction != explore_reduction::none || !aut_.empty())
-        throw std::invalid_argument("explorer: eventually and leads-to properties need --reduction none without symmetry (the reductions do not preserve them)");
+      if (opt_.reduction != explore_reduction::none || !aut_.empty() || opt_.symmetry || opt_.absorb || opt_.merge_senders)
+        throw std::invalid_argument("explorer: eventually and leads-to properties need --reduction none without symmetry, absorption or bags (the reductions do not preserve them)");
       std::vector<property> safety;
       for (const auto& p : props)
         if (!p.liveness()) safety.push_back(p);
@@ -404,10 +468,10 @@ public:
       return r;
     }
     if (opt_.reduction == explore_reduction::sleep) return detail::dpor_search<P>(*this).run(props);  // every state: every property
-    if (opt_.reduction != explore_reduction::none)
+    if (opt_.reduction != explore_reduction::none || opt_.absorb || opt_.merge_senders)
       for (const auto& pr : props)
         if (pr.reads_messages)
-          throw std::invalid_argument("explorer: property \"" + pr.name + "\" reads in-flight messages, which reductions do not preserve");
+          throw std::invalid_argument("explorer: property \"" + pr.name + "\" reads in-flight messages, which reductions, absorption and bags do not preserve");
     if (opt_.reduction == explore_reduction::tick_order)
       for (const auto& pr : props)
         if (pr.when == property::kind::sometimes || (pr.when == property::kind::always && !pr.node_local))
@@ -465,6 +529,10 @@ private:
       if (x->same_state(old, s)) return;
       for (const auto& p : x->aut_)
         if (x->same_state(old, x->permuted(s, p))) return;
+      if (x->opt_.labeller && x->opt_.symmetry && x->group_size_ > 1) {  // canonical forms: equal when s is in old's orbit
+        const auto a = x->canonical_key(old), b = x->canonical_key(s);
+        if (a.second == b.second && x->same_state(x->permuted(old, a.second), x->permuted(s, b.second))) return;
+      }
       throw std::logic_error("explorer: fingerprint collision: two different states have one fingerprint; they differ in " +
                              x->first_difference(old, s) +
                              ". A hash_value that ignores a member does this: derive it with wsan::hash_fields (wsan/value_hash.hpp)");
@@ -500,14 +568,109 @@ private:
     };
     auto name = [perm](node_id v) { return perm ? perm[v] : v; };
     for (node_id v = 0; v < s.nodes.size(); ++v) add(1, name(v), h.node[v]);
-    for (std::size_t i = 0; i < s.msgs.size(); ++i)
-      add(2, (std::uint64_t(name(s.msgs[i].from)) << 32) | name(s.msgs[i].to), h.msg[i]);
+    for (std::size_t i = 0; i < s.msgs.size(); ++i)  // merge_senders: one bag per destination, senders forgotten
+      add(2, (opt_.merge_senders ? std::uint64_t(0xffffffffu) << 32 : std::uint64_t(name(s.msgs[i].from)) << 32) | name(s.msgs[i].to), h.msg[i]);
     for (const auto& tm : s.timers) add(3, (std::uint64_t(name(tm.node)) << 32) | tm.timer, tm.remaining);
     for (const auto& [v, f] : s.actuators) add(4, name(v), f);
     add(5, s.crashes, s.duplicates);
     if (opt_.lossy && opt_.max_drops != ~0u) add(6, s.drops, 0);  // only a bounded count tells states apart
     if (s.cursor != 0) add(7, name(s.cursor), 0);
     return {a, b};
+  }
+
+  /// Two copies on one link (merge_senders: to one node), and equal copies there.
+  bool same_link(const typename gstate::in_flight& x, const typename gstate::in_flight& y) const {
+    return x.to == y.to && (opt_.merge_senders || x.from == y.from);
+  }
+  bool same_copy(const typename gstate::in_flight& x, const typename gstate::in_flight& y) const {
+    return same_link(x, y) && x.age == y.age && x.msg == y.msg;
+  }
+
+  /// Absorb: would delivering m in s change nothing? The handler runs on a copy of the receiver's state
+  /// with its own outbox: dead when the state is unchanged and nothing but reports was recorded (so the
+  /// delivery is the identity on the global state, now and, by ignored_messages_stay_ignored, later).
+  bool dead_copy(const gstate& s, const typename gstate::in_flight& m) const {
+    if (!s.alive[m.to]) return true;
+    typename P::state trial = s.nodes[m.to];
+    trial_outbox_.clear();
+    context<message> ctx(m.to, trial_outbox_, g_->neighbours(m.to));
+    p_.on_message(trial, m.from, m.msg, ctx);
+    if (!(trial == s.nodes[m.to])) return false;
+    if (opt_.testing_absorb_ignoring_effects) return true;
+    return std::all_of(trial_outbox_.begin(), trial_outbox_.end(), [](const auto& e) { return e.kind == effect_kind::report; });
+  }
+
+  /// Symmetry by canonical labelling: the key of s's orbit and the renaming that takes s to its canonical
+  /// representative. The coloured graph (undirected: nauty's refinement is weak on digraphs, and one
+  /// state of a 6-node case ran for 19 minutes in digraph mode without a vertex invariant): one vertex per
+  /// node, coloured by its class (and dead flag), its state, its timers and actuators (and, with
+  /// merge_senders, the bag of copies to it); for each link that carries copies a tail vertex joined to
+  /// the sender and a head vertex joined to the receiver, joined to each other, coloured "tail" and
+  /// "head" with the multiset the link carries; and the graph's edges. Node colours come before link
+  /// colours, so the canonical order puts the nodes at positions 0..n-1, which is the renaming. The key hashes the renamed state together with
+  /// the renamed graph and classes: equal keys mean equal renamed states on equal renamed graphs, so the
+  /// two renamings compose to a class-preserving automorphism taking one state to the other.
+  std::pair<fp, std::vector<node_id>> canonical_key(const gstate& s) const {
+    const std::uint32_t n = std::uint32_t(s.nodes.size());
+    const auto h = hashes_of(s);
+    const bool classes = !opt_.testing_labeller_without_classes;
+    std::vector<std::uint64_t> colour(n);
+    for (node_id v = 0; v < n; ++v) colour[v] = hash_mix(classes ? cls_[v] : 0, h.node[v]);
+    for (const auto& tm : s.timers) colour[tm.node] += hash_mix(hash_mix(0x71e4, tm.timer), tm.remaining);
+    for (const auto& [v, f] : s.actuators) colour[v] += hash_mix(0xac7, f);
+    // links with copies (msgs are sorted by (to, from)), each a vertex after the nodes
+    std::vector<std::pair<std::uint64_t, std::pair<node_id, node_id>>> links;
+    for (std::size_t i = 0; i < s.msgs.size(); ++i) {
+      const auto& m = s.msgs[i];
+      const std::uint64_t c = hash_mix(0x11e5, h.msg[i]);
+      if (opt_.merge_senders) { colour[m.to] += c; continue; }
+      if (links.empty() || links.back().second != std::pair{m.from, m.to}) links.push_back({0, {m.from, m.to}});
+      links.back().first += c;  // a sum of mixed hashes: a multiset hash
+    }
+    coloured_digraph d;
+    d.digraph = false;
+    d.n = n + 2 * std::uint32_t(links.size());
+    std::vector<std::pair<std::pair<int, std::uint64_t>, std::uint32_t>> order;  // ((node 0 / tail 1 / head 2, colour), vertex)
+    order.reserve(d.n);
+    for (node_id v = 0; v < n; ++v) order.push_back({{0, colour[v]}, v});
+    for (std::size_t k = 0; k < links.size(); ++k) {
+      order.push_back({{1, links[k].first}, n + 2 * std::uint32_t(k)});
+      order.push_back({{2, links[k].first}, n + 2 * std::uint32_t(k) + 1});
+    }
+    std::sort(order.begin(), order.end());
+    d.cell.assign(d.n, 0);
+    for (std::size_t i = 1; i < order.size(); ++i) d.cell[order[i].second] = d.cell[order[i - 1].second] + (order[i].first != order[i - 1].first);
+    d.arcs.reserve(2 * g_->num_edges() + 6 * links.size());
+    for (node_id v = 0; v < n; ++v)
+      for (node_id u : g_->neighbours(v)) d.arcs.push_back({v, u});
+    auto edge = [&](std::uint32_t a, std::uint32_t b) { d.arcs.push_back({a, b}), d.arcs.push_back({b, a}); };
+    for (std::size_t k = 0; k < links.size(); ++k) {
+      const std::uint32_t tail = n + 2 * std::uint32_t(k), head = tail + 1;
+      edge(links[k].second.first, tail);
+      edge(tail, head);
+      edge(head, links[k].second.second);
+    }
+    const auto lab = opt_.labeller(d).lab;
+    if (lab.size() != d.n) throw std::logic_error("explorer: the canonical labeller returned a labelling of the wrong size");
+    std::vector<node_id> perm(n, no_node);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (lab[i] >= n || perm[lab[i]] != no_node) throw std::logic_error("explorer: the canonical labeller mixed nodes with link vertices or repeated a vertex");
+      perm[lab[i]] = i;
+    }
+    fp key = fingerprint_under(s, h, perm.data());
+    std::uint64_t ga = 0, gb = 0;  // the renamed graph and classes
+    for (node_id v = 0; v < n; ++v) {
+      if (classes) ga += hash_mix(hash_mix(0xc1a55, perm[v]), cls_[v]), gb += hash_mix(hash_mix(0x5ac1c, cls_[v]), perm[v]);
+      for (node_id u : g_->neighbours(v))
+        if (v < u) {
+          const std::uint64_t lo = std::min(perm[v], perm[u]), hi = std::max(perm[v], perm[u]);
+          ga += hash_mix(0xed9e, (lo << 32) | hi);
+          gb += hash_mix((hi << 32) | lo, 0x9e3d);
+        }
+    }
+    key.first = hash_mix(key.first, ga);
+    key.second = hash_mix(key.second, gb);
+    return {key, std::move(perm)};
   }
 
   void apply_effects(gstate& s, node_id v) const {
@@ -833,7 +996,10 @@ private:
   explore_options opt_;
   std::vector<char> dead_;
   std::vector<std::vector<node_id>> aut_;  ///< non-identity automorphisms preserving node classes
+  std::vector<std::uint64_t> cls_;         ///< symmetry by canonical labelling: class * 2 + dead, by node
+  double group_size_ = 1;                  ///< and the order of the graph's class-preserving automorphism group
   mutable std::vector<effect<message>> outbox_;
+  mutable std::vector<effect<message>> trial_outbox_;  ///< absorb: the effects of a trial delivery
   mutable std::uint64_t messages_sent_ = 0;
 };
 

@@ -535,6 +535,16 @@ public:
         if (it != before.end()) { before.erase(it); continue; }
         c.pending.push_back({m.from, m.to, m.msg, 0, false, k, hash_value(m.msg)});
       }
+      // Absorb (only with explore_options::testing_dpor_absorb, the broken combination the campaign must
+      // catch): copies to v that v's new state ignores are gone from c.s, so their processes go too. The
+      // race of a copy absorbed when sent is lost, which is why the combination is refused.
+      if (x_.opt_.absorb)
+        std::erase_if(c.pending, [&](const dpor_pending& p) {
+          if (p.is_timer) return false;
+          const bool gone = std::none_of(c.s.msgs.begin(), c.s.msgs.end(), [&](const auto& m) { return m.from == p.from && m.to == p.to && m.msg == p.msg; });
+          if (gone && persistent && x_.opt_.dpor_detect_races) add_once(f.backtrack, pending_action(p));
+          return gone;
+        });
       // Timers the event cancelled. An event that disables another is dependent with it: the cancelled
       // firing races with this event, and the race is decided here — the firing was enabled in this
       // state, so Flanagan and Godefroid's rule adds it to this state's backtrack set. (Without this, a

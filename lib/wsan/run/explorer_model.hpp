@@ -68,6 +68,30 @@ enum class explore_reduction { none, noop, tick_order, dpor, sleep };
 
 template <class P>
 concept declares_ignored_messages_stay_ignored = requires { requires P::ignored_messages_stay_ignored; };
+/// For per-destination bags (explore_options::merge_senders): on_message's outcome does not depend on
+/// its `from` argument (the same new state and the same effects, whoever sent the copy).
+template <class P>
+concept declares_handler_ignores_sender = requires { requires P::handler_ignores_sender; };
+
+/// A vertex-coloured directed graph handed to a canonical labeller. `cell[v]` numbers v's colour class;
+/// the classes are ordered by number and every number below the largest is used.
+struct coloured_digraph {
+  std::uint32_t n = 0;
+  std::vector<std::uint32_t> cell;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
+  /// false: an undirected graph (every arc is given in both directions), which nauty refines far better
+  /// than a digraph.
+  bool digraph = true;
+};
+/// A canonical labelling: the vertices in canonical order (lab[i] is the vertex placed at position i),
+/// with every colour class kept in its range of positions (cell 0 first). Two coloured digraphs that are
+/// isomorphic by a colour-preserving map must get labellings under which they become the same digraph:
+/// that is what nauty's densenauty computes (wsan/run/nauty_labeller.hpp).
+struct canonical_labelling {
+  std::vector<std::uint32_t> lab;
+  double group_size = 1;  ///< the order of the digraph's colour-preserving automorphism group
+};
+using canonical_labeller = std::function<canonical_labelling(const coloured_digraph&)>;
 /// For symmetry reduction: the program behaves the same on nodes of the same class, whatever their names.
 template <class P>
 concept declares_symmetry_flag = requires { requires P::symmetric_under_automorphisms; };
@@ -169,6 +193,39 @@ struct explore_options {
   /// Liveness: skip the search for cycles of pending states (so infinite runs without the goal go
   /// unseen), only for the tests that show the campaign catches it. Never set it otherwise.
   bool testing_liveness_without_cycles = false;
+  /// Absorb dead copies (proofs/explorer.md, "Absorbing dead copies"): a copy whose delivery would leave
+  /// its receiver unchanged and record no effect is removed at once — when it is sent to a receiver that
+  /// already ignores it, and when its receiver's state changes so that it now ignores it. No stored state
+  /// then holds a copy its receiver would ignore. Needs a program that declares
+  /// ignored_messages_stay_ignored. Exact for at-quiescence properties, the quiescent states, termination,
+  /// the largest and fewest message counts, and `always`/`sometimes` properties that read node states
+  /// only; refused with duplicates and loss (a dead copy could be duplicated or its drop counted), timed
+  /// mode, tick-order, sleep and dpor, and properties that read in-flight copies. Composes with symmetry
+  /// and merge_senders.
+  bool absorb = false;
+  /// Per-destination bags: the copies in flight to a node are one multiset, senders forgotten (two states
+  /// that differ only in who sent which copy are one state). Needs a program that declares
+  /// handler_ignores_sender. Unordered semantics only; refused with dpor and sleep and with properties
+  /// that read in-flight copies. Counterexamples still name real senders (each stored state keeps the
+  /// senders of the run that reached it first).
+  bool merge_senders = false;
+  /// Symmetry by canonical labelling (with symmetry = true): each state is keyed by the canonical form of
+  /// a coloured digraph built from the graph and the state (nodes coloured by class, state, timers and
+  /// actuators; one extra vertex per link with copies, coloured by the multiset it carries), so states
+  /// in one orbit of the class-preserving automorphisms get one key and states in different orbits
+  /// different keys. No node cap. Needs a program that declares values_hold_no_node_ids (a state holding
+  /// node names would colour nodes by names); others use the brute-force automorphisms (at most 9 nodes).
+  canonical_labeller labeller = {};
+  /// Absorb: count a delivery that changes its receiver's state not but sends messages as dead (the broken
+  /// variant the campaign must catch). Never set it otherwise.
+  bool testing_absorb_ignoring_effects = false;
+  /// Allow absorb with dpor, which loses runs (the defect found on GTnv~{, which the campaign must catch).
+  /// Never set it otherwise.
+  bool testing_dpor_absorb = false;
+  /// merge_senders without the program's declaration (the broken variant the campaign must catch).
+  bool testing_merge_senders_undeclared = false;
+  /// Canonical labelling that forgets node classes (the broken variant the campaign must catch).
+  bool testing_labeller_without_classes = false;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.
