@@ -13,7 +13,8 @@ test -f "$work/prefix/include/wsan/run/explorer.hpp" && test -f "$work/prefix/li
 cat > "$work/one.sh" <<'SH'
 #!/usr/bin/env bash
 # one.sh INCLUDE_DIR HEADER: compiles a translation unit that includes HEADER and nothing else.
-out=$(printf '#include <%s>\n' "$2" | "${CXX:-c++}" -std=c++20 -I"$1" -I/usr/include/eigen3 -fsyntax-only -x c++ - 2>&1) || { echo "$out"; echo "FAIL: $2 does not compile alone"; exit 1; }
+# (Like Eigen's directory, nauty's include flags come from its pkg-config file: wsan/run/nauty_labeller.hpp.)
+out=$(printf '#include <%s>\n' "$2" | "${CXX:-c++}" -std=c++20 -I"$1" -I/usr/include/eigen3 $(pkg-config --cflags nauty 2>/dev/null) -fsyntax-only -x c++ - 2>&1) || { echo "$out"; echo "FAIL: $2 does not compile alone"; exit 1; }
 SH
 chmod +x "$work/one.sh"
 (cd "$work/prefix/include" && find wsan -name '*.hpp' | sort) > "$work/headers.txt"
