@@ -614,10 +614,7 @@ int main(int argc, char** argv) {
     if (*render) return cli::run_render(rna);
     if (*view) return cli::run_view(vwa);
     if (*prove_merge) return cli::run_prove_merge(pma);
-    if (*prove) {
-      if (pa.program.empty()) throw cli::usage_error("prove: name the node program (levels), or use prove merge");
-      return cli::run_prove(pa);
-    }
+    if (*prove) return cli::run_prove(pa);
     if (*promela) return cli::run_promela(ma);
     if (*navigate) return cli::run_navigate(na);
     if (*elect) return cli::run_elect(ela);

@@ -1238,14 +1238,21 @@ TEST(ExplorerAbsorb, CanonicalLabellingVisitsOneStatePerOrbitBeyondTheBruteForce
     EXPECT_EQ(a.max_messages, b.max_messages);
     EXPECT_EQ(b.verdict, explore_verdict::holds);
   }
-  explore_options canon{.search = search_order::dfs, .symmetry = true};
-  canon.absorb = canon.merge_senders = true;
+  // 12 nodes: the reflection of the 12-cycle that fixes the target halves the space, counts unchanged.
+  explore_options plain{.search = search_order::dfs};
+  plain.absorb = plain.merge_senders = true;
+  explore_options canon = plain;
+  canon.symmetry = true;
   canon.labeller = nauty_labeller();
-  const auto r = explore_levels(grid_graph(4, 3), {0}, canon);  // 12 nodes
+  const auto ref = explore_levels(cycle_graph(12), {0}, plain), r = explore_levels(cycle_graph(12), {0}, canon);
   EXPECT_EQ(r.verdict, explore_verdict::holds);
-  EXPECT_EQ(r.max_messages, r.max_messages.value_or(0));
+  EXPECT_EQ(ref.verdict, explore_verdict::holds);
+  EXPECT_EQ(r.max_messages, ref.max_messages);
+  EXPECT_EQ(r.min_messages, ref.min_messages);
+  EXPECT_LT(r.states, ref.states);
+  EXPECT_GT(2 * r.states, ref.states);  // at least one state per orbit of size <= 2
   explore_options brute{.search = search_order::dfs, .symmetry = true};
-  EXPECT_THROW(explore_levels(grid_graph(4, 3), {0}, brute), std::invalid_argument);
+  EXPECT_THROW(explore_levels(cycle_graph(12), {0}, brute), std::invalid_argument);
 }
 
 TEST(ExplorerAbsorb, ABrokenAbsorptionThatIgnoresEffectsIsCaught) {
@@ -1267,6 +1274,53 @@ TEST(ExplorerAbsorb, ABrokenAbsorptionThatIgnoresEffectsIsCaught) {
   EXPECT_NE(bad.max_messages, ref.max_messages);
   std::cout << "ping-pong on K4: " << ref.states << " states in full, " << good.states << " absorbed; the broken absorption ends with "
             << fps(bad).size() << " quiescent states instead of " << fps(ref).size() << "\n";
+}
+
+TEST(ExplorerAbsorb, AgreesWithTheFullSearchUnderFifoOnEveryGraphUpToFourNodes) {
+  // The campaign compares under unordered links; FIFO links (a dead copy removed from the middle of a
+  // link) get the same comparison here, on programs with names in their states, timers set and
+  // cancelled, and messages that are not ignored, and on Algorithm 2.
+  std::size_t cases = 0;
+  for (std::size_t n = 2; n <= 4; ++n)
+    for (const auto& g : connected_graphs(n)) {
+      for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+        random_program_spec spec;
+        spec.seed = 900 + seed;
+        spec.levels = 2 + unsigned(seed % 2);
+        spec.kinds = 1 + unsigned(seed % 2);
+        spec.timers = unsigned(seed % 3);
+        using R = random_program<true, true, true>;
+        const R p(spec);
+        explore_options full{.semantics = network_semantics::fifo, .search = search_order::dfs, .max_states = 40'000};
+        const auto ref = explorer<R>(g, p, full).run({});
+        if (ref.verdict != explore_verdict::holds) continue;
+        explore_options ab = full;
+        ab.absorb = true;
+        const auto got = explorer<R>(g, p, ab).run({});
+        ++cases;
+        EXPECT_EQ(got.verdict, explore_verdict::holds) << spec.describe() << " on " << graph_name(g);
+        EXPECT_EQ(fps(got), fps(ref)) << spec.describe() << " on " << graph_name(g);
+        EXPECT_EQ(got.max_messages, ref.max_messages) << spec.describe() << " on " << graph_name(g);
+        EXPECT_EQ(got.min_messages, ref.min_messages) << spec.describe() << " on " << graph_name(g);
+      }
+      explore_options full{.semantics = network_semantics::fifo, .search = search_order::dfs};
+      explore_options ab = full;
+      ab.absorb = true;
+      const auto ref = explore_levels(g, {0}, full), got = explore_levels(g, {0}, ab);
+      EXPECT_EQ(got.verdict, explore_verdict::holds);
+      EXPECT_EQ(got.max_messages, ref.max_messages);
+      EXPECT_EQ(got.min_messages, ref.min_messages);
+      EXPECT_LE(got.states, ref.states);
+    }
+  std::cout << cases << " random-program cases under fifo, absorbed against the full search\n";
+  EXPECT_GT(cases, 50u);
+  // The broken absorption is caught under fifo too.
+  const ping_pong p;
+  explore_options full{.semantics = network_semantics::fifo, .search = search_order::dfs};
+  explore_options bad = full;
+  bad.absorb = bad.testing_absorb_ignoring_effects = true;
+  const graph k4 = complete_graph(4);
+  EXPECT_NE(fps(explorer<ping_pong>(k4, p, bad).run({})), fps(explorer<ping_pong>(k4, p, full).run({})));
 }
 
 TEST(ExplorerAbsorb, RefusesWhatItCannotPreserve) {
