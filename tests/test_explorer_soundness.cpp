@@ -1255,6 +1255,52 @@ TEST(ExplorerAbsorb, CanonicalLabellingVisitsOneStatePerOrbitBeyondTheBruteForce
   EXPECT_THROW(explore_levels(cycle_graph(12), {0}, brute), std::invalid_argument);
 }
 
+namespace {
+/// Every node broadcasts once; a node remembers whether it heard anything. Node 0 is of its own class, so
+/// on the path 0-1-2 the reflection is not a symmetry, yet "only node 0 heard" and "only node 2 heard"
+/// are reflections of each other and both reachable.
+struct heard_once {
+  struct state {
+    bool heard = false;
+    friend bool operator==(const state&, const state&) = default;
+    friend std::uint64_t hash_value(const state& s) { return hash_fields(s); }
+  };
+  struct message {
+    friend bool operator==(const message&, const message&) = default;
+    friend std::uint64_t hash_value(const message&) { return 1; }
+  };
+  static constexpr bool symmetric_under_automorphisms = true;
+  static constexpr bool values_hold_no_node_ids = true;
+  std::uint64_t node_class(node_id v) const { return v == 0; }
+  state initial_state(node_id) const { return {}; }
+  void on_start(state&, context<message>& ctx) const { ctx.broadcast({}); }
+  void on_message(state& s, node_id, const message&, context<message>&) const { s.heard = true; }
+  void on_timer(state&, timer_id, context<message>&) const {}
+};
+}  // namespace
+
+TEST(ExplorerAbsorb, TheFingerprintCheckComparesCanonicalFormsAndCatchesAKeyThatForgetsClasses) {
+  // check_fingerprints with canonical labelling: a hit is accepted only when a class-preserving
+  // automorphism maps the stored state onto the new one. States of one orbit pass (the 5-cycle, whose
+  // orbits have up to 10 states); the labeller that forgets node classes merges the two reflections on
+  // the path, and the check names it.
+  explore_options o{.search = search_order::dfs, .symmetry = true};
+  o.check_fingerprints = true;
+  o.labeller = nauty_labeller();
+  const graph c5 = cycle_graph(5), p3 = path_graph(3);
+  const auto ok = explorer<heard_once>(c5, heard_once{}, o).run({});
+  EXPECT_EQ(ok.verdict, explore_verdict::holds);
+  EXPECT_GT(ok.fingerprint_checks, 0u);
+  EXPECT_NO_THROW((void)explorer<heard_once>(p3, heard_once{}, o).run({}));
+  o.testing_labeller_without_classes = true;
+  try {
+    (void)explorer<heard_once>(p3, heard_once{}, o).run({});
+    ADD_FAILURE() << "the check accepted two states that no class-preserving automorphism relates";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("fingerprint collision"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ExplorerAbsorb, ABrokenAbsorptionThatIgnoresEffectsIsCaught) {
   // A ping changes no state but sends a pong: absorbing it loses the pongs. The full search and the real
   // absorption agree; the broken one reaches another quiescent state and fewer messages.

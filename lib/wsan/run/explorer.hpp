@@ -529,16 +529,29 @@ private:
       if (x->same_state(old, s)) return;
       for (const auto& p : x->aut_)
         if (x->same_state(old, x->permuted(s, p))) return;
-      if (x->opt_.labeller && x->opt_.symmetry && x->group_size_ > 1) {  // canonical forms: equal when s is in old's orbit
-        const auto a = x->canonical_key(old), b = x->canonical_key(s);
-        if (a.second == b.second && x->same_state(x->permuted(old, a.second), x->permuted(s, b.second))) return;
-      }
+      if (x->opt_.labeller && x->opt_.symmetry && x->group_size_ > 1 && x->in_one_orbit(old, s)) return;
       throw std::logic_error("explorer: fingerprint collision: two different states have one fingerprint; they differ in " +
                              x->first_difference(old, s) +
                              ". A hash_value that ignores a member does this: derive it with wsan::hash_fields (wsan/value_hash.hpp)");
     }
     std::size_t bytes() const { return total; }
   };
+  /// check_fingerprints with canonical labelling: the renaming q that takes old's canonical labelling to
+  /// s's (q = b⁻¹∘a) must be a class-preserving automorphism of the graph that maps old onto s. Checked
+  /// in full, not through the key, so a key that collides across orbits is reported.
+  bool in_one_orbit(const gstate& old, const gstate& s) const {
+    const auto a = canonical_key(old).second, b = canonical_key(s).second;
+    const node_id n = node_id(a.size());
+    std::vector<node_id> b_inv(n), q(n);
+    for (node_id v = 0; v < n; ++v) b_inv[b[v]] = v;
+    for (node_id v = 0; v < n; ++v) q[v] = b_inv[a[v]];
+    for (node_id v = 0; v < n; ++v) {
+      if (cls_[v] != cls_[q[v]] || g_->degree(v) != g_->degree(q[v])) return false;
+      for (node_id u : g_->neighbours(v))
+        if (!g_->adjacent(q[v], q[u])) return false;
+    }
+    return same_state(permuted(old, q), s);
+  }
   fingerprint_store make_store(result& r) const { return {this, opt_.check_fingerprints, {}, &r.fingerprint_checks}; }
 
   /// Per-component hashes that do not depend on node names (so permutations can reuse them).
