@@ -47,6 +47,12 @@ add_library(wsan_nauty INTERFACE)
 add_library(wsan::nauty ALIAS wsan_nauty)
 target_link_libraries(wsan_nauty INTERFACE wsan PkgConfig::NAUTY)
 
+# --- oneTBB, for the explorer's parallel breadth-first search (wsan/run/tbb_executor.hpp; opt-in) ---
+find_package(TBB REQUIRED)
+add_library(wsan_tbb INTERFACE)
+add_library(wsan::tbb ALIAS wsan_tbb)
+target_link_libraries(wsan_tbb INTERFACE wsan TBB::tbb)
+
 # --- the hardware adapter (header-only protocols, hw_adapter/include) ---
 add_library(wsan_hw INTERFACE)
 target_include_directories(wsan_hw INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/hw_adapter/include)

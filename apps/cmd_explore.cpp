@@ -14,6 +14,7 @@
 #include "wsan/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/nauty_labeller.hpp"
+#include "wsan/run/tbb_executor.hpp"
 #include "wsan/run/levels_counterexample.hpp"
 #include "wsan/scenario.hpp"
 #include "wsan/version.hpp"
@@ -63,6 +64,12 @@ explore_options to_options(const explore_args& a) {
   o.absorb = a.absorb;
   o.merge_senders = a.bags;
   if (a.symmetry) o.labeller = nauty_labeller();  // canonical labelling: no node cap
+  if (a.threads > 1) {
+    if (o.search != search_order::bfs) throw usage_error("--threads is the breadth-first search: add --search bfs (the depth-first search, for termination and exact counts, runs on one thread)");
+    if (o.reduction != explore_reduction::none && o.reduction != explore_reduction::noop) throw usage_error("--threads needs --reduction none or noop");
+    o.threads = a.threads;
+    o.executor = tbb_executor(a.threads);
+  }
   if (a.max_states == 0) throw usage_error("--max-states must be >= 1");
   if (!(a.max_seconds > 0)) throw usage_error("--max-seconds must be > 0");
   if (a.timed && a.delta == 0) throw usage_error("--delta must be >= 1");
@@ -84,7 +91,7 @@ explore_options to_options(const explore_args& a) {
 nlohmann::json options_json(const explore_args& a, const explore_options& o) {
   return {{"semantics", a.semantics}, {"search", to_string(o.search)}, {"lossy", a.lossy}, {"max_drops", a.max_drops}, {"crashes", a.crashes},
           {"duplicates", a.duplicates}, {"reduction", a.reduction}, {"timed", a.timed}, {"delta", a.delta}, {"symmetry", a.symmetry},
-          {"absorb", a.absorb}, {"bags", a.bags}};
+          {"absorb", a.absorb}, {"bags", a.bags}, {"threads", a.threads}};
 }
 
 x_t::property levels_property(const world& w) {

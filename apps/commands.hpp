@@ -62,6 +62,7 @@ int run_levels(const levels_args& a, const world* given = nullptr, std::ostream&
 struct explore_args {
   std::string program = "levels", scenario, semantics = "unordered", search, reduction = "none", counterexample;  // search: "" = the default
   bool lossy = false, strict = false, timed = false, symmetry = false, absorb = false, bags = false;
+  unsigned threads = 1;  ///< --threads: the parallel breadth-first search
   std::uint32_t delta = 1;
   unsigned crashes = 0, duplicates = 0, max_drops = ~0u;
   std::uint64_t max_states = 10'000'000, max_depth = ~std::uint64_t{0}, max_memory_mib = 4096;

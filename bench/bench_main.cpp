@@ -22,6 +22,10 @@
 //     on the alg1 network (mean degree ~10), against alg1/N as the baseline;
 //     N = 400: §7's network (800×600, r_c = 48, σ ≈ 6.0), from the highest-level node;
 //     N = 10^6: the unit-density network above (σ ≈ 10), from a node 100 levels from the targets.
+// After the benchmarks, explore_bfs_speedup: the explorer's breadth-first search on 1 and on 2 threads
+// (oneTBB), alternated 5 times on one workload (Algorithm 2 on the 4x4 grid, one target, absorbed, up
+// to 400 000 states); the summary prints the median and the smallest wall-time ratio (a speed-up is a
+// wall-time quantity) and the CPU-time ratio (what the second thread costs).
 // Before the benchmarks, a child process forked at start-up deploys 10^6 nodes, builds the graph and runs
 // Algorithm 1; its peak resident set (getrusage of the child) is printed as peak_memory_mib.
 #include <benchmark/benchmark.h>
@@ -33,11 +37,17 @@
 #include <map>
 #include <queue>
 #include <memory>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "wsan/boost_graph.hpp"
+#include "wsan/level_assignment.hpp"
+#include "wsan/run/explorer.hpp"
+#include "wsan/run/tbb_executor.hpp"
 #include "wsan/deployment.hpp"
 #include "wsan/holes.hpp"
 #include "wsan/scenario.hpp"
@@ -338,6 +348,40 @@ double peak_memory_mib(std::size_t n) {
   return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+/// The parallel breadth-first search against one thread, alternated: {median wall ratio, least wall ratio,
+/// median CPU ratio, states}.
+struct speedup { double wall_median, wall_best, cpu_median; std::uint64_t states; };
+speedup explore_bfs_speedup(unsigned threads, int reps) {
+  const graph g = grid_graph(4, 4);
+  const std::vector<node_id> targets{0};
+  const level_assignment_program p(16, targets);
+  auto run = [&](unsigned t, double& wall, double& cpu) {
+    explore_options o;
+    o.search = search_order::bfs;
+    o.absorb = true;
+    o.max_states = 400'000;
+    if (t > 1) o.threads = t, o.executor = tbb_executor(t);
+    const explorer<level_assignment_program> x(g, p, o);
+    const auto c0 = std::clock();
+    const auto w0 = std::chrono::steady_clock::now();
+    const auto r = x.run({});
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    return r.states;
+  };
+  std::vector<double> wall_ratio, cpu_ratio;
+  std::uint64_t states = 0;
+  for (int i = 0; i < reps; ++i) {
+    double w1 = 0, c1 = 0, wn = 0, cn = 0;
+    states = run(1, w1, c1);
+    if (run(threads, wn, cn) != states) return {-1, -1, -1, 0};  // the same search, or no figure at all
+    wall_ratio.push_back(w1 / wn);
+    cpu_ratio.push_back(cn / c1);
+  }
+  auto med = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
+  return {med(wall_ratio), *std::min_element(wall_ratio.begin(), wall_ratio.end()), med(cpu_ratio), states};
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(holes_bench, betti, false)->Name("holes_betti")->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
@@ -396,5 +440,10 @@ int main(int argc, char** argv) {
       std::printf("ratio %-28s / %-26s = %.3f  (CPU time; scenario_load_seconds=%.3f)\n", a.c_str(), b.c_str(), rep.cpu_seconds[a] / rep.cpu_seconds[b], rep.cpu_seconds[a]);
   }
   if (rep.seconds.count("graph_build/1000000")) std::printf("graph_build_1e6_seconds=%.3f\n", rep.seconds["graph_build/1000000"]);
+  if (const char* e = std::getenv("WSAN_BENCH_SKIP_SPEEDUP"); !e || !*e) {
+    const auto sp = explore_bfs_speedup(2, 5);
+    std::printf("explore_bfs_speedup 2 threads / 1 = %.2f median, %.2f least of 5 alternated runs (wall); CPU ratio %.2f; %llu states (4x4 grid, absorbed)\n",
+                sp.wall_median, sp.wall_best, sp.cpu_median, static_cast<unsigned long long>(sp.states));
+  }
   return 0;
 }

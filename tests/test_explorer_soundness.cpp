@@ -19,6 +19,7 @@
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/nauty_labeller.hpp"
+#include "wsan/run/tbb_executor.hpp"
 #include "wsan/run/rounds.hpp"
 #include "wsan/value_hash.hpp"
 
@@ -656,7 +657,7 @@ void add_absorb_bag_nauty_variants(std::vector<variant<P>>& v, const mutation& m
   auto with = [&](explore_options o, bool absorb, bool bags, bool nauty) {
     o.absorb = absorb;
     o.merge_senders = bags;
-    if (nauty) o.symmetry = true, o.labeller = nauty_labeller();
+    if (nauty) o.symmetry = true, o.labeller = nauty_labeller(), o.enumerate_group_up_to = 0;  // every state labelled
     return o;
   };
   constexpr bool stays = declares_ignored_messages_stay_ignored<P>;
@@ -677,6 +678,9 @@ void add_absorb_bag_nauty_variants(std::vector<variant<P>>& v, const mutation& m
   }
   if constexpr (nauty_ok) {
     v.push_back({"symmetry (nauty)", with(mutated({.search = S::dfs}, m), false, false, true), true, true, true});
+    auto group = with(mutated({.search = S::dfs}, m), false, false, true);
+    group.enumerate_group_up_to = 1'000'000;  // keys over the group enumerated from nauty's generators
+    v.push_back({"symmetry (nauty group)", group, true, true, true});
     if constexpr (stays) v.push_back({"symmetry (nauty)+absorb", with(mutated({.search = S::dfs}, m), true, false, true), true, true, true});
     if constexpr (stays && ignores_sender) v.push_back({"symmetry (nauty)+absorb+bags", with(mutated({.search = S::dfs}, m), true, true, true), true, true, true});
   }
@@ -699,6 +703,11 @@ std::vector<variant<P>> variants_for(const graph&, const mutation& m, std::uint6
     return v;
   }
   v.push_back({"bfs", mutated({.search = S::bfs}, m), false, true, false});
+  {
+    auto o = mutated({.search = S::bfs}, m);
+    o.threads = 2, o.executor = tbb_executor(2);
+    v.push_back({"bfs (2 threads)", o, false, true, false});
+  }
   if constexpr (declares_ignored_messages_stay_ignored<P>) v.push_back({"noop", mutated({.search = S::dfs, .reduction = R::noop}, m)});
   v.push_back({"sleep", mutated({.search = S::dfs, .reduction = R::sleep}, m)});
   v.push_back({"dpor", mutated({.search = S::dfs, .reduction = R::dpor}, m), true, true, false});
@@ -845,7 +854,7 @@ void compare_program(const graph& g, const P& p, const random_program_spec& spec
       if (got != want) c.disagree(tag + std::to_string(got.size()) + " quiescent orbits instead of " + std::to_string(want.size()));
       // Without noop the symmetric search visits exactly one state per reachable orbit.
       // (all_states explores without timers at quiescence, so only the variants without it are counted)
-      if ((var.name == "symmetry" || var.name == "symmetry (nauty)") && ref.states <= 5000) {
+      if ((var.name == "symmetry" || var.name == "symmetry (nauty)" || var.name == "symmetry (nauty group)") && ref.states <= 5000) {
         const std::size_t true_orbits = orbits(canon, all_states(X(g, p)));
         if (r.states != true_orbits) c.disagree(tag + std::to_string(r.states) + " states for " + std::to_string(true_orbits) + " reachable orbits");
       }

@@ -90,6 +90,9 @@ struct coloured_digraph {
 struct canonical_labelling {
   std::vector<std::uint32_t> lab;
   double group_size = 1;  ///< the order of the digraph's colour-preserving automorphism group
+  /// Generators of that group (each a permutation of the vertices: v goes to generators[k][v]); may be
+  /// empty, and then the explorer labels every state (explore_options::enumerate_group_up_to).
+  std::vector<std::vector<std::uint32_t>> generators;
 };
 using canonical_labeller = std::function<canonical_labelling(const coloured_digraph&)>;
 /// For symmetry reduction: the program behaves the same on nodes of the same class, whatever their names.
@@ -127,6 +130,11 @@ inline const char* to_string(explore_verdict v) {
   return v == explore_verdict::holds ? "holds" : v == explore_verdict::violated ? "violated" : "bound";
 }
 
+/// Runs task(i, worker) for every i < tasks and returns when all have run, rethrowing an exception one of
+/// them threw. `worker` names the calling thread, below the explorer's `threads`: two calls with one
+/// worker never overlap. wsan/run/tbb_executor.hpp gives one on oneTBB (work stealing).
+using explore_executor = std::function<void(std::size_t tasks, const std::function<void(std::size_t, unsigned)>& task)>;
+
 struct explore_options {
   network_semantics semantics = network_semantics::unordered;
   search_order search = search_order::bfs;
@@ -142,6 +150,12 @@ struct explore_options {
   /// When set and true, the search stops at its next step with verdict bound and bound_reason
   /// "interrupted", its statistics intact (wsan explore sets it from SIGINT).
   const std::atomic<bool>* stop = nullptr;
+  /// Breadth-first search on this many threads through `executor` (proofs/explorer.md, "Every core"):
+  /// each chunk of the frontier is expanded in parallel (successors and their keys) and merged in the
+  /// sequential order, so states, ids, verdicts, counterexamples and witnesses are those of one thread.
+  /// The program's const handlers then run concurrently on different states; properties do not.
+  unsigned threads = 1;
+  explore_executor executor = {};
   bool check_termination = true;      ///< DFS only: report cycles (infinite runs) as violations
   /// Timed mode: discrete ticks; a copy is delivered 1..`delta` ticks after its send, a timer of delay d
   /// fires exactly max(1, ⌈d⌉) ticks after it is set (as in the rounds driver), and every ordering of the
@@ -216,6 +230,14 @@ struct explore_options {
   /// different keys. No node cap. Needs a program that declares values_hold_no_node_ids (a state holding
   /// node names would colour nodes by names); others use the brute-force automorphisms (at most 9 nodes).
   canonical_labeller labeller = {};
+  /// Symmetry with a labeller: when the graph's class-preserving group has at most this many elements
+  /// and the labeller gives its generators, the group is enumerated once and a state's key is its least
+  /// fingerprint over the group, as without a labeller (no labelling per state: a fingerprint under a
+  /// renaming costs about a hundredth of a nauty call). 0: label every state.
+  std::uint32_t enumerate_group_up_to = 64;
+  /// Enumerate the generators only, not the group they generate (the broken variant the tests must catch:
+  /// the key is then not the same for every state of an orbit). Never set it otherwise.
+  bool testing_generators_only = false;
   /// Absorb: count a delivery that changes its receiver's state not but sends messages as dead (the broken
   /// variant the campaign must catch). Never set it otherwise.
   bool testing_absorb_ignoring_effects = false;
@@ -226,6 +248,9 @@ struct explore_options {
   bool testing_merge_senders_undeclared = false;
   /// Canonical labelling that forgets node classes (the broken variant the campaign must catch).
   bool testing_labeller_without_classes = false;
+  /// threads > 1: merge each chunk's successors in reverse order of their parents (as a merge in the order
+  /// the workers finish might), the broken variant ExplorerParallel must catch. Never set it otherwise.
+  bool testing_parallel_merge_reversed = false;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.

@@ -46,7 +46,7 @@ extern "C" {
 namespace wsan {
 
 /// The canonical labelling of d by densenauty (graph or digraph mode, the colour classes as the initial ordered
-/// partition), and the order of d's automorphism group. nauty keeps global work space, so calls are
+/// partition), the order of d's automorphism group and generators of it. nauty keeps global work space, so calls are
 /// serialised.
 inline canonical_labelling nauty_canonical_labelling(const coloured_digraph& d) {
   using namespace wsan::nauty_c;
@@ -74,9 +74,15 @@ inline canonical_labelling nauty_canonical_labelling(const coloured_digraph& d) 
   options.defaultptn = FALSE;
   // Digraphs keep DEFAULTOPTIONS_DIGRAPH's vertex invariant `adjacencies` (without it one 6-node state
   // ran for 19 minutes); the explorer hands over undirected graphs, which need none.
+  // The generators nauty finds, through its callback (a plain function: the list is a static, which the
+  // lock above guards).
+  static std::vector<std::vector<std::uint32_t>>* generators = nullptr;
+  canonical_labelling out;
+  generators = &out.generators;
+  options.userautomproc = [](int, int* perm, int*, int, int, int nv) { generators->emplace_back(perm, perm + nv); };
   statsblk stats;
   densenauty(adj.data(), lab.data(), ptn.data(), orbits.data(), &options, &stats, m, n, canon.data());
-  canonical_labelling out;
+  generators = nullptr;
   out.lab.assign(lab.begin(), lab.end());
   out.group_size = stats.grpsize1 * std::pow(10.0, stats.grpsize2);
   return out;

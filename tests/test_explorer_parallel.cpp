@@ -1,0 +1,227 @@
+// Tests of the explorer at scale (issue #21): the parallel breadth-first search (explore_options::threads,
+// wsan/run/tbb_executor.hpp) against the sequential one, and symmetry keys from the labeller's enumerated
+// group (explore_options::enumerate_group_up_to) against labelling every state and against the brute force.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <set>
+#include <string>
+
+#include "examples/echo/echo.hpp"
+#include "support/random_program.hpp"
+#include "wsan/level_assignment.hpp"
+#include "wsan/run/explorer.hpp"
+#include "wsan/run/nauty_labeller.hpp"
+#include "wsan/run/tbb_executor.hpp"
+#include "wsan/value_hash.hpp"
+
+using namespace wsan;
+using wsan::testing::random_program;
+using wsan::testing::random_program_spec;
+
+namespace {
+
+std::string graph_name(const graph& g) {
+  std::string s = std::to_string(g.num_nodes()) + " nodes {";
+  for (const auto& [u, v] : g.edge_list()) s += std::to_string(u) + "-" + std::to_string(v) + " ";
+  return s + "}";
+}
+
+level_assignment_program prog(std::size_t n, const std::vector<node_id>& targets) { return level_assignment_program(n, targets); }
+
+template <class P>
+std::string path_text(const std::vector<explore_action<typename P::message>>& path) {
+  std::string t;
+  for (const auto& a : path) t += std::to_string(int(a.what)) + ":" + std::to_string(a.from) + ">" + std::to_string(a.to) + " ";
+  return t;
+}
+
+/// Everything a breadth-first run reports, as one comparable text.
+template <class P>
+std::string summary(const explore_result<P>& r) {
+  std::string t = std::string(to_string(r.verdict)) + " states=" + std::to_string(r.states) + " transitions=" + std::to_string(r.transitions) +
+                  " depth=" + std::to_string(r.max_depth) + " quiescent=" + std::to_string(r.quiescent_states) + " violated=" + r.violated +
+                  " bound=" + r.bound_reason + " cex=" + path_text<P>(r.counterexample);
+  for (const auto& fp : r.quiescent_fingerprints) t += " q" + std::to_string(fp);
+  for (const auto& [name, path] : r.witnesses) t += " witness " + name + ": " + path_text<P>(path);
+  return t;
+}
+
+template <class P>
+explore_result<P> bfs(const graph& g, const P& p, const std::vector<explore_property<P>>& props, unsigned threads, explore_options o = {}) {
+  o.search = search_order::bfs;
+  o.threads = threads;
+  if (threads > 1) o.executor = tbb_executor(threads);
+  return explorer<P>(g, p, o).run(props);
+}
+
+explore_property<level_assignment_program> levels_match(const graph& g, const std::vector<node_id>& targets) {
+  const auto ref = centralized_levels(g, targets);
+  return explore_property<level_assignment_program>::at_quiescence("levels==bfs", [ref](const auto& s) {
+    for (node_id v = 0; v < s.nodes.size(); ++v)
+      if (s.nodes[v].l != ref[v]) return false;
+    return true;
+  });
+}
+
+template <bool B>
+explore_property<echo::echo_wave<B>> decides_after_everyone() {
+  return explore_property<echo::echo_wave<B>>::always("initiator decides only after every node echoed", [](const global_state<echo::echo_wave<B>>& s) {
+    bool decided = false;
+    for (node_id v = 0; v < s.nodes.size(); ++v)
+      if (s.nodes[v].parent == no_node && s.nodes[v].reached) decided = s.nodes[v].done;
+    if (!decided) return true;
+    return std::all_of(s.nodes.begin(), s.nodes.end(), [](const auto& x) { return x.done; });
+  });
+}
+
+}  // namespace
+
+TEST(ExplorerParallel, EqualsTheSequentialSearchOnAlgorithmTwo) {
+  // Unabsorbed on K4 and the 6-cycle, absorbed on the 3x3 grid.
+  const graph k4 = complete_graph(4), c6 = cycle_graph(6), grid = grid_graph(3, 3);
+  for (const auto& [g, absorb] : {std::pair{&k4, false}, std::pair{&c6, false}, std::pair{&grid, true}}) {
+    const level_assignment_program p = prog(g->num_nodes(), {0});
+    explore_options o;
+    o.absorb = absorb;
+    const auto one = bfs(*g, p, {levels_match(*g, {0})}, 1, o), two = bfs(*g, p, {levels_match(*g, {0})}, 2, o);
+    EXPECT_EQ(one.verdict, explore_verdict::holds) << graph_name(*g);
+    EXPECT_EQ(summary(two), summary(one)) << graph_name(*g) << ", absorb " << absorb;
+    std::cout << graph_name(*g) << (absorb ? ", absorbed: " : ": ") << one.states << " states, equal on 2 threads\n";
+  }
+}
+
+TEST(ExplorerParallel, GivesTheSameShortestCounterexampleAndCatchesAMergeOutOfOrder) {
+  // The buggy echo on the 3x3 grid: many violating states at the shortest depth, so a merge in another
+  // order than the sequential one reports another counterexample (the broken variant).
+  const graph g = grid_graph(3, 3);
+  using E = echo::echo_wave<true>;
+  const E p(g, 0);
+  const auto one = bfs(g, p, {decides_after_everyone<true>()}, 1), two = bfs(g, p, {decides_after_everyone<true>()}, 2);
+  ASSERT_EQ(one.verdict, explore_verdict::violated);
+  EXPECT_EQ(summary(two), summary(one));
+  explore_options broken;
+  broken.testing_parallel_merge_reversed = true;
+  const auto bad = bfs(g, p, {decides_after_everyone<true>()}, 2, broken);
+  EXPECT_EQ(bad.verdict, explore_verdict::violated);
+  EXPECT_EQ(bad.counterexample.size(), one.counterexample.size());  // still shortest (levels are kept)
+  EXPECT_NE(summary(bad), summary(one)) << "the reversed merge was not told apart";
+  std::cout << "buggy echo on the 3x3 grid: counterexample of " << one.counterexample.size() << " steps after " << one.states
+            << " states, equal on 2 threads; the reversed merge reports another one after " << bad.states << " states\n";
+}
+
+TEST(ExplorerParallel, EqualsTheSequentialSearchOnRandomPrograms) {
+  // Random programs (timers, replies, names in states) with an always and a sometimes property that read
+  // node states through their hashes, so violations and witnesses fall at many depths.
+  using R = random_program<false, false, true>;
+  std::size_t cases = 0, violated = 0;
+  for (const graph& g : {path_graph(3), cycle_graph(4), complete_graph(4), star_graph(5)})
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      random_program_spec spec;
+      spec.seed = 4200 + seed;
+      spec.timers = unsigned(seed % 3);
+      const R p(spec);
+      const std::uint64_t m = 3 + seed % 5;
+      const std::vector<explore_property<R>> props = {
+          explore_property<R>::always("hash of node 0 not 0 mod m", [m](const global_state<R>& s) { return hash_value(s.nodes[0]) % (3 * m) != 0; }),
+          explore_property<R>::sometimes("hash of the last node 1 mod m", [m](const global_state<R>& s) { return hash_value(s.nodes.back()) % m == 1; })};
+      explore_options o;
+      o.max_states = 30'000;
+      const auto one = bfs(g, p, props, 1, o), two = bfs(g, p, props, 2, o);
+      EXPECT_EQ(summary(two), summary(one)) << graph_name(g) << " " << spec.describe();
+      ++cases;
+      violated += one.verdict == explore_verdict::violated;
+    }
+  std::cout << cases << " random-program cases on 2 threads equal to 1 (" << violated << " violated)\n";
+  EXPECT_GT(violated, 0u);
+  EXPECT_LT(violated, cases);
+}
+
+TEST(ExplorerParallel, StopsAtTheSameStateBudgetAndWithSymmetry) {
+  const graph g = complete_graph(5);
+  const level_assignment_program p = prog(5, {0});
+  explore_options o;
+  o.max_states = 777;
+  const auto one = bfs(g, p, {}, 1, o), two = bfs(g, p, {}, 2, o);
+  EXPECT_EQ(one.verdict, explore_verdict::bound);
+  EXPECT_EQ(summary(two), summary(one));
+  explore_options sym;
+  sym.symmetry = true;
+  sym.labeller = nauty_labeller();
+  sym.absorb = sym.merge_senders = true;
+  for (std::uint32_t enumerate : {0u, 64u}) {  // labelling every state (nauty under its lock) and the enumerated group
+    sym.enumerate_group_up_to = enumerate;
+    const auto a = bfs(g, p, {levels_match(g, {0})}, 1, sym), b = bfs(g, p, {levels_match(g, {0})}, 2, sym);
+    EXPECT_EQ(a.verdict, explore_verdict::holds);
+    EXPECT_EQ(summary(b), summary(a)) << "enumerate_group_up_to=" << enumerate;
+  }
+}
+
+TEST(ExplorerParallel, RefusesWhatItDoesNotDo) {
+  const graph g = path_graph(3);
+  const level_assignment_program p = prog(3, {0});
+  explore_options dfs{.search = search_order::dfs};
+  dfs.threads = 2;
+  dfs.executor = tbb_executor(2);
+  EXPECT_THROW((void)explorer<level_assignment_program>(g, p, dfs).run({}), std::invalid_argument);
+  explore_options no_executor;
+  no_executor.threads = 2;
+  EXPECT_THROW((void)explorer<level_assignment_program>(g, p, no_executor).run({}), std::invalid_argument);
+  EXPECT_THROW((void)tbb_executor(0), std::invalid_argument);
+  // An exception thrown by a task reaches the caller.
+  auto ex = tbb_executor(2);
+  EXPECT_THROW(ex(100, [](std::size_t i, unsigned) { if (i == 57) throw std::runtime_error("task 57"); }), std::runtime_error);
+}
+
+// ---- Symmetry keys from the enumerated group ------------------------------------------------------------
+
+namespace {
+explore_result<level_assignment_program> dfs_levels(const graph& g, const std::vector<node_id>& targets, explore_options o) {
+  o.search = search_order::dfs;
+  return explorer<level_assignment_program>(g, prog(g.num_nodes(), targets), o).run({levels_match(g, targets)});
+}
+}  // namespace
+
+TEST(ExplorerSymmetryGroup, EnumeratedGroupGivesTheSameStatesAsLabellingEveryState) {
+  // One state per orbit either way: the counts must be equal (and equal to the brute force up to 9 nodes).
+  struct row { graph g; std::vector<node_id> targets; };
+  const std::vector<row> rows = {{complete_graph(5), {0}}, {cycle_graph(6), {0}}, {path_graph(7), {3}}, {grid_graph(3, 3), {4}},
+                                 {star_graph(6), {0}}, {cycle_graph(12), {0}}, {complete_graph(6), {0, 1}}};
+  for (const auto& [g, targets] : rows) {
+    explore_options label{.symmetry = true};
+    label.absorb = label.merge_senders = true;
+    label.labeller = nauty_labeller();
+    label.enumerate_group_up_to = 0;
+    explore_options group = label;
+    group.enumerate_group_up_to = 1'000'000;
+    const explorer<level_assignment_program> xg(g, prog(g.num_nodes(), targets), group);
+    const auto a = dfs_levels(g, targets, label), b = dfs_levels(g, targets, group);
+    EXPECT_EQ(a.verdict, explore_verdict::holds);
+    EXPECT_EQ(b.states, a.states) << graph_name(g);
+    EXPECT_EQ(b.max_messages, a.max_messages) << graph_name(g);
+    EXPECT_EQ(b.min_messages, a.min_messages) << graph_name(g);
+    EXPECT_EQ(double(xg.symmetries().size() + 1), xg.symmetry_group_order()) << graph_name(g);
+    if (g.num_nodes() <= 9) {
+      explore_options brute{.symmetry = true};
+      brute.absorb = brute.merge_senders = true;
+      EXPECT_EQ(dfs_levels(g, targets, brute).states, a.states) << graph_name(g);
+    }
+    std::cout << graph_name(g) << ": group of " << xg.symmetry_group_order() << ", " << a.states << " states either way\n";
+  }
+}
+
+TEST(ExplorerSymmetryGroup, TheGeneratorsAloneAreCaught) {
+  // K5 with one target: the group is S4 (24 elements), generated by fewer; keys over the generators only
+  // are not constant on orbits, and the count shows it.
+  const graph g = complete_graph(5);
+  explore_options good{.symmetry = true};
+  good.absorb = good.merge_senders = true;
+  good.labeller = nauty_labeller();
+  explore_options bad = good;
+  bad.testing_generators_only = true;
+  const auto a = dfs_levels(g, {0}, good), b = dfs_levels(g, {0}, bad);
+  const explorer<level_assignment_program> xb(g, prog(5, {0}), bad);
+  EXPECT_LT(xb.symmetries().size() + 1, 24u);
+  EXPECT_NE(b.states, a.states);
+  std::cout << "K5: " << a.states << " states over the group, " << b.states << " over its " << xb.symmetries().size() << " generators\n";
+}
