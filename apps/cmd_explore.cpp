@@ -36,7 +36,14 @@ explore_options to_options(const explore_args& a) {
   const bool depth_first_only = a.reduction == "dpor" || a.reduction == "sleep";
   if (a.search == "bfs" || (a.search.empty() && !depth_first_only)) o.search = search_order::bfs;
   else if (a.search == "dfs" || a.search.empty()) o.search = search_order::dfs;
-  else throw usage_error("--search: expected bfs or dfs, got \"" + a.search + "\"");
+  else if (a.search == "random") o.search = search_order::random;
+  else if (a.search == "pct") o.search = search_order::pct;
+  else throw usage_error("--search: expected bfs, dfs, random or pct, got \"" + a.search + "\"");
+  const bool sampled = o.search == search_order::random || o.search == search_order::pct;
+  if (sampled && depth_first_only) throw usage_error("--search " + a.search + " samples runs: it cannot be combined with --reduction " + a.reduction);
+  o.runs = a.runs;
+  o.seed = a.seed;
+  o.pct_depth = a.pct_depth;
   if (a.reduction == "none") o.reduction = explore_reduction::none;
   else if (a.reduction == "noop") o.reduction = explore_reduction::noop;
   else if (a.reduction == "tick-order") o.reduction = explore_reduction::tick_order;
@@ -146,6 +153,12 @@ int run_explore(const explore_args& a) {
   if (r.verdict == explore_verdict::bound) std::cout << "\nbound=" << r.bound_reason;
   std::cout << "\ntermination=" << (r.violated == "termination" ? "violated" : r.termination_checked ? "holds" : "unchecked");
   if (r.max_messages) std::cout << "\nmax_messages=" << *r.max_messages << "\nmin_messages=" << *r.min_messages;
+  if (o.search == search_order::random || o.search == search_order::pct) {
+    std::cout << "\nruns=" << r.runs << "\nseed=" << o.seed << "\nunfinished_runs=" << r.unfinished_runs;
+    if (r.failing_run) std::cout << "\nfailing_run=" << *r.failing_run;
+    if (o.search == search_order::pct) std::cout << "\npct_depth=" << o.pct_depth;
+    if (r.pct_bound) std::cout << "\npct_probability_bound_per_run=" << *r.pct_bound;
+  }
   std::cout << "\nbroadcast_bound=" << level_assignment_broadcast_bound(n, k) << "\nseconds=" << r.seconds
             << "\nstates_per_second=" << (r.seconds > 0 ? double(r.states) / r.seconds : 0.0)
             << "\nfingerprint_bits=128\ncollision_probability_bound=" << double(r.states) * double(r.states) / 6.80564733841877e38;

@@ -153,7 +153,11 @@ struct summary {
 };
 }  // namespace
 
-int run_prove(const prove_args& a, std::ostream& out) {
+int run_prove(const prove_args& args, std::ostream& out) {
+  prove_args a = args;
+  // With --absorb no stored state holds a copy its receiver ignores, so noop never skips anything; it
+  // would still try a delivery per action to find out (1.23x the time on the 8-node case GUZvv{).
+  if (a.reduction.empty()) a.reduction = a.absorb ? "none" : "noop";
   if (a.program != "levels") throw usage_error("prove: unknown program \"" + a.program + "\" (available: levels)");
   if (a.max_nodes < 1 || a.max_nodes > 8) throw usage_error("--max-nodes must be in 1..8");
   if (a.min_nodes < 1 || a.min_nodes > a.max_nodes) throw usage_error("--min-nodes must be in 1..max-nodes");

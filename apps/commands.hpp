@@ -63,6 +63,8 @@ struct explore_args {
   std::string program = "levels", scenario, semantics = "unordered", search, reduction = "none", counterexample;  // search: "" = the default
   bool lossy = false, strict = false, timed = false, symmetry = false, absorb = false, bags = false;
   unsigned threads = 1;  ///< --threads: the parallel breadth-first search
+  std::uint64_t runs = 1000, seed = 1;  ///< --search random|pct
+  unsigned pct_depth = 3;
   std::uint32_t delta = 1;
   unsigned crashes = 0, duplicates = 0, max_drops = ~0u;
   std::uint64_t max_states = 10'000'000, max_depth = ~std::uint64_t{0}, max_memory_mib = 4096;
@@ -72,7 +74,7 @@ struct explore_args {
 int run_explore(const explore_args& a);
 
 struct prove_args {
-  std::string program = "levels", semantics = "unordered", reduction = "noop", geng = "nauty-geng", out, shard = "0/1";
+  std::string program = "levels", semantics = "unordered", reduction, geng = "nauty-geng", out, shard = "0/1";  // reduction "": noop, none with --absorb
   bool symmetry = true, progress = false, resume = false, absorb = false, bags = false;
   std::size_t min_nodes = 1, max_nodes = 5;
   std::size_t k = 0;  ///< only target sets of this size (0: every size)

@@ -396,7 +396,10 @@ int main(int argc, char** argv) {
   explore->add_option("program", ea.program, "The node program: levels (Algorithm 2)")->required();
   explore->add_option("--scenario", ea.scenario, "Scenario file (JSON)")->required();
   explore->add_option("--semantics", ea.semantics, "unordered | fifo (per-link order)")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
-  explore->add_option("--search", ea.search, "bfs (shortest counterexamples; the default) | dfs (termination, exact message counts; the default and only choice under dpor and sleep)")->check(CLI::IsMember({"bfs", "dfs"}));
+  explore->add_option("--search", ea.search, "bfs (shortest counterexamples; the default) | dfs (termination, exact message counts; the default and only choice under dpor and sleep) | random (random walks: bug finding, never a proof) | pct (PCT prioritised scheduling with bug depth --depth)")->check(CLI::IsMember({"bfs", "dfs", "random", "pct"}));
+  explore->add_option("--runs", ea.runs, "--search random|pct: runs to sample")->capture_default_str()->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+  explore->add_option("--depth", ea.pct_depth, "--search pct: the bug depth d (d-1 priority change points per run)")->capture_default_str()->check(CLI::Range(1u, 64u));
+  explore->add_option("--seed", ea.seed, "--search random|pct: run i draws from a stream derived from this seed and i")->capture_default_str();
   explore->add_option("--reduction", ea.reduction, "none | noop (a delivery that changes nothing is taken alone; needs a program whose ignored messages stay ignored) | tick-order (with --timed: the events of one tick in node order) | dpor (dynamic partial-order reduction with sleep sets and a table of explored states; untimed, unordered, no faults; at-quiescence properties) | sleep (sleep sets alone: every state, fewer transitions; same restrictions, every property)")->capture_default_str()->check(CLI::IsMember({"none", "noop", "tick-order", "dpor", "sleep"}));
   explore->add_flag("--lossy", ea.lossy, "Messages may be dropped");
   explore->add_option("--max-drops", ea.max_drops, "With --lossy: at most this many drops per run (default unbounded)");
@@ -421,7 +424,7 @@ int main(int argc, char** argv) {
   prove->add_option("--min-nodes", pa.min_nodes, "Smallest graph size")->capture_default_str();
   prove->add_option("--max-nodes", pa.max_nodes, "Largest graph size (1..8)")->capture_default_str();
   prove->add_option("--semantics", pa.semantics, "unordered | fifo")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
-  prove->add_option("--reduction", pa.reduction, "none | noop | dpor (with --no-symmetry, unordered, no --bags)")->capture_default_str()->check(CLI::IsMember({"none", "noop", "dpor"}));
+  prove->add_option("--reduction", pa.reduction, "none | noop | dpor (with --no-symmetry, unordered, no --bags); default noop, and none with --absorb (which leaves noop nothing to skip but costs it a trial delivery per action)")->check(CLI::IsMember({"none", "noop", "dpor"}));
   prove->add_flag("--absorb", pa.absorb, "Absorb dead copies (wsan explore --absorb): the same verdicts and exact broadcast counts, far fewer states");
   prove->add_flag("--bags", pa.bags, "Per-destination bags, senders forgotten (wsan explore --bags; unordered)");
   prove->add_option("--k", pa.k, "Only target sets of this size (default: every size)")->check(CLI::Range(std::size_t{1}, std::size_t{8}));

@@ -73,6 +73,8 @@ template <node_program P>
 class dpor_search;  // run/explorer_dpor.hpp
 template <node_program P>
 class liveness_search;  // run/explorer_liveness.hpp
+template <node_program P>
+class random_search;  // run/explorer_random.hpp
 }  // namespace detail
 
 /// Insertions allowed between two checks of --max-memory-mib before a table's growth must be counted
@@ -491,6 +493,11 @@ public:
 
   /// Explores every reachable state and checks `props`.
   result run(const std::vector<property>& props) const {
+    if (opt_.search == search_order::random || opt_.search == search_order::pct) {
+      if (std::any_of(props.begin(), props.end(), [](const property& p) { return p.liveness(); }))
+        throw std::invalid_argument("explorer: --search random|pct samples finite runs; eventually and leads-to need the exhaustive search");
+      return detail::random_search<P>(*this).run(props);
+    }
     if (std::any_of(props.begin(), props.end(), [](const property& p) { return p.liveness(); })) {
       if (opt_.reduction != explore_reduction::none || !aut_.empty() || opt_.symmetry || opt_.absorb || opt_.merge_senders)
         throw std::invalid_argument("explorer: eventually and leads-to properties need --reduction none without symmetry, absorption or bags (the reductions do not preserve them)");
@@ -541,6 +548,8 @@ private:
   friend class detail::dpor_search;
   template <node_program Q>
   friend class detail::liveness_search;
+  template <node_program Q>
+  friend class detail::random_search;
   using fp = std::pair<std::uint64_t, std::uint64_t>;
 
   template <class V>
@@ -1159,3 +1168,4 @@ private:
 
 #include "wsan/run/explorer_dpor.hpp"      // the reductions dpor and sleep
 #include "wsan/run/explorer_liveness.hpp"  // eventually and leads-to
+#include "wsan/run/explorer_random.hpp"    // random walks and PCT

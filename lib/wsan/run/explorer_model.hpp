@@ -22,7 +22,9 @@
 namespace wsan {
 
 enum class network_semantics { unordered, fifo };
-enum class search_order { bfs, dfs };
+/// bfs, dfs: exhaustive. random, pct: sampled runs for bug finding (wsan/run/explorer_random.hpp), which
+/// never prove anything (verdict bound "sampled" without a violation).
+enum class search_order { bfs, dfs, random, pct };
 enum class explore_verdict { holds, violated, bound };
 /// Reductions. `none`: every enabled action from every state. `noop`: when some delivery leaves its
 /// receiver's state unchanged and has no effect, it is the only action explored from that state (an
@@ -122,7 +124,7 @@ concept declares_symmetric = declares_symmetry_flag<P> && (declares_no_node_ids<
 };
 
 inline const char* to_string(network_semantics s) { return s == network_semantics::fifo ? "fifo" : "unordered"; }
-inline const char* to_string(search_order s) { return s == search_order::dfs ? "dfs" : "bfs"; }
+inline const char* to_string(search_order s) { return s == search_order::dfs ? "dfs" : s == search_order::random ? "random" : s == search_order::pct ? "pct" : "bfs"; }
 inline const char* to_string(explore_reduction r) {
   return r == explore_reduction::noop ? "noop" : r == explore_reduction::tick_order ? "tick-order" : r == explore_reduction::dpor ? "dpor" : r == explore_reduction::sleep ? "sleep" : "none";
 }
@@ -156,6 +158,12 @@ struct explore_options {
   /// The program's const handlers then run concurrently on different states; properties do not.
   unsigned threads = 1;
   explore_executor executor = {};
+  /// search random | pct: the number of runs, the seed they are drawn from (run i from
+  /// rng::derive(seed, i)), and PCT's bug depth d. Each run ends at quiescence or after max_depth steps
+  /// (100 000 when max_depth is unset); distinct states are counted up to max_states.
+  std::uint64_t runs = 1000;
+  std::uint64_t seed = 1;
+  unsigned pct_depth = 3;
   bool check_termination = true;      ///< DFS only: report cycles (infinite runs) as violations
   /// Timed mode: discrete ticks; a copy is delivered 1..`delta` ticks after its send, a timer of delay d
   /// fires exactly max(1, ⌈d⌉) ticks after it is set (as in the rounds driver), and every ordering of the
@@ -251,6 +259,9 @@ struct explore_options {
   /// threads > 1: merge each chunk's successors in reverse order of their parents (as a merge in the order
   /// the workers finish might), the broken variant ExplorerParallel must catch. Never set it otherwise.
   bool testing_parallel_merge_reversed = false;
+  /// search pct: keep the nodes' priorities in id order instead of drawing them (the broken scheduler the
+  /// tests must catch: it misses bugs PCT's bound promises to find). Never set it otherwise.
+  bool testing_pct_fixed_priorities = false;
 };
 
 /// One action, described by content (not by index), so that a path replays on any representative.
@@ -398,6 +409,12 @@ struct explore_result {
   std::vector<std::uint64_t> quiescent_fingerprints;                ///< sorted (first 64 bits)
   std::vector<global_state<P>> quiescent;                           ///< explore_options::keep_quiescent_states
   std::uint64_t fingerprint_checks = 0;  ///< check_fingerprints: fingerprint hits compared in full
+  /// search random | pct: the run that found the violation (reproduced by the same seed), the runs that
+  /// reached the step cap without quiescence, and PCT's lower bound on the probability that one run finds
+  /// a bug of depth d, 1/(n·k^(d−1)) with k the run length used.
+  std::optional<std::uint64_t> failing_run;
+  std::uint64_t unfinished_runs = 0;
+  std::optional<double> pct_bound;
 };
 
 /// A 128-bit state fingerprint as 32 hex digits (counterexample files record the final state so).
