@@ -21,9 +21,13 @@
 //   which the bound does not cover. k is max_depth when set, else the longest run so far (the first run
 //   is then a random walk, which measures it; with d = 1 no k is needed). explore_result::pct_bound
 //   uses the k of the last run.
+// Not a header to include on its own (it includes run/explorer.hpp, which includes it).
 #pragma once
 
+#include "wsan/run/explorer.hpp"
+
 #include <algorithm>  // std::max, std::sort
+#include <chrono>     // std::chrono::steady_clock
 #include <cmath>      // std::pow
 #include <cstdint>    // std::uint64_t
 #include <set>        // std::set
