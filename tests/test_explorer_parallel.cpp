@@ -8,6 +8,7 @@
 #include <string>
 
 #include "examples/echo/echo.hpp"
+#include "support/explorer_props.hpp"
 #include "support/random_program.hpp"
 #include "wsan/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
@@ -16,16 +17,13 @@
 #include "wsan/value_hash.hpp"
 
 using namespace wsan;
+using wsan::testing::decides_after_everyone;
+using wsan::testing::graph_name;
+using wsan::testing::levels_match;
 using wsan::testing::random_program;
 using wsan::testing::random_program_spec;
 
 namespace {
-
-std::string graph_name(const graph& g) {
-  std::string s = std::to_string(g.num_nodes()) + " nodes {";
-  for (const auto& [u, v] : g.edge_list()) s += std::to_string(u) + "-" + std::to_string(v) + " ";
-  return s + "}";
-}
 
 level_assignment_program prog(std::size_t n, const std::vector<node_id>& targets) { return level_assignment_program(n, targets); }
 
@@ -53,26 +51,6 @@ explore_result<P> bfs(const graph& g, const P& p, const std::vector<explore_prop
   o.threads = threads;
   if (threads > 1) o.executor = tbb_executor(threads);
   return explorer<P>(g, p, o).run(props);
-}
-
-explore_property<level_assignment_program> levels_match(const graph& g, const std::vector<node_id>& targets) {
-  const auto ref = centralized_levels(g, targets);
-  return explore_property<level_assignment_program>::at_quiescence("levels==bfs", [ref](const auto& s) {
-    for (node_id v = 0; v < s.nodes.size(); ++v)
-      if (s.nodes[v].l != ref[v]) return false;
-    return true;
-  });
-}
-
-template <bool B>
-explore_property<echo::echo_wave<B>> decides_after_everyone() {
-  return explore_property<echo::echo_wave<B>>::always("initiator decides only after every node echoed", [](const global_state<echo::echo_wave<B>>& s) {
-    bool decided = false;
-    for (node_id v = 0; v < s.nodes.size(); ++v)
-      if (s.nodes[v].parent == no_node && s.nodes[v].reached) decided = s.nodes[v].done;
-    if (!decided) return true;
-    return std::all_of(s.nodes.begin(), s.nodes.end(), [](const auto& x) { return x.done; });
-  });
 }
 
 }  // namespace
@@ -164,6 +142,14 @@ TEST(ExplorerParallel, RefusesWhatItDoesNotDo) {
   dfs.threads = 2;
   dfs.executor = tbb_executor(2);
   EXPECT_THROW((void)explorer<level_assignment_program>(g, p, dfs).run({}), std::invalid_argument);
+  explore_options sampled{.search = search_order::random};  // threads would be ignored: refused instead
+  sampled.threads = 2;
+  sampled.executor = tbb_executor(2);
+  EXPECT_THROW((void)explorer<level_assignment_program>(g, p, sampled).run({}), std::invalid_argument);
+  explore_options dpor{.search = search_order::dfs, .reduction = explore_reduction::dpor};
+  dpor.threads = 2;
+  dpor.executor = tbb_executor(2);
+  EXPECT_THROW((void)explorer<level_assignment_program>(g, p, dpor).run({}), std::invalid_argument);
   explore_options no_executor;
   no_executor.threads = 2;
   EXPECT_THROW((void)explorer<level_assignment_program>(g, p, no_executor).run({}), std::invalid_argument);

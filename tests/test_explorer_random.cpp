@@ -7,11 +7,14 @@
 #include <string>
 
 #include "examples/echo/echo.hpp"
+#include "support/explorer_props.hpp"
 #include "wsan/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/value_hash.hpp"
 
 using namespace wsan;
+using wsan::testing::decides_after_everyone;
+using wsan::testing::levels_match;
 
 namespace {
 
@@ -45,27 +48,6 @@ struct first_level_wins {
   }
   void on_timer(state&, timer_id, context<message>&) const {}
 };
-
-template <class P>
-explore_property<P> levels_match(const graph& g, const std::vector<node_id>& targets) {
-  const auto ref = centralized_levels(g, targets);
-  return explore_property<P>::at_quiescence("levels==bfs", [ref](const auto& s) {
-    for (node_id v = 0; v < s.nodes.size(); ++v)
-      if (s.nodes[v].l != ref[v]) return false;
-    return true;
-  });
-}
-
-template <bool B>
-explore_property<echo::echo_wave<B>> decides_after_everyone() {
-  return explore_property<echo::echo_wave<B>>::always("initiator decides only after every node echoed", [](const global_state<echo::echo_wave<B>>& s) {
-    bool decided = false;
-    for (node_id v = 0; v < s.nodes.size(); ++v)
-      if (s.nodes[v].parent == no_node && s.nodes[v].reached) decided = s.nodes[v].done;
-    if (!decided) return true;
-    return std::all_of(s.nodes.begin(), s.nodes.end(), [](const auto& x) { return x.done; });
-  });
-}
 
 /// Every node but 0 sends one message to node 0 at start; node 0 remembers who came first. Each copy is
 /// an event of its sender, PCT's thread, with one event each, so "node 1's message is delivered first"

@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "examples/echo/echo.hpp"
+#include "support/explorer_props.hpp"
 #include "support/random_program.hpp"
 #include "wsan/level_assignment.hpp"
 #include "wsan/run/event_sim.hpp"
@@ -24,6 +25,9 @@
 #include "wsan/value_hash.hpp"
 
 using namespace wsan;
+using wsan::testing::decides_after_everyone;
+using wsan::testing::graph_name;
+using wsan::testing::levels_match;
 
 namespace {
 
@@ -61,12 +65,6 @@ std::vector<graph> connected_graphs(std::size_t n) {
     if (n == 1 || is_connected(g)) out.push_back(std::move(g));
   }
   return out;
-}
-
-std::string graph_name(const graph& g) {
-  std::string s = std::to_string(g.num_nodes()) + " nodes {";
-  for (const auto& [u, v] : g.edge_list()) s += std::to_string(u) + "-" + std::to_string(v) + " ";
-  return s + "}";
 }
 
 }  // namespace
@@ -391,16 +389,6 @@ std::size_t orbits(const explorer<P>& x, const std::vector<global_state<P>>& sta
   return keys.size();
 }
 
-template <bool B>
-prop_t<echo::echo_wave<B>> decides_after_everyone() {
-  return prop_t<echo::echo_wave<B>>::always("initiator decides only after every node echoed", [](const global_state<echo::echo_wave<B>>& s) {
-    bool decided = false;
-    for (node_id v = 0; v < s.nodes.size(); ++v)
-      if (s.nodes[v].parent == no_node && s.nodes[v].reached) decided = s.nodes[v].done;
-    if (!decided) return true;
-    return std::all_of(s.nodes.begin(), s.nodes.end(), [](const auto& x) { return x.done; });
-  });
-}
 }  // namespace
 
 namespace {
@@ -1165,13 +1153,8 @@ graph spin_rgg() {
 
 explore_result<level_assignment_program> explore_levels(const graph& g, std::vector<node_id> targets, explore_options o) {
   const level_assignment_program p(g.num_nodes(), targets);
-  const auto ref = centralized_levels(g, targets);
   const explorer<level_assignment_program> x(g, p, o);
-  return x.run({explorer<level_assignment_program>::property::at_quiescence("levels==bfs", [ref](const auto& s) {
-    for (node_id v = 0; v < s.nodes.size(); ++v)
-      if (s.nodes[v].l != ref[v]) return false;
-    return true;
-  })});
+  return x.run({levels_match(g, targets)});
 }
 
 /// Node 0 pings its neighbours; a node answers every ping with a pong to node 0 without changing its state

@@ -493,6 +493,9 @@ public:
 
   /// Explores every reachable state and checks `props`.
   result run(const std::vector<property>& props) const {
+    if (opt_.threads > 1 && (opt_.search != search_order::bfs || (opt_.reduction != explore_reduction::none && opt_.reduction != explore_reduction::noop)))
+      throw std::invalid_argument("explorer: threads > 1 is the breadth-first search (--search bfs, reduction none or noop); "
+                                  "the depth-first search, which checks termination and counts messages exactly, runs on one thread");
     if (opt_.search == search_order::random || opt_.search == search_order::pct) {
       if (std::any_of(props.begin(), props.end(), [](const property& p) { return p.liveness(); }))
         throw std::invalid_argument("explorer: --search random|pct samples finite runs; eventually and leads-to need the exhaustive search");
@@ -530,7 +533,6 @@ public:
       // and `sometimes` properties switch on the visibility dependence (run/explorer_dpor.hpp).
       return detail::dpor_search<P>(*this).run(props);
     }
-    if (opt_.threads > 1) return run_bfs_parallel(props);
     return opt_.search == search_order::dfs ? run_dfs(props) : run_bfs(props);
   }
 
@@ -882,83 +884,24 @@ private:
     std::sort(r.quiescent_fingerprints.begin(), r.quiescent_fingerprints.end());
   }
 
+  /// Breadth-first search. The frontier is taken a chunk at a time: one state on one thread, 64·T states
+  /// on T threads (explore_options::threads, through the executor). A chunk's states are expanded —
+  /// actions, successors and their keys: the costly part, with the labeller or the automorphisms — on
+  /// one thread, or in parallel, each worker on its own copy of the explorer (the outboxes are per
+  /// explorer). Then the successors are merged one by one in frontier order and action order, which is
+  /// the order of a one-state-at-a-time search: the same insertions into the table, the same ids, the
+  /// same budget checks before each transition, the same property checks (on the calling thread). So
+  /// every result on T threads equals the result on one (ExplorerParallel.* compares them); only the
+  /// memory estimate adds the chunk's successors.
   result run_bfs(const std::vector<property>& props) const {
+    const bool parallel = opt_.threads > 1;
+    if (parallel && !opt_.executor) throw std::invalid_argument("explorer: threads > 1 needs explore_options::executor (wsan::tbb_executor in wsan/run/tbb_executor.hpp)");
     const auto t0 = std::chrono::steady_clock::now();
     result r;
     checker chk(props);
     visited_table seen;
     struct record { std::uint64_t parent; action via; std::uint64_t depth; };
     std::vector<record> rec;  // by state id
-    std::deque<std::pair<std::uint64_t, gstate>> frontier;
-    std::size_t frontier_bytes = 0;
-    auto path_to = [&](std::uint64_t id) {
-      std::vector<action> path;
-      for (; rec[id].parent != ~std::uint64_t{0}; id = rec[id].parent) path.push_back(rec[id].via);
-      std::reverse(path.begin(), path.end());
-      return path;
-    };
-    auto store = make_store(r);
-    auto visit = [&](gstate&& s, std::uint64_t parent, const action& via, std::uint64_t depth) -> bool {
-      const auto key = visit_key(s);
-      const auto [id, fresh] = seen.insert(key, rec.size());
-      if (!fresh) { store.hit(id, s); return true; }
-      store.fresh(id, s);
-      rec.push_back({parent, via, depth});
-      ++r.states;
-      r.max_depth = std::max(r.max_depth, depth);
-      if (s.quiescent()) note_quiescent(r, key, s);
-      const property* bad = chk.check(s);
-      for (std::size_t i : chk.newly_seen) r.witnesses.emplace_back(props[i].name, path_to(id));
-      if (bad) {
-        r.verdict = explore_verdict::violated;
-        r.violated = bad->name;
-        r.counterexample = path_to(id);
-        r.violating_state = s;
-        return false;
-      }
-      frontier_bytes += state_bytes(s);
-      frontier.emplace_back(id, std::move(s));
-      return true;
-    };
-    if (!visit(initial_state(), ~std::uint64_t{0}, action{}, 0)) { finish(r, t0); return r; }
-    while (!frontier.empty()) {
-      auto [id, s] = std::move(frontier.front());
-      frontier.pop_front();
-      frontier_bytes -= std::min(frontier_bytes, state_bytes(s));
-      const std::uint64_t depth = rec[id].depth + 1;
-      for (const auto& a : expand(s)) {
-        if (out_of_budget(r, seen.peak_bytes() + vector_peak_bytes(rec) + frontier_bytes + store.bytes(), depth, t0)) {
-          r.verdict = explore_verdict::bound;
-          finish(r, t0);
-          return r;
-        }
-        ++r.transitions;
-        if (!visit(apply(s, a), id, a, depth)) { finish(r, t0); return r; }
-      }
-    }
-    if (const property* unmet = chk.unmet_sometimes()) { r.verdict = explore_verdict::violated; r.violated = unmet->name; }
-    finish(r, t0);
-    return r;
-  }
-
-  /// run_bfs on opt_.threads threads. The frontier is taken a chunk at a time; the chunk's states are
-  /// expanded in parallel (actions, successors and their keys: the costly part, with the labeller or the
-  /// automorphisms), each worker on its own copy of the explorer (the outboxes are per explorer); then
-  /// the successors are merged one by one in the order run_bfs visits them — the same insertions into
-  /// the table, the same ids, the same budget checks before each transition, the same property checks —
-  /// so every result equals run_bfs's (ExplorerParallel.* compares them). Only the memory estimate adds
-  /// the chunk's successors.
-  result run_bfs_parallel(const std::vector<property>& props) const {
-    if (opt_.search != search_order::bfs || (opt_.reduction != explore_reduction::none && opt_.reduction != explore_reduction::noop))
-      throw std::invalid_argument("explorer: threads > 1 is the breadth-first search (--search bfs, reduction none or noop); "
-                                  "the depth-first search, which checks termination and counts messages exactly, runs on one thread");
-    if (!opt_.executor) throw std::invalid_argument("explorer: threads > 1 needs explore_options::executor (wsan::tbb_executor in wsan/run/tbb_executor.hpp)");
-    const auto t0 = std::chrono::steady_clock::now();
-    result r;
-    checker chk(props);
-    visited_table seen;
-    struct record { std::uint64_t parent; action via; std::uint64_t depth; };
-    std::vector<record> rec;
     std::deque<std::pair<std::uint64_t, gstate>> frontier;
     std::size_t frontier_bytes = 0;
     auto path_to = [&](std::uint64_t id) {
@@ -994,9 +937,17 @@ private:
       const fp k0 = visit_key(s0);
       if (!visit(std::move(s0), k0, ~std::uint64_t{0}, action{}, 0)) { finish(r, t0); return r; }
     }
-    std::vector<explorer> workers(opt_.threads, *this);
     struct successor { action via; gstate s; fp key; };
-    const std::size_t chunk_size = 64 * std::size_t(opt_.threads);
+    auto expand_into = [](const explorer& x, const gstate& s, std::vector<successor>& out) {
+      for (const auto& a : x.expand(s)) {
+        gstate t = x.apply(s, a);
+        const fp k = x.visit_key(t);
+        out.push_back({a, std::move(t), k});
+      }
+    };
+    std::vector<explorer> workers;
+    if (parallel) workers.assign(opt_.threads, *this);
+    const std::size_t chunk_size = parallel ? 64 * std::size_t(opt_.threads) : 1;
     std::vector<std::pair<std::uint64_t, gstate>> chunk;
     std::vector<std::vector<successor>> out;
     while (!frontier.empty()) {
@@ -1005,16 +956,16 @@ private:
         chunk.push_back(std::move(frontier.front()));
         frontier.pop_front();
       }
-      out.assign(chunk.size(), {});
-      opt_.executor(chunk.size(), [&](std::size_t i, unsigned w) {
-        if (w >= workers.size()) throw std::logic_error("explorer: the executor named a worker beyond threads");
-        const explorer& x = workers[w];
-        for (const auto& a : x.expand(chunk[i].second)) {
-          gstate t = x.apply(chunk[i].second, a);
-          const fp k = x.visit_key(t);
-          out[i].push_back({a, std::move(t), k});
-        }
-      });
+      out.resize(chunk.size());
+      for (auto& v : out) v.clear();
+      if (parallel) {
+        opt_.executor(chunk.size(), [&](std::size_t i, unsigned w) {
+          if (w >= workers.size()) throw std::logic_error("explorer: the executor named a worker beyond threads");
+          expand_into(workers[w], chunk[i].second, out[i]);
+        });
+      } else {
+        expand_into(*this, chunk[0].second, out[0]);
+      }
       std::size_t out_bytes = 0;
       for (const auto& v : out)
         for (const auto& x : v) out_bytes += state_bytes(x.s) + sizeof(successor);

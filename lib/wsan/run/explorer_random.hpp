@@ -80,7 +80,7 @@ public:
       gstate s = x_.initial_state();
       std::vector<action> path;
       note(s);
-      if (const property* bad = chk.check(s)) return violated(r, bad, path, s, run, t0);
+      if (const property* bad = chk.check(s)) return violated(bad, path, s, run, finish(r, seen, quiescent, k, t0));
       for (std::size_t i : chk.newly_seen) r.witnesses.emplace_back(props[i].name, path);
       std::uint64_t step = 0;
       for (; step < step_cap; ++step) {
@@ -107,7 +107,7 @@ public:
         if (const node_id t = thread(a); pct && t < n)
           for (unsigned j = 0; j < change.size(); ++j)
             if (change[j] == step + 1) prio[t] = o.pct_depth - 1 - j;  // the (j+1)-th change point: d-(j+1)
-        if (const property* bad = chk.check(s)) return violated(r, bad, path, s, run, t0);
+        if (const property* bad = chk.check(s)) return violated(bad, path, s, run, finish(r, seen, quiescent, k, t0));
         for (std::size_t i : chk.newly_seen) r.witnesses.emplace_back(props[i].name, path);
       }
       ++r.runs;
@@ -134,16 +134,15 @@ private:
     const node_id t = thread(a);
     return t < prio.size() ? prio[t] : 0;
   }
-  result violated(result& r, const property* bad, std::vector<action>& path, const gstate& s, std::uint64_t run,
-                  const std::chrono::steady_clock::time_point& t0) const {
-    r.verdict = explore_verdict::violated;
-    r.violated = bad->name;
-    r.counterexample = std::move(path);
-    r.violating_state = s;
-    r.failing_run = run;
-    r.runs = run + 1;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return r;
+  /// `done`: the result with its coverage statistics filled in (finish), to which the violation is added.
+  static result violated(const property* bad, std::vector<action>& path, const gstate& s, std::uint64_t run, result done) {
+    done.verdict = explore_verdict::violated;
+    done.violated = bad->name;
+    done.counterexample = std::move(path);
+    done.violating_state = s;
+    done.failing_run = run;
+    done.runs = run + 1;
+    return done;
   }
   result finish(result& r, const std::set<fp>& seen, const std::set<fp>& quiescent, std::uint64_t k, const std::chrono::steady_clock::time_point& t0) const {
     r.states = seen.size();
