@@ -3,6 +3,7 @@
 // group (explore_options::enumerate_group_up_to) against labelling every state and against the brute force.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <set>
 #include <string>
@@ -205,9 +206,17 @@ TEST(ExplorerSymmetryGroup, TheGeneratorsAloneAreCaught) {
   good.labeller = nauty_labeller();
   explore_options bad = good;
   bad.testing_generators_only = true;
-  const auto a = dfs_levels(g, {0}, good), b = dfs_levels(g, {0}, bad);
+  const auto a = dfs_levels(g, {0}, good);
   const explorer<level_assignment_program> xb(g, prog(5, {0}), bad);
   EXPECT_LT(xb.symmetries().size() + 1, 24u);
-  EXPECT_NE(b.states, a.states);
-  std::cout << "K5: " << a.states << " states over the group, " << b.states << " over its " << xb.symmetries().size() << " generators\n";
+  // Caught by the count; under WSAN_EXPLORE_CHECK_FINGERPRINTS=1 already by the check, which cannot
+  // relate two states of one orbit through the generators alone.
+  try {
+    const auto b = dfs_levels(g, {0}, bad);
+    EXPECT_NE(b.states, a.states);
+    std::cout << "K5: " << a.states << " states over the group, " << b.states << " over its " << xb.symmetries().size() << " generators\n";
+  } catch (const std::logic_error& e) {
+    EXPECT_TRUE(bad.check_fingerprints || std::getenv("WSAN_EXPLORE_CHECK_FINGERPRINTS")) << e.what();
+    std::cout << "K5, keys over the generators only: the fingerprint check reports " << e.what() << "\n";
+  }
 }

@@ -805,6 +805,15 @@ private:
       ++count;
       return {id, true};
     }
+    /// Read-only lookup (safe from several threads while nobody inserts).
+    bool contains(const fp& k) const {
+      std::size_t i = std::size_t(k.first) & (keys.size() - 1);
+      while (ids[i] != ~std::uint64_t{0}) {
+        if (keys[i] == k) return true;
+        i = (i + 1) & (keys.size() - 1);
+      }
+      return false;
+    }
     void grow() {
       visited_table bigger;
       bigger.keys.assign(keys.size() * 2, {});
@@ -937,12 +946,17 @@ private:
       const fp k0 = visit_key(s0);
       if (!visit(std::move(s0), k0, ~std::uint64_t{0}, action{}, 0)) { finish(r, t0); return r; }
     }
-    struct successor { action via; gstate s; fp key; };
-    auto expand_into = [](const explorer& x, const gstate& s, std::vector<successor>& out) {
+    // A successor whose key the table already held before the chunk is a hit whatever the merge order,
+    // so on T threads the worker drops its state at once (freed by the thread that allocated it; the
+    // merge only counts the transition). Not when checking fingerprints, which compares every hit.
+    struct successor { action via; gstate s; fp key; bool known; };
+    const bool drop_known = parallel && !opt_.check_fingerprints;
+    auto expand_into = [&seen, drop_known](const explorer& x, const gstate& s, std::vector<successor>& out) {
       for (const auto& a : x.expand(s)) {
         gstate t = x.apply(s, a);
         const fp k = x.visit_key(t);
-        out.push_back({a, std::move(t), k});
+        if (drop_known && seen.contains(k)) out.push_back({a, {}, k, true});
+        else out.push_back({a, std::move(t), k, false});
       }
     };
     std::vector<explorer> workers;
@@ -981,6 +995,7 @@ private:
           }
           ++r.transitions;
           out_bytes -= std::min(out_bytes, state_bytes(x.s) + sizeof(successor));
+          if (x.known) continue;  // visit would find it in the table and do nothing else
           if (!visit(std::move(x.s), x.key, id, x.via, depth)) { finish(r, t0); return r; }
         }
       }
