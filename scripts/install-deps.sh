@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libboost-graph-dev nlohmann-json3-dev libcli11-dev
   librapidcheck-dev libgtest-dev libgmock-dev libbenchmark-dev
   libnlopt-cxx-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libgudhi-dev libglpk-dev gnuplot-nox nauty libnauty2-dev libtbb-dev parallel spin bc z3 python3 chromium
+  libgudhi-dev libglpk-dev gnuplot-nox nauty libnauty2-dev libtbb-dev parallel slurm-wlm munge spin bc z3 python3 chromium
   clang-14 libclang-rt-14-dev
 )
 

@@ -37,6 +37,13 @@ if(TARGET wsan_cli)
   set_tests_properties(hw_emulated PROPERTIES LABELS hw)
 endif()
 
+if(TARGET wsan_cli)
+  # The Slurm job-array recipe (docs/cluster.md) on a one-node Slurm the test starts; skipped (77) with the
+  # reason where Slurm cannot start, a failure then under WSAN_REQUIRE_SLURM=1 (CI).
+  add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:wsan_cli> ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
+  set_tests_properties(slurm PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
+
 # The claim dossier's quick subset (proofs/check.sh): bounded proofs, SMT certificates, property runs.
 add_test(NAME proofs_quick COMMAND ${PROJECT_SOURCE_DIR}/proofs/check.sh --quick)
 set_tests_properties(proofs_quick PROPERTIES LABELS proofs ENVIRONMENT "WSAN_BUILD_DIR=${PROJECT_BINARY_DIR}")
