@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "shard.hpp"
 #include "wsan/detail/atomic_file.hpp"
 #include "wsan/detail/input_file.hpp"
 #include "wsan/graph6.hpp"
@@ -43,24 +44,6 @@ std::vector<std::string> geng_graphs(const std::string& geng, std::size_t n) {
   for (auto& s : out)
     while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
   return out;
-}
-
-struct shard_spec {
-  std::uint64_t index = 0, count = 1;
-  std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
-};
-
-shard_spec parse_shard(const std::string& s) {
-  const auto slash = s.find('/');
-  auto number = [&](const std::string& t) -> std::uint64_t {
-    if (t.empty() || t.size() > 7 || t.find_first_not_of("0123456789") != std::string::npos)
-      throw usage_error("--shard: expected I/N with 0 <= I < N <= 1000000, got \"" + s + "\"");
-    return std::stoull(t);
-  };
-  if (slash == std::string::npos) throw usage_error("--shard: expected I/N with 0 <= I < N <= 1000000, got \"" + s + "\"");
-  shard_spec r{number(s.substr(0, slash)), number(s.substr(slash + 1))};
-  if (r.count < 1 || r.count > 1'000'000 || r.index >= r.count) throw usage_error("--shard: expected I/N with 0 <= I < N <= 1000000, got \"" + s + "\"");
-  return r;
 }
 
 constexpr const char* csv_header = "n,graph6,edges,targets,k,verdict,states,transitions,max_broadcasts,min_broadcasts,bound_k_plus_n_minus_k_sq,seconds,case";

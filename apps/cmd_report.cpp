@@ -20,12 +20,14 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "shard.hpp"
 #include "wsan/detail/atomic_file.hpp"
 #include "wsan/experiment.hpp"
 #include "wsan/holes.hpp"
@@ -33,6 +35,7 @@
 #include "wsan/plot.hpp"
 #include "wsan/render.hpp"
 #include "wsan/scenario.hpp"
+#include "wsan/trace_files.hpp"  // read_text_file
 #include "wsan/version.hpp"
 
 #ifndef WSAN_SOURCE_DIR
@@ -88,12 +91,36 @@ std::string fixed(double v, int digits = 3) {
   return o.str();
 }
 
+/// The trials of a sharded report (`--shard I/N`) or of a merge (`wsan report merge`). Every batch of
+/// trials (one `context::run` call, named by its label) is split by trial: trial k of batch L belongs to
+/// shard (fnv1a(L) + k) mod N, so every shard takes a share of every batch, whatever its size. A shard
+/// runs its own trials and keeps them here; a merge answers every batch from the shards' trials.
+struct trial_store {
+  enum class mode { shard, merge } how = mode::shard;
+  shard_spec shard;
+  struct batch {
+    std::size_t n = 0;
+    std::map<std::size_t, record> trials;  ///< trial index -> record
+    double seconds = 0;                   ///< the shard's time on its trials (summed over shards in a merge)
+    bool used = false;                    ///< merge: asked for by a figure
+  };
+  std::map<std::string, batch> batches;
+  double consumed_seconds = 0;  ///< merge: the shards' time of the batches answered so far
+
+  static std::uint64_t owner(const std::string& label, std::size_t k, std::uint64_t count) {
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a, fixed: shard files name trials by it
+    for (unsigned char c : label) h = (h ^ c) * 1099511628211ull;
+    return (h + k) % count;
+  }
+};
+
 struct context {
   bool quick = false;
   std::size_t trials = 0;  ///< per point; 0: the figure's default
   std::uint64_t seed = 1;
   unsigned threads = 0;
   fs::path dir;
+  trial_store* store = nullptr;  ///< null: every trial runs here
   std::size_t per_point(std::size_t full, std::size_t quick_default) const { return trials ? trials : quick ? quick_default : full; }
   experiment::runner_options runner(const std::string& label) const {
     experiment::runner_options o;
@@ -102,6 +129,38 @@ struct context {
     o.progress = &std::cerr;
     o.cancel = &cancel_flag;
     return o;
+  }
+  /// trial(0) … trial(n − 1) of the batch `label` (unique in a report), in index order. In a shard, the
+  /// trials of other shards are records {trial, error} (as a trial that threw): the figure's own tables
+  /// are thrown away there. In a merge, the shards' records, after checking the batch's size.
+  std::vector<record> run(const std::string& label, std::size_t n, const std::function<record(std::size_t)>& trial) const {
+    if (!store) return experiment::run_trials(n, trial, runner(label));
+    if (store->how == trial_store::mode::merge) {
+      const auto it = store->batches.find(label);
+      if (it == store->batches.end())
+        throw std::runtime_error("report merge: the shards hold no trials of \"" + label + "\" (made by another version of wsan?)");
+      if (it->second.n != n || it->second.trials.size() != n)
+        throw std::runtime_error("report merge: \"" + label + "\" has " + std::to_string(it->second.trials.size()) + " of " + std::to_string(it->second.n) +
+                                 " trials in the shards; this report needs " + std::to_string(n));
+      it->second.used = true;
+      store->consumed_seconds += it->second.seconds;
+      std::vector<record> out;
+      for (const auto& [k, r] : it->second.trials) out.push_back(r);
+      return out;
+    }
+    std::vector<std::size_t> mine;
+    for (std::size_t k = 0; k < n; ++k)
+      if (trial_store::owner(label, k, store->shard.count) == store->shard.index) mine.push_back(k);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto got = experiment::run_trials(mine.size(), [&](std::size_t i) { return trial(mine[i]); }, runner(label));
+    trial_store::batch b;
+    b.n = n;
+    b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<record> out(n);
+    for (std::size_t k = 0; k < n; ++k) out[k].set("trial", std::int64_t(k)).set("error", std::string("in another shard"));
+    for (std::size_t i = 0; i < mine.size(); ++i) out[mine[i]] = b.trials[mine[i]] = got[i];
+    if (!store->batches.emplace(label, std::move(b)).second) throw std::logic_error("report: two trial batches are labelled \"" + label + "\"");
+    return out;
   }
 };
 
@@ -115,6 +174,7 @@ struct figure_output {
 struct figure {
   std::string id, title;
   std::function<figure_output(const context&)> run;
+  bool batched = true;  ///< its work is trial batches (context::run); false: shards skip it, merge runs it whole
 };
 
 /// A table row per point from the trials of that point.
@@ -162,8 +222,8 @@ std::size_t failures(const std::vector<record>& trials) {
 /// (the same networks at every point of a sweep that does not change the network, paired comparisons).
 std::vector<record> sweep(const context& ctx, const std::string& label, std::size_t points, std::size_t per,
                           const std::function<record(std::size_t p, std::uint64_t seed)>& trial) {
-  return experiment::run_trials(
-      points * per,
+  return ctx.run(
+      label, points * per,
       [&](std::size_t i) {
         const std::size_t p = i / per, t = i % per;
         const std::uint64_t s = ctx.seed + t;
@@ -172,8 +232,7 @@ std::vector<record> sweep(const context& ctx, const std::string& label, std::siz
         out.set("point", std::int64_t(p)).set("seed", std::int64_t(s));
         for (auto& f : r.fields) out.set(f.first, f.second);
         return out;
-      },
-      ctx.runner(label));
+      });
 }
 
 std::function<bool(const record&)> at_point(std::size_t p) {
@@ -656,8 +715,8 @@ figure_output fig7_11(const context& ctx) {
               "complex, H₁ over GF(2)); Algorithm 10 with 2 UGVs; the farthest-point placement with coordinates as the reference; " +
               std::to_string(per) + " networks.";
   f.seed_finding = "The hole patching algorithm works well when the coverage holes are of irregular shape (Fig. 7.10–7.11; no statistics given).";
-  f.trials = experiment::run_trials(
-      per,
+  f.trials = ctx.run(
+      "fig7.11", per,
       [&](std::size_t t) {
         deploy_args dd = d;
         dd.seed = ctx.seed + t;
@@ -671,8 +730,7 @@ figure_output fig7_11(const context& ctx) {
                               "ugv_distance", "holes_after", "ground_truth_after", "uncovered_area_after"})
           r.set(k, x.num(k));
         return r;
-      },
-      ctx.runner("fig7.11"));
+      });
   record row;
   for (auto& x : aggregate(f.trials, [](const record&) { return true; },
                            {{"networks", "added", column::agg::count}, {"patched (share)", "complete"}, {"Rips holes before", "holes_before"},
@@ -972,7 +1030,7 @@ figure_output proofs(const context& ctx) {
 
 const std::vector<figure>& figures() {
   static const std::vector<figure> all{
-      {"fig7.1", "Fig. 7.1 — a path of the distributed navigation", fig7_1},
+      {"fig7.1", "Fig. 7.1 — a path of the distributed navigation", fig7_1, false},
       {"fig7.2", "Fig. 7.2 — messages of the distributed level assignment", fig7_2},
       {"fig7.3", "Fig. 7.3 — R₁, centralized vs distributed control, and d / d_OMPL", fig7_3},
       {"fig7.4", "Fig. 7.4 — R₂ vs number of listeners", fig7_4},
@@ -984,7 +1042,7 @@ const std::vector<figure>& figures() {
       {"fig7.11", "Fig. 7.10–7.11 — coverage holes before and after patching", fig7_11},
       {"obstacles", "Beyond the seed — navigation among obstacles, against OMPL and the exact optimum", obstacles},
       {"faults", "Fault campaign — loss, delay spread and crashes in level assignment, election and navigation", faults},
-      {"proofs", "Bounded proofs", proofs},
+      {"proofs", "Bounded proofs", proofs, false},
   };
   return all;
 }
@@ -1013,11 +1071,21 @@ std::string cell(const record& r, const std::string& k) {
   return experiment::to_string(*v);
 }
 
+/// A record as JSON pairs [key, value]; a non-finite double as {"double": "nan" | "inf" | "-inf"} (JSON
+/// has no such numbers, and a shard's trials must come back bit for bit).
 json record_to_json(const record& r) {
   json j = json::array();
   for (const auto& [k, v] : r.fields) {
     json x;
-    std::visit([&](const auto& y) { x = y; }, v);
+    std::visit([&](const auto& y) {
+      using T = std::decay_t<decltype(y)>;
+      if constexpr (std::is_same_v<T, double>) {
+        if (std::isfinite(y)) x = y;
+        else x = json{{"double", std::isnan(y) ? "nan" : y > 0 ? "inf" : "-inf"}};
+      } else {
+        x = y;
+      }
+    }, v);
     j.push_back({k, x});
   }
   return j;
@@ -1026,11 +1094,16 @@ record record_from_json(const json& j) {
   record r;
   for (const auto& kv : j) {
     const auto& v = kv.at(1);
-    if (v.is_boolean()) r.set(kv.at(0).get<std::string>(), v.get<bool>());
-    else if (v.is_number_integer()) r.set(kv.at(0).get<std::string>(), v.get<std::int64_t>());
-    else if (v.is_number()) r.set(kv.at(0).get<std::string>(), v.get<double>());
-    else if (v.is_null()) r.set(kv.at(0).get<std::string>(), NAN);
-    else r.set(kv.at(0).get<std::string>(), v.get<std::string>());
+    const std::string k = kv.at(0).get<std::string>();
+    if (v.is_boolean()) r.set(k, v.get<bool>());
+    else if (v.is_number_integer()) r.set(k, v.get<std::int64_t>());
+    else if (v.is_number()) r.set(k, v.get<double>());
+    else if (v.is_null()) r.set(k, NAN);  // written so before non-finite numbers were kept
+    else if (v.is_object()) {
+      const std::string d = v.at("double").get<std::string>();
+      if (d != "nan" && d != "inf" && d != "-inf") throw std::runtime_error("unknown non-finite number \"" + d + "\"");
+      r.set(k, d == "nan" ? NAN : d == "inf" ? HUGE_VAL : -HUGE_VAL);
+    } else r.set(k, v.get<std::string>());
   }
   return r;
 }
@@ -1114,7 +1187,12 @@ std::string md_escape(const std::string& s) {
 void write_documents(const context& ctx, const std::vector<done_figure>& done, const json& meta) {
   std::ostringstream md, html;
   md << "# wsan comparison report — Chapter 7 of Zhang (2013), reproduced\n\n";
-  md << "Generated by `wsan report" << (ctx.quick ? " --quick" : "") << " --seed " << ctx.seed << "` at git revision " << meta["git_revision"].get<std::string>()
+  // the command that regenerates the report (a merged one: the same trials, run as N shards)
+  std::string command = std::string("wsan report") + (ctx.quick ? " --quick" : "") + " --seed " + std::to_string(ctx.seed);
+  if (meta["trials_per_point"].get<std::size_t>()) command += " --trials " + std::to_string(meta["trials_per_point"].get<std::size_t>());
+  if (!meta["only"].get<std::string>().empty()) command += " --only " + meta["only"].get<std::string>();
+  const std::string shards = meta.contains("merged_shards") ? " as " + std::to_string(meta["merged_shards"].get<std::size_t>()) + " shards (--shard I/N, then wsan report merge)" : "";
+  md << "Generated by `" << command << "`" << shards << " at git revision " << meta["git_revision"].get<std::string>()
      << ", wsan " << WSAN_VERSION << ", " << meta["threads"].get<unsigned>() << " threads, " << fixed(meta["seconds"].get<double>(), 1) << " s. "
      << "Every figure's data are in `data/`; every trial can be regenerated by the commands given with it (network seed = report seed + trial index).\n\n";
   md << "| figure | verdict |\n|---|---|\n";
@@ -1123,8 +1201,8 @@ void write_documents(const context& ctx, const std::vector<done_figure>& done, c
           "max-width:1000px;margin:2em auto;padding:0 1em;line-height:1.45}table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid "
           "#ccc;padding:3px 7px;text-align:right}th{background:#f4f4f4}.verdict{font-weight:bold}.seed{color:#555}pre{background:#f7f7f7;padding:.6em;"
           "overflow-x:auto;white-space:pre-wrap}</style></head><body>\n";
-  html << "<h1>wsan comparison report — Chapter 7 of Zhang (2013), reproduced</h1>\n<p>Generated by <code>wsan report" << (ctx.quick ? " --quick" : "")
-       << " --seed " << ctx.seed << "</code> at git revision " << plot::escape(meta["git_revision"].get<std::string>()) << ", wsan " << WSAN_VERSION << ", "
+  html << "<h1>wsan comparison report — Chapter 7 of Zhang (2013), reproduced</h1>\n<p>Generated by <code>" << plot::escape(command) << "</code>"
+       << plot::escape(shards) << " at git revision " << plot::escape(meta["git_revision"].get<std::string>()) << ", wsan " << WSAN_VERSION << ", "
        << meta["threads"].get<unsigned>() << " threads, " << fixed(meta["seconds"].get<double>(), 1)
        << " s. Raw data: <code>data/</code>. This page needs no network access.</p>\n<table><tr><th>figure</th><th>verdict</th></tr>\n";
   for (const auto& d : done)
@@ -1178,27 +1256,91 @@ void write_documents(const context& ctx, const std::vector<done_figure>& done, c
 }
 }  // namespace
 
-int run_report(const report_args& a) {
-  if (a.out.empty()) throw usage_error("--out: a directory is required");
+namespace {
+
+std::vector<const figure*> choose_figures(const std::string& only) {
   std::vector<const figure*> chosen;
   for (const auto& f : figures())
-    if (a.only.empty() || a.only == f.id || (a.only == "fig7.10" && f.id == "fig7.11")) chosen.push_back(&f);
+    if (only.empty() || only == f.id || (only == "fig7.10" && f.id == "fig7.11")) chosen.push_back(&f);
   if (chosen.empty()) {
     std::string ids;
     for (const auto& f : figures()) ids += (ids.empty() ? "" : ", ") + f.id;
-    throw usage_error("--only: unknown figure \"" + a.only + "\" (known: " + ids + ")");
+    throw usage_error("--only: unknown figure \"" + only + "\" (known: " + ids + ")");
   }
+  return chosen;
+}
+
+/// What a shard file must agree on with the others and with the merge: every parameter that changes a
+/// trial or which trials there are.
+std::string shard_settings(const report_args& a) {
+  return "quick=" + std::string(a.quick ? "1" : "0") + " trials=" + std::to_string(a.trials) + " seed=" + std::to_string(a.seed) + " only=" + a.only +
+         " version=" + WSAN_VERSION;
+}
+
+struct signal_guard {  // SIGINT / SIGTERM raise cancel_flag while a report runs
+  void (*i)(int), (*t)(int);
+  signal_guard() : i(std::signal(SIGINT, on_interrupt)), t(std::signal(SIGTERM, on_interrupt)) { cancel_flag = false; }
+  ~signal_guard() { std::signal(SIGINT, i), std::signal(SIGTERM, t); }
+  signal_guard(const signal_guard&) = delete;
+  signal_guard& operator=(const signal_guard&) = delete;
+};
+
+/// `wsan report --shard I/N`: the shard's trials of every batched figure, into DIR/shard-I.json.
+int run_report_shard(const report_args& a, const shard_spec& shard) {
+  if (a.resume) throw usage_error("--resume: a shard is rerun whole (it writes one file, atomically); use --resume on whole reports");
+  const auto chosen = choose_figures(a.only);
+  trial_store store;
+  store.shard = shard;
   context ctx;
-  ctx.quick = a.quick, ctx.trials = a.trials, ctx.seed = a.seed, ctx.threads = a.threads, ctx.dir = a.out;
+  ctx.quick = a.quick, ctx.trials = a.trials, ctx.seed = a.seed, ctx.threads = a.threads, ctx.dir = a.out, ctx.store = &store;
+  // a shard writes one file; what figures write on the side (fig7.11's drawn network) goes to a scratch
+  // directory of its own (shards may share DIR), removed at the end
+  ctx.dir = fs::path(a.out) / (".shard-" + std::to_string(shard.index) + "-scratch");
   fs::create_directories(ctx.dir / "data");
-  cancel_flag = false;
-  auto old_int = std::signal(SIGINT, on_interrupt);
-  auto old_term = std::signal(SIGTERM, on_interrupt);
-  struct restore {
-    void (*i)(int);
-    void (*t)(int);
-    ~restore() { std::signal(SIGINT, i), std::signal(SIGTERM, t); }
-  } restore_signals{old_int, old_term};
+  signal_guard guard;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t skipped = 0;
+  for (const figure* f : chosen) {
+    if (!f->batched) {
+      ++skipped;
+      continue;
+    }
+    try {
+      (void)f->run(ctx);  // its tables are of a part of the trials: only the trials are kept
+    } catch (const experiment::interrupted&) {
+      std::cerr << "wsan: report: shard " << shard.text() << " interrupted during " << f->id << "; nothing written (rerun the shard)\n";
+      return 130;
+    } catch (const std::exception& e) {
+      throw std::runtime_error("report --shard " + shard.text() + ": " + f->id + ": " + e.what());
+    }
+    if (cancel_flag) {
+      std::cerr << "wsan: report: shard " << shard.text() << " interrupted after " << f->id << "; nothing written (rerun the shard)\n";
+      return 130;
+    }
+    std::cerr << "wsan: report: shard " << shard.text() << ": " << f->id << " done\n";
+  }
+  json j{{"format", "wsan report shard"}, {"settings", shard_settings(a)}, {"index", shard.index}, {"count", shard.count}, {"batches", json::object()}};
+  std::size_t trials = 0, failed = 0;
+  for (const auto& [label, b] : store.batches) {
+    json t = json::array();
+    for (const auto& [k, r] : b.trials) t.push_back({k, record_to_json(r)}), failed += r.failed();
+    trials += b.trials.size();
+    j["batches"][label] = {{"n", b.n}, {"seconds", b.seconds}, {"trials", std::move(t)}};
+  }
+  const fs::path file = fs::path(a.out) / ("shard-" + std::to_string(shard.index) + ".json");
+  detail::write_file_atomically(file.string(), [&](std::ostream& o) { o << j.dump() << "\n"; });
+  std::error_code ec;
+  fs::remove_all(ctx.dir, ec);
+  std::cout << "out=" << file.string() << "\nshard=" << shard.text() << "\nbatches=" << store.batches.size() << "\ntrials=" << trials
+            << "\nfailed_trials=" << failed << "\nfigures_left_to_merge=" << skipped << "\nseconds="
+            << fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1) << "\n";
+  return failed ? 4 : 0;
+}
+
+/// The figures of `chosen` into ctx.dir (trials from ctx.store when it is a merge), then the documents.
+int generate(const report_args& a, context& ctx, const std::vector<const figure*>& chosen, std::size_t merged_shards) {
+  fs::create_directories(ctx.dir / "data");
+  signal_guard guard;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<done_figure> done;
   std::size_t resumed = 0;
@@ -1212,6 +1354,7 @@ int run_report(const report_args& a) {
       continue;
     }
     const auto s0 = std::chrono::steady_clock::now();
+    const double shard_seconds0 = ctx.store ? ctx.store->consumed_seconds : 0;
     try {
       d.out = f->run(ctx);
     } catch (const experiment::interrupted&) {
@@ -1223,11 +1366,15 @@ int run_report(const report_args& a) {
       std::cerr << "wsan: report: interrupted after " << f->id << "; rerun with --resume to continue\n";
       return 130;
     }
-    d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    // in a merge: the shards' time on the figure's trials plus the merge's own
+    d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count() + (ctx.store ? ctx.store->consumed_seconds - shard_seconds0 : 0);
     save_figure(ctx, d);
     std::cerr << "wsan: report: " << f->id << ": " << d.out.verdict << " (" << fixed(d.seconds, 1) << " s)\n";
     done.push_back(std::move(d));
   }
+  if (ctx.store)
+    for (const auto& [label, b] : ctx.store->batches)
+      if (!b.used) throw std::runtime_error("report merge: the shards hold trials of \"" + label + "\", which this report does not ask for (made by another version of wsan?)");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::time_t now = std::time(nullptr);
   char when[64];
@@ -1235,6 +1382,7 @@ int run_report(const report_args& a) {
   json meta{{"generator", "wsan report"}, {"wsan_version", WSAN_VERSION}, {"git_revision", git_revision()}, {"seed", a.seed}, {"quick", a.quick},
             {"trials_per_point", a.trials}, {"only", a.only}, {"threads", a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency())},
             {"seconds", seconds}, {"generated_at", when}, {"figures", json::array()}};
+  if (merged_shards) meta["merged_shards"] = merged_shards;
   std::size_t failed = 0;
   for (const auto& d : done) {
     meta["figures"].push_back({{"id", d.fig->id}, {"verdict", d.out.verdict}, {"seconds", d.seconds}, {"resumed", d.resumed}});
@@ -1244,8 +1392,112 @@ int run_report(const report_args& a) {
   std::cout << "out=" << ctx.dir.string() << "\nindex=" << (ctx.dir / "index.html").string() << "\nreport=" << (ctx.dir / "report.md").string()
             << "\nfigures=" << done.size() << "\nresumed=" << resumed << "\nfailed_trials=" << failed << "\nquick=" << (a.quick ? "true" : "false")
             << "\nseed=" << a.seed << "\nseconds=" << fixed(seconds, 1) << "\n";
+  if (merged_shards) std::cout << "merged_shards=" << merged_shards << "\n";
   for (const auto& d : done) std::cout << "verdict." << d.fig->id << "=" << d.out.verdict << "\n";
   return failed ? 4 : 0;
+}
+
+/// The parameters written into a shard's settings line, back (merge runs the report with them).
+report_args args_of_settings(const std::string& settings, const std::string& file) {
+  report_args a;
+  std::istringstream in(settings);
+  std::string kv;
+  std::map<std::string, std::string> m;
+  while (in >> kv) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw std::runtime_error(file + ": malformed settings \"" + settings.substr(0, 200) + "\"");
+    m[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  for (const char* k : {"quick", "trials", "seed", "only", "version"})
+    if (!m.count(k)) throw std::runtime_error(file + ": settings without " + k + ": \"" + settings.substr(0, 200) + "\"");
+  if (m["version"] != WSAN_VERSION)
+    throw std::runtime_error(file + " was made by wsan " + m["version"] + "; this is " + WSAN_VERSION + " (its figures may ask for other trials)");
+  try {
+    a.quick = m["quick"] == "1", a.trials = std::stoull(m["trials"]), a.seed = std::stoull(m["seed"]), a.only = m["only"];
+  } catch (const std::exception&) {
+    throw std::runtime_error(file + ": malformed settings \"" + settings.substr(0, 200) + "\"");
+  }
+  return a;
+}
+
+}  // namespace
+
+int run_report(const report_args& a) {
+  if (a.out.empty()) throw usage_error("--out: a directory is required");
+  if (!a.shard.empty()) return run_report_shard(a, parse_shard(a.shard));
+  const auto chosen = choose_figures(a.only);
+  context ctx;
+  ctx.quick = a.quick, ctx.trials = a.trials, ctx.seed = a.seed, ctx.threads = a.threads, ctx.dir = a.out;
+  return generate(a, ctx, chosen, 0);
+}
+
+int run_report_merge(const report_merge_args& m) {
+  if (m.shards.empty()) throw usage_error("report merge: name the shard files (DIR/shard-I.json of wsan report --shard I/N --out DIR)");
+  if (m.out.empty()) throw usage_error("report merge: --out: a directory is required");
+  trial_store store;
+  store.how = trial_store::mode::merge;
+  std::string settings;
+  std::uint64_t count = 0;
+  std::map<std::uint64_t, std::string> index_file;
+  for (const auto& file : m.shards) {
+    if (fs::exists(file) && fs::is_directory(file)) throw usage_error("report merge: " + file + " is a directory; name its shard-*.json files");
+    json j;
+    try {
+      j = json::parse(read_text_file(file));
+    } catch (const json::exception& e) {
+      throw std::runtime_error(file + ": not a wsan report shard (" + e.what() + ")");
+    }
+    try {
+      if (!j.is_object() || j.value("format", "") != "wsan report shard") throw std::runtime_error("not a wsan report shard (no \"format\": \"wsan report shard\")");
+      const std::string s = j.at("settings").get<std::string>();
+      const auto index = j.at("index").get<std::uint64_t>(), c = j.at("count").get<std::uint64_t>();
+      if (c == 0 || index >= c) throw std::runtime_error("shard " + std::to_string(index) + "/" + std::to_string(c) + " is not a shard");
+      if (settings.empty()) settings = s, count = c;
+      else if (s != settings)
+        throw std::runtime_error("made with other settings than " + m.shards.front() + ":\n  \"" + s.substr(0, 300) + "\"\n  \"" + settings.substr(0, 300) + "\"");
+      else if (c != count)
+        throw std::runtime_error("is shard " + std::to_string(index) + "/" + std::to_string(c) + "; " + m.shards.front() + " is of " + std::to_string(count) + " shards");
+      if (const auto [it, fresh] = index_file.emplace(index, file); !fresh)
+        throw std::runtime_error("and " + it->second + " are both shard " + std::to_string(index) + "/" + std::to_string(count));
+      for (const auto& [label, b] : j.at("batches").items()) {
+        auto& batch = store.batches[label];
+        const auto n = b.at("n").get<std::size_t>();
+        if (batch.trials.empty() && batch.n == 0) batch.n = n;
+        else if (batch.n != n) throw std::runtime_error("\"" + label + "\" has " + std::to_string(n) + " trials here and " + std::to_string(batch.n) + " in another shard");
+        batch.seconds += b.at("seconds").get<double>();
+        for (const auto& t : b.at("trials")) {
+          const auto k = t.at(0).get<std::size_t>();
+          if (k >= n || trial_store::owner(label, k, count) != index)
+            throw std::runtime_error("trial " + std::to_string(k) + " of \"" + label + "\" does not belong to shard " + std::to_string(index) + "/" + std::to_string(count));
+          if (!batch.trials.emplace(k, record_from_json(t.at(1))).second)
+            throw std::runtime_error("trial " + std::to_string(k) + " of \"" + label + "\" appears twice");
+        }
+      }
+    } catch (const json::exception& e) {
+      throw std::runtime_error(file + ": malformed shard (" + std::string(e.what()) + ")");
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(file + ": " + e.what());
+    }
+  }
+  if (index_file.size() != count) {
+    std::string missing;
+    for (std::uint64_t i = 0; i < count && missing.size() < 200; ++i)
+      if (!index_file.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+    throw std::runtime_error("report merge: " + std::to_string(count - index_file.size()) + " of " + std::to_string(count) + " shards missing (shard " + missing + ")");
+  }
+  for (const auto& [label, b] : store.batches)
+    if (b.trials.size() != b.n) {
+      std::size_t first = 0;
+      while (b.trials.count(first)) ++first;
+      throw std::runtime_error("report merge: \"" + label + "\" has " + std::to_string(b.trials.size()) + " of " + std::to_string(b.n) + " trials (trial " +
+                               std::to_string(first) + " is missing)");
+    }
+  report_args a = args_of_settings(settings, m.shards.front());
+  a.out = m.out, a.threads = m.threads;
+  const auto chosen = choose_figures(a.only);
+  context ctx;
+  ctx.quick = a.quick, ctx.trials = a.trials, ctx.seed = a.seed, ctx.threads = a.threads, ctx.dir = a.out, ctx.store = &store;
+  return generate(a, ctx, chosen, count);
 }
 
 }  // namespace wsan::cli

@@ -193,9 +193,19 @@ struct report_args {
   std::size_t trials = 0;  ///< per point; 0: each figure's default
   std::uint64_t seed = 1;
   unsigned threads = 0;
+  std::string shard;  ///< "I/N": only this shard's trials, into OUT/shard-I.json (empty: the whole report)
 };
 /// Exit code 0, 4 when some trial threw (its error is in the trials CSV), 130 when interrupted.
 int run_report(const report_args& a);
+
+struct report_merge_args {
+  std::vector<std::string> shards;  ///< OUT/shard-I.json files of `wsan report --shard I/N`
+  std::string out;                  ///< the report's directory
+  unsigned threads = 0;             ///< for the figures the shards leave to the merge
+};
+/// Checks that the shards are of one report (same settings and N, each once, every trial of every batch
+/// once and in its shard), then writes the report as run_report would from the same trials.
+int run_report_merge(const report_merge_args& a);
 
 struct replay_args {
   std::string file, scenario;  ///< scenario: overrides the path saved in the file

@@ -573,13 +573,19 @@ int main(int argc, char** argv) {
 
   cli::report_args rpa;
   auto* report = app.add_subcommand("report", "Every experiment of Chapter 7 with every baseline: DIR/index.html, DIR/report.md, plots and data");
-  report->add_option("--out", rpa.out, "Output directory")->required();
+  report->add_option("--out", rpa.out, "Output directory (required; with --shard, where shard-I.json goes)");
   report->add_flag("--quick", rpa.quick, "Fewer points and trials (under a minute)");
   report->add_option("--trials", rpa.trials, "Trials per point (default: each figure's own; 20–40 full, 1–4 quick)");
   report->add_option("--seed", rpa.seed, "Report seed: trial t of every point uses network seed S + t")->capture_default_str();
   report->add_option("--only", rpa.only, "Run one figure: fig7.1 … fig7.9, fig7.10/fig7.11, obstacles, faults, proofs");
   report->add_flag("--resume", rpa.resume, "Skip every figure already written to DIR with the same parameters");
   report->add_option("--threads", rpa.threads, "Worker threads (default: all cores)");
+  report->add_option("--shard", rpa.shard, "I/N: only this shard's share of every figure's trials, into OUT/shard-I.json (wsan report merge makes the report)");
+  cli::report_merge_args rma;
+  auto* report_merge = report->add_subcommand("merge", "Check that report shards are complete, disjoint and made with the same settings; write the report from their trials");
+  report_merge->add_option("shards", rma.shards, "The OUT/shard-I.json files of wsan report --shard I/N, one per shard")->required();
+  report_merge->add_option("--out", rma.out, "The report's directory")->required();
+  report_merge->add_option("--threads", rma.threads, "Worker threads for the figures shards leave to the merge (fig7.1, proofs; default: all cores)");
 
   cli::replay_args ra;
   auto* replay = app.add_subcommand("replay", "Replay a counterexample saved by wsan explore and check it reaches the same state");
@@ -612,6 +618,7 @@ int main(int argc, char** argv) {
     if (*levels) return cli::run_levels(la);
     if (*explore) return cli::run_explore(ea);
     if (*replay) return cli::run_replay(ra);
+    if (*report_merge) return cli::run_report_merge(rma);
     if (*report) return cli::run_report(rpa);
     if (*hw_nav) return cli::run_hw_navigate(hna);
     if (*hw_emu) return cli::run_hw_emulate(hea);

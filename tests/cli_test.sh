@@ -257,6 +257,31 @@ check "report --resume reuses every figure" bash -c "'$wsan' report --quick --re
 check "report --only runs one figure" bash -c "'$wsan' report --quick --only fig7.8 --out ro >ro.txt 2>/dev/null && grep -qx figures=1 ro.txt && test -s ro/data/fig7_8.csv && test ! -e ro/data/fig7_2.csv"
 check "report --only refuses an unknown figure" expect_exit 2 "unknown figure" "$wsan" report --only fig9.9 --out rbad
 check "report: another seed gives other networks, the same seed the same table" bash -c "'$wsan' report --quick --only fig7.5 --seed 7 --out rs1 >/dev/null 2>&1 && '$wsan' report --quick --only fig7.5 --seed 7 --threads 1 --out rs2 >/dev/null 2>&1 && cmp rs1/data/fig7_5.csv rs2/data/fig7_5.csv && ! cmp -s rs1/data/fig7_5.csv rq/data/fig7_5.csv"
+# Report shards (docs/cluster.md): GNU parallel runs three, merge writes the report from their trials; the
+# data are those of the unsharded run, file for file; every way a set of shards can be wrong is refused.
+if command -v parallel >/dev/null; then
+  check "report --shard I/3 by GNU parallel, merged: every data file equals the unsharded report's" bash -c "parallel -j \$(nproc) '$wsan' report --quick --threads 1 --shard {}/3 --out rsh ::: 0 1 2 >/dev/null 2>&1 && '$wsan' report merge rsh/shard-0.json rsh/shard-1.json rsh/shard-2.json --out rmg >rmg.txt 2>/dev/null && grep -qx figures=13 rmg.txt && grep -qx merged_shards=3 rmg.txt && cmp <(grep ^verdict rq.txt) <(grep ^verdict rmg.txt) && for f in rq/data/*.csv; do cmp \$f rmg/data/\$(basename \$f) || exit 1; done && grep -q 'as 3 shards' rmg/report.md && test ! -e rsh/.shard-0-scratch"
+fi
+check "report --shard writes its trials, not a report" bash -c "'$wsan' report --quick --only fig7.5 --shard 1/2 --out rsh2 >rsh2.txt 2>/dev/null && grep -qx shard=1/2 rsh2.txt && test -s rsh2/shard-1.json && test ! -e rsh2/index.html && test ! -e rsh2/data"
+"$wsan" report --quick --only fig7.5 --shard 0/2 --out rsh2 >/dev/null 2>&1
+check "report merge of both halves of --only fig7.5 equals the unsharded figure" bash -c "'$wsan' report merge rsh2/shard-0.json rsh2/shard-1.json --out rmg2 >/dev/null 2>&1 && cmp rmg2/data/fig7_5_trials.csv rq/data/fig7_5_trials.csv && cmp rmg2/data/fig7_5.csv rq/data/fig7_5.csv"
+check "report merge refuses a missing shard" expect_exit 1 "1 of 2 shards missing (shard 0)" "$wsan" report merge rsh2/shard-1.json --out rbad
+check "report merge refuses one shard twice" expect_exit 1 "are both shard 1/2" "$wsan" report merge rsh2/shard-1.json rsh2/shard-1.json --out rbad
+"$wsan" report --quick --only fig7.5 --seed 9 --shard 0/2 --out rsh9 >/dev/null 2>&1
+check "report merge refuses shards made with other settings" expect_exit 1 "made with other settings" "$wsan" report merge rsh9/shard-0.json rsh2/shard-1.json --out rbad
+"$wsan" report --quick --only fig7.5 --shard 0/3 --out rsh3 >/dev/null 2>&1
+check "report merge refuses shards of another count" expect_exit 1 "is shard 0/3" "$wsan" report merge rsh2/shard-1.json rsh3/shard-0.json --out rbad
+python3 -c "
+import json; j = json.load(open('rsh2/shard-0.json')); b = next(iter(j['batches'].values())); b['trials'].pop(); json.dump(j, open('rdrop.json', 'w'))"
+check "report merge refuses a shard that lost a trial" expect_exit 1 "is missing" "$wsan" report merge rdrop.json rsh2/shard-1.json --out rbad
+python3 -c "
+import json; j = json.load(open('rsh2/shard-0.json')); b = next(iter(j['batches'].values())); b['trials'][0][0] += 1; json.dump(j, open('rmove.json', 'w'))"
+check "report merge refuses a trial in the wrong shard" expect_exit 1 "does not belong to shard 0/2" "$wsan" report merge rmove.json rsh2/shard-1.json --out rbad
+printf 'garbage' >rgarbage.json
+check "report merge refuses a file that is not a shard" expect_exit 1 "rgarbage.json: not a wsan report shard" "$wsan" report merge rgarbage.json --out rbad
+check "report --shard 2/2 is a usage error" expect_exit 2 "expected I/N with 0 <= I < N" "$wsan" report --quick --shard 2/2 --out rbad
+check "report --shard with --resume is refused" expect_exit 2 "a shard is rerun whole" "$wsan" report --quick --shard 0/2 --resume --out rbad
+check "no half-written report from a refused merge" test ! -e rbad/index.html
 check "report: SIGINT leaves only complete files, --resume continues" bash -c "'$wsan' report --trials 300 --out ri >/dev/null 2>ri.err & pid=\$!; sleep 2; kill -INT \$pid; wait \$pid; code=\$?; [[ \$code == 130 ]] || { echo exit \$code; exit 1; }; grep -q 'rerun with --resume' ri.err && ! find ri -name '*.tmp.*' | grep -q . && test ! -e ri/index.html && for j in ri/data/*.json; do python3 -c 'import json,sys,os; j=json.load(open(sys.argv[1])); sys.exit(0 if all(os.path.getsize(\"ri/\"+s) > 0 for s in j[\"svgs\"]) else 1)' \$j || exit 1; done && '$wsan' report --trials 300 --resume --only fig7.1 --out ri >rir.txt 2>/dev/null && grep -qx resumed=1 rir.txt"
 check "no stray files" bash -c "! ls | grep -q '\.tmp\.'"
 
