@@ -42,6 +42,8 @@
 #include <ctime>
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <spawn.h>
+#include <string>
 #include <unistd.h>
 
 #include "wsan/boost_graph.hpp"
@@ -348,14 +350,13 @@ double peak_memory_mib(std::size_t n) {
   return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-/// The parallel breadth-first search against one thread, alternated: {median wall ratio, least wall ratio,
-/// median CPU ratio, states}.
-struct speedup { double wall_median, wall_best, cpu_median; std::uint64_t states; };
-speedup explore_bfs_speedup(unsigned threads, int reps) {
+/// The explorer's workload for the speed-up: Algorithm 2 on the 4x4 grid, one target, absorbed, breadth
+/// first up to 400 000 states, on t threads; returns the states, sets wall and CPU seconds.
+std::uint64_t explore_bfs_run(unsigned t, double& wall, double& cpu) {
   const graph g = grid_graph(4, 4);
   const std::vector<node_id> targets{0};
   const level_assignment_program p(16, targets);
-  auto run = [&](unsigned t, double& wall, double& cpu) {
+  {
     explore_options o;
     o.search = search_order::bfs;
     o.absorb = true;
@@ -368,18 +369,53 @@ speedup explore_bfs_speedup(unsigned threads, int reps) {
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     return r.states;
-  };
-  std::vector<double> wall_ratio, cpu_ratio;
+  }
+}
+
+/// The machine's own ceiling for that workload: `copies` one-thread searches at once, each in a process
+/// of its own (this binary run with --explore-one-thread-child), wall seconds until the last ends.
+double explore_independent_copies(unsigned copies) {
+  char self[4096];
+  const ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (len <= 0) return -1;
+  self[len] = 0;
+  const auto w0 = std::chrono::steady_clock::now();
+  std::vector<pid_t> kids;
+  for (unsigned i = 0; i < copies; ++i) {
+    pid_t pid = 0;
+    char arg0[] = "wsan_bench", arg1[] = "--explore-one-thread-child";
+    char* argv[] = {arg0, arg1, nullptr};
+    if (::posix_spawn(&pid, self, nullptr, nullptr, argv, environ) != 0) return -1;
+    kids.push_back(pid);
+  }
+  bool ok = true;
+  for (pid_t k : kids) {
+    int status = 0;
+    ok = ::waitpid(k, &status, 0) == k && WIFEXITED(status) && WEXITSTATUS(status) == 0 && ok;
+  }
+  return ok ? std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() : -1;
+}
+
+/// The parallel breadth-first search against one thread, alternated with the ceiling (T independent
+/// one-thread searches at once): {median wall ratio, least wall ratio, median CPU ratio, median ceiling
+/// (T · the wall of one fresh one-thread process / the wall of T at once: the throughput T independent
+/// processes get), states}.
+struct speedup { double wall_median, wall_best, cpu_median, ceiling_median; std::uint64_t states; };
+speedup explore_bfs_speedup(unsigned threads, int reps) {
+  std::vector<double> wall_ratio, cpu_ratio, ceiling;
   std::uint64_t states = 0;
   for (int i = 0; i < reps; ++i) {
     double w1 = 0, c1 = 0, wn = 0, cn = 0;
-    states = run(1, w1, c1);
-    if (run(threads, wn, cn) != states) return {-1, -1, -1, 0};  // the same search, or no figure at all
+    states = explore_bfs_run(1, w1, c1);
+    if (explore_bfs_run(threads, wn, cn) != states) return {-1, -1, -1, -1, 0};  // the same search, or no figure at all
+    // the ceiling between fresh processes on both sides (a process's first search pays its page faults)
+    const double alone = explore_independent_copies(1), together = explore_independent_copies(threads);
     wall_ratio.push_back(w1 / wn);
     cpu_ratio.push_back(cn / c1);
+    ceiling.push_back(alone > 0 && together > 0 ? threads * alone / together : -1);
   }
   auto med = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
-  return {med(wall_ratio), *std::min_element(wall_ratio.begin(), wall_ratio.end()), med(cpu_ratio), states};
+  return {med(wall_ratio), *std::min_element(wall_ratio.begin(), wall_ratio.end()), med(cpu_ratio), med(ceiling), states};
 }
 
 }  // namespace
@@ -404,6 +440,10 @@ BENCHMARK(scenario_load)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillise
 BENCHMARK(json_parse)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--explore-one-thread-child") {  // explore_independent_copies
+    double wall = 0, cpu = 0;
+    return explore_bfs_run(1, wall, cpu) > 0 ? 0 : 1;
+  }
   const double peak = peak_memory_mib(1'000'000);  // first, while this process is still small
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
@@ -444,6 +484,8 @@ int main(int argc, char** argv) {
     const auto sp = explore_bfs_speedup(2, 5);
     std::printf("explore_bfs_speedup 2 threads / 1 = %.2f median, %.2f least of 5 alternated runs (wall); CPU ratio %.2f; %llu states (4x4 grid, absorbed)\n",
                 sp.wall_median, sp.wall_best, sp.cpu_median, static_cast<unsigned long long>(sp.states));
+    std::printf("explore_bfs_ceiling 2 independent 1-thread searches at once: throughput %.2f x one alone (median; the most 2 threads could give here)\n",
+                sp.ceiling_median);
   }
   return 0;
 }

@@ -27,6 +27,7 @@ using wsan::testing::random_program_spec;
 namespace {
 
 level_assignment_program prog(std::size_t n, const std::vector<node_id>& targets) { return level_assignment_program(n, targets); }
+using E_echo = echo::echo_wave<true>;
 
 template <class P>
 std::string path_text(const std::vector<explore_action<typename P::message>>& path) {
@@ -81,12 +82,64 @@ TEST(ExplorerParallel, GivesTheSameShortestCounterexampleAndCatchesAMergeOutOfOr
   EXPECT_EQ(summary(two), summary(one));
   explore_options broken;
   broken.testing_parallel_merge_reversed = true;
-  const auto bad = bfs(g, p, {decides_after_everyone<true>()}, 2, broken);
+  explore_result<E> bad;
+  try {
+    bad = bfs(g, p, {decides_after_everyone<true>()}, 2, broken);
+  } catch (const std::logic_error& e) {
+    // under WSAN_EXPLORE_CHECK_FINGERPRINTS=1 (a CI stage) the check meets a hit before its state's first
+    // discovery and says so: caught there already
+    EXPECT_TRUE(std::getenv("WSAN_EXPLORE_CHECK_FINGERPRINTS")) << e.what();
+    std::cout << "the reversed merge, caught by the fingerprint check: " << e.what() << "\n";
+    return;
+  }
   EXPECT_EQ(bad.verdict, explore_verdict::violated);
   EXPECT_EQ(bad.counterexample.size(), one.counterexample.size());  // still shortest (levels are kept)
   EXPECT_NE(summary(bad), summary(one)) << "the reversed merge was not told apart";
   std::cout << "buggy echo on the 3x3 grid: counterexample of " << one.counterexample.size() << " steps after " << one.states
             << " states, equal on 2 threads; the reversed merge reports another one after " << bad.states << " states\n";
+}
+
+namespace {
+/// An executor that runs a call's tasks on the calling thread, last task first, naming the workers in
+/// turn: the interleaving in which later tags reach the table first, deterministic.
+explore_executor reversed_executor(unsigned threads) {
+  return [threads](std::size_t tasks, const std::function<void(std::size_t, unsigned)>& task) {
+    for (std::size_t k = tasks; k-- > 0;) task(k, unsigned(k % threads));
+  };
+}
+}  // namespace
+
+TEST(ExplorerParallel, AnyTaskOrderGivesTheSequentialResultAndTheReCheckIsNeeded) {
+  // The executor may run a block's tasks in any order. Run last-first, a successor with a larger tag is
+  // inserted before a sibling's smaller one: phase 2 must demote it. Without phase 2 (the broken
+  // variant) both are kept, and the count shows it; with it, the result is one thread's, exactly.
+  const graph g = complete_graph(6), grid = grid_graph(3, 3);
+  for (const auto& [gr, absorb] : {std::pair{&g, true}, std::pair{&grid, true}}) {
+    const level_assignment_program p = prog(gr->num_nodes(), {0});
+    explore_options o;
+    o.absorb = absorb;
+    const auto one = bfs(*gr, p, {levels_match(*gr, {0})}, 1, o);
+    ASSERT_EQ(one.verdict, explore_verdict::holds);
+    explore_options rev = o;
+    rev.search = search_order::bfs;
+    rev.threads = 2;
+    rev.executor = reversed_executor(2);
+    const auto two = explorer<level_assignment_program>(*gr, p, rev).run({levels_match(*gr, {0})});
+    EXPECT_EQ(summary(two), summary(one)) << graph_name(*gr);
+    rev.testing_parallel_skip_recheck = true;
+    const auto bad = explorer<level_assignment_program>(*gr, p, rev).run({levels_match(*gr, {0})});
+    EXPECT_GT(bad.states, one.states) << graph_name(*gr) << ": the search without the re-check was not told apart";
+    std::cout << graph_name(*gr) << ", absorbed: " << one.states << " states on one thread and with the tasks reversed; without the re-check "
+              << bad.states << "\n";
+  }
+  // and the buggy echo's shortest counterexample, tasks reversed
+  const E_echo p(grid, 0);
+  const auto one = bfs(grid, p, {decides_after_everyone<true>()}, 1);
+  explore_options rev;
+  rev.search = search_order::bfs;
+  rev.threads = 3;
+  rev.executor = reversed_executor(3);
+  EXPECT_EQ(summary(explorer<E_echo>(grid, p, rev).run({decides_after_everyone<true>()})), summary(one));
 }
 
 TEST(ExplorerParallel, EqualsTheSequentialSearchOnRandomPrograms) {

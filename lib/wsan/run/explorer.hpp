@@ -37,6 +37,7 @@
 // simulator).
 #pragma once
 
+#include <atomic>      // std::atomic
 #include <algorithm>   // std::find, std::sort, std::stable_sort, std::reverse, std::max, std::min
 #include <array>       // std::array
 #include <bit>         // std::countr_zero
@@ -50,7 +51,10 @@
 #include <deque>       // std::deque
 #include <functional>  // std::function
 #include <iterator>    // std::back_inserter
+#include <memory>      // std::unique_ptr
+#include <mutex>       // std::mutex (the breadth-first table's stripes)
 #include <numeric>     // std::iota
+#include <unordered_map>  // std::unordered_map
 #include <optional>    // std::optional
 #include <set>         // std::set
 #include <span>        // std::span
@@ -875,7 +879,8 @@ private:
     if (mem_bytes > opt_.max_memory_mib * (std::size_t{1} << 20)) { r.bound_reason = "max_memory_mib=" + std::to_string(opt_.max_memory_mib); return true; }
     if (depth > opt_.max_depth) { r.bound_reason = "max_depth=" + std::to_string(opt_.max_depth); return true; }
     if (opt_.stop && opt_.stop->load(std::memory_order_relaxed)) { r.bound_reason = "interrupted"; return true; }
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > opt_.max_seconds) {
+    // the clock at the first call and every 256th (reading it on every transition cost 2 % of a search)
+    if ((budget_calls_++ & 255) == 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > opt_.max_seconds) {
       r.bound_reason = "max_seconds";
       return true;
     }
@@ -893,22 +898,98 @@ private:
     std::sort(r.quiescent_fingerprints.begin(), r.quiescent_fingerprints.end());
   }
 
-  /// Breadth-first search. The frontier is taken a chunk at a time: one state on one thread, 64·T states
-  /// on T threads (explore_options::threads, through the executor). A chunk's states are expanded —
-  /// actions, successors and their keys: the costly part, with the labeller or the automorphisms — on
-  /// one thread, or in parallel, each worker on its own copy of the explorer (the outboxes are per
-  /// explorer). Then the successors are merged one by one in frontier order and action order, which is
-  /// the order of a one-state-at-a-time search: the same insertions into the table, the same ids, the
-  /// same budget checks before each transition, the same property checks (on the calling thread). So
-  /// every result on T threads equals the result on one (ExplorerParallel.* compares them); only the
-  /// memory estimate adds the chunk's successors.
+  /// Breadth-first search's visited set: 128-bit keys, each with the least *discovery tag* seen so far,
+  /// in 2^k stripes (by the key's high bits) each under its own lock, so that T threads insert at once.
+  /// A tag names a transition: (id of its source + 1) · 2^24 + its action's index (0 for the initial
+  /// state). Sources get their ids in breadth-first order, so tags order the transitions exactly as a
+  /// one-state-at-a-time search takes them, and the least tag of a key is the transition by which that
+  /// search first found the state.
+  struct tag_table {
+    static constexpr std::uint64_t empty = ~std::uint64_t{0};
+    struct stripe {
+      std::mutex m;
+      std::vector<fp> keys;
+      std::vector<std::uint64_t> tags;  // empty = free slot
+      std::size_t count = 0;
+    };
+    std::unique_ptr<stripe[]> stripes;
+    unsigned bits;
+    bool locking;
+    std::atomic<std::size_t> total_bytes{0};
+    explicit tag_table(unsigned threads) : bits(threads > 1 ? 10 : 0), locking(threads > 1) {
+      stripes = std::make_unique<stripe[]>(std::size_t{1} << bits);
+      for (std::size_t i = 0; i < (std::size_t{1} << bits); ++i) grow(stripes[i], 1024 >> std::min(bits, 6u));
+    }
+    stripe& of(const fp& k) const { return stripes[bits ? std::size_t(k.second >> (64 - bits)) : 0]; }
+    static std::size_t probe(const stripe& st, const fp& k) {
+      std::size_t i = std::size_t(k.first) & (st.keys.size() - 1);
+      while (st.tags[i] != empty && !(st.keys[i] == k)) i = (i + 1) & (st.keys.size() - 1);
+      return i;
+    }
+    void grow(stripe& st, std::size_t slots) {
+      std::vector<fp> keys(slots);
+      std::vector<std::uint64_t> tags(slots, empty);
+      std::swap(keys, st.keys), std::swap(tags, st.tags);
+      for (std::size_t i = 0; i < keys.size(); ++i)
+        if (tags[i] != empty) {
+          const std::size_t j = probe(st, keys[i]);
+          st.keys[j] = keys[i], st.tags[j] = tags[i];
+        }
+      total_bytes += (slots - keys.size()) * (sizeof(fp) + sizeof(std::uint64_t));
+    }
+    /// Records the discovery `tag` of key k; returns the key's least tag afterwards (== tag: this is,
+    /// for now, the first discovery; another thread may still lower it within the block).
+    std::uint64_t insert_min(const fp& k, std::uint64_t tag) {
+      stripe& st = of(k);
+      std::unique_lock<std::mutex> lock(st.m, std::defer_lock);
+      if (locking) lock.lock();
+      if (2 * (st.count + 1) > st.keys.size()) grow(st, 2 * st.keys.size());
+      const std::size_t i = probe(st, k);
+      if (st.tags[i] == empty) {
+        st.keys[i] = k, st.tags[i] = tag, ++st.count;
+        return tag;
+      }
+      return st.tags[i] = std::min(st.tags[i], tag);
+    }
+    /// The key's least tag (empty if absent). Not concurrent with insert_min.
+    std::uint64_t least(const fp& k) const {
+      const stripe& st = of(k);
+      return st.tags[probe(st, k)];
+    }
+    std::size_t bytes() const { return total_bytes; }
+    /// As visited_table::peak_bytes: a stripe about to double holds its old and new arrays at once (on
+    /// one stripe exactly visited_table's figure; on many, a stripe's share of the table).
+    std::size_t peak_bytes(std::size_t margin = explorer_growth_margin) const {
+      if (bits == 0) return 2 * (stripes[0].count + margin) > stripes[0].keys.size() ? 3 * bytes() : bytes();
+      return bytes() + 2 * (bytes() >> bits) + 2 * margin * (sizeof(fp) + sizeof(std::uint64_t));
+    }
+  };
+  static constexpr unsigned tag_action_bits = 24;
+
+  /// Breadth-first search, on one thread or on T (explore_options::threads, through the executor), with
+  /// the same result. The frontier is taken in blocks of parents (64 states on one thread, 256·T on T),
+  /// in id order, each block in three phases:
+  ///  1. (parallel) each parent is expanded — actions, successors and their keys, the costly part — by a
+  ///     worker with its own copy of the explorer (outboxes are per explorer); every successor's tag goes
+  ///     into the table at once (insert_min), and a successor whose key already holds a smaller tag is a
+  ///     hit, dropped there (kept for the comparison when checking fingerprints);
+  ///  2. (parallel, T > 1) the successors that were first when inserted look their key up again: a
+  ///     smaller tag from another worker of the block makes them hits. A block's tags all exceed those
+  ///     of earlier blocks, so after it every key first found in the block holds its least tag for good;
+  ///  3. (sequential, cheap) the transitions in tag order: budget checks before each, and each successor
+  ///     that holds its key's least tag gets the next id, its record, its property checks and its place
+  ///     in the frontier.
+  /// Phase 3 visits exactly the states, in exactly the order, of a search that takes one transition at
+  /// a time and keeps the first discovery of each state (the least tag), so ids, parents, counterexamples,
+  /// witnesses and budget stops are those of that search (proofs/explorer.md, "Every core";
+  /// ExplorerParallel.* compares 1 and 2 threads, and catches a phase 2 left out and a phase 3 out of order).
   result run_bfs(const std::vector<property>& props) const {
     const bool parallel = opt_.threads > 1;
     if (parallel && !opt_.executor) throw std::invalid_argument("explorer: threads > 1 needs explore_options::executor (wsan::tbb_executor in wsan/run/tbb_executor.hpp)");
     const auto t0 = std::chrono::steady_clock::now();
     result r;
     checker chk(props);
-    visited_table seen;
+    tag_table seen(opt_.threads);
     struct record { std::uint64_t parent; action via; std::uint64_t depth; };
     std::vector<record> rec;  // by state id
     std::deque<std::pair<std::uint64_t, gstate>> frontier;
@@ -920,9 +1001,11 @@ private:
       return path;
     };
     auto store = make_store(r);
-    auto visit = [&](gstate&& s, const fp& key, std::uint64_t parent, const action& via, std::uint64_t depth) -> bool {
-      const auto [id, fresh] = seen.insert(key, rec.size());
-      if (!fresh) { store.hit(id, s); return true; }
+    const bool checking = opt_.check_fingerprints;
+    std::unordered_map<std::uint64_t, std::uint64_t> id_of_tag;  // checking fingerprints: the stored state of a tag
+    auto visit = [&](gstate&& s, const fp& key, std::uint64_t tag, std::uint64_t parent, const action& via, std::uint64_t depth) -> bool {
+      const std::uint64_t id = rec.size();
+      if (checking) id_of_tag.emplace(tag, id);
       store.fresh(id, s);
       rec.push_back({parent, via, depth});
       ++r.states;
@@ -944,60 +1027,120 @@ private:
     {
       gstate s0 = initial_state();
       const fp k0 = visit_key(s0);
-      if (!visit(std::move(s0), k0, ~std::uint64_t{0}, action{}, 0)) { finish(r, t0); return r; }
+      seen.insert_min(k0, 0);
+      if (!visit(std::move(s0), k0, 0, ~std::uint64_t{0}, action{}, 0)) { finish(r, t0); return r; }
     }
-    // A successor whose key the table already held before the chunk is a hit whatever the merge order,
-    // so on T threads the worker drops its state at once (freed by the thread that allocated it; the
-    // merge only counts the transition). Not when checking fingerprints, which compares every hit.
-    struct successor { action via; gstate s; fp key; bool known; };
-    const bool drop_known = parallel && !opt_.check_fingerprints;
-    auto expand_into = [&seen, drop_known](const explorer& x, const gstate& s, std::vector<successor>& out) {
-      for (const auto& a : x.expand(s)) {
-        gstate t = x.apply(s, a);
+    // A parent's successors that may be new (or, checking fingerprints, every successor), in action order.
+    struct successor { std::uint32_t index; bool first; action via; gstate s; fp key; std::uint64_t least; };
+    struct expansion { std::uint64_t actions = 0; std::vector<successor> kept; };
+    auto expand_into = [&seen, checking](const explorer& x, std::uint64_t parent, const gstate& s, expansion& out) {
+      const auto acts = x.expand(s);
+      if (acts.size() >> tag_action_bits) throw std::length_error("explorer: a state with 2^24 actions or more");
+      out.actions = acts.size();
+      for (std::size_t j = 0; j < acts.size(); ++j) {
+        gstate t = x.apply(s, acts[j]);
         const fp k = x.visit_key(t);
-        if (drop_known && seen.contains(k)) out.push_back({a, {}, k, true});
-        else out.push_back({a, std::move(t), k, false});
+        const std::uint64_t tag = ((parent + 1) << tag_action_bits) | j, least = seen.insert_min(k, tag);
+        if (least == tag || checking) out.kept.push_back({std::uint32_t(j), least == tag, acts[j], std::move(t), k, least});
       }
     };
-    std::vector<explorer> workers;
-    if (parallel) workers.assign(opt_.threads, *this);
-    const std::size_t chunk_size = parallel ? 64 * std::size_t(opt_.threads) : 1;
-    std::vector<std::pair<std::uint64_t, gstate>> chunk;
-    std::vector<std::vector<successor>> out;
-    while (!frontier.empty()) {
-      chunk.clear();
-      while (!frontier.empty() && chunk.size() < chunk_size) {
-        chunk.push_back(std::move(frontier.front()));
+    // Each worker's explorer on cache lines of its own: their outboxes and message counters are written on
+    // every transition, and sharing a line with the next worker's read-mostly fields made the two threads
+    // slower together than one alone.
+    struct alignas(64) worker_slot { explorer x; };
+    std::vector<worker_slot> workers;
+    if (parallel) workers.assign(opt_.threads, worker_slot{*this});
+    const std::size_t block_size = parallel ? 256 * std::size_t(opt_.threads) : 64;
+    struct block_t {
+      std::vector<std::pair<std::uint64_t, gstate>> parents;
+      std::vector<expansion> out;
+    };
+    auto take = [&](block_t& b) {
+      b.parents.clear();
+      while (!frontier.empty() && b.parents.size() < block_size) {
+        b.parents.push_back(std::move(frontier.front()));
         frontier.pop_front();
       }
-      out.resize(chunk.size());
-      for (auto& v : out) v.clear();
-      if (parallel) {
-        opt_.executor(chunk.size(), [&](std::size_t i, unsigned w) {
-          if (w >= workers.size()) throw std::logic_error("explorer: the executor named a worker beyond threads");
-          expand_into(workers[w], chunk[i].second, out[i]);
-        });
-      } else {
-        expand_into(*this, chunk[0].second, out[0]);
-      }
+      b.out.resize(b.parents.size());
+      for (auto& e : b.out) e.actions = 0, e.kept.clear();
+    };
+    auto on_worker = [&](unsigned w) -> const explorer& {
+      if (w >= workers.size()) throw std::logic_error("explorer: the executor named a worker beyond threads");
+      return workers[w].x;
+    };
+    auto phase1 = [&](block_t& b, std::size_t i, const explorer& x) { expand_into(x, b.parents[i].first, b.parents[i].second, b.out[i]); };
+    auto phase2 = [&](block_t& b) {
+      if (opt_.testing_parallel_skip_recheck) return;
+      opt_.executor(b.parents.size(), [&](std::size_t i, unsigned) {
+        for (auto& x : b.out[i].kept) {
+          x.least = seen.least(x.key);
+          x.first = x.least == ((b.parents[i].first + 1) << tag_action_bits | x.index);
+        }
+      });
+    };
+    // phase 3: true when the search ends here (violation or budget; r is final)
+    auto phase3 = [&](block_t& b) -> bool {
       std::size_t out_bytes = 0;
-      for (const auto& v : out)
-        for (const auto& x : v) out_bytes += state_bytes(x.s) + sizeof(successor);
-      for (std::size_t k = 0; k < chunk.size(); ++k) {
-        const std::size_t i = opt_.testing_parallel_merge_reversed ? chunk.size() - 1 - k : k;
-        frontier_bytes -= std::min(frontier_bytes, state_bytes(chunk[i].second));
-        const std::uint64_t id = chunk[i].first, depth = rec[id].depth + 1;
-        for (auto& x : out[i]) {
+      for (const auto& e : b.out)
+        for (const auto& x : e.kept) out_bytes += state_bytes(x.s) + sizeof(successor);
+      for (std::size_t k = 0; k < b.parents.size(); ++k) {
+        const std::size_t i = opt_.testing_parallel_merge_reversed ? b.parents.size() - 1 - k : k;
+        frontier_bytes -= std::min(frontier_bytes, state_bytes(b.parents[i].second));
+        const std::uint64_t id = b.parents[i].first, depth = rec[id].depth + 1;
+        auto& kept = b.out[i].kept;
+        std::size_t next = 0;
+        for (std::uint64_t j = 0; j < b.out[i].actions; ++j) {
           if (out_of_budget(r, seen.peak_bytes() + vector_peak_bytes(rec) + frontier_bytes + out_bytes + store.bytes(), depth, t0)) {
             r.verdict = explore_verdict::bound;
-            finish(r, t0);
-            return r;
+            return true;
           }
           ++r.transitions;
+          if (next == kept.size() || kept[next].index != j) continue;  // a hit, dropped in phase 1
+          successor& x = kept[next++];
           out_bytes -= std::min(out_bytes, state_bytes(x.s) + sizeof(successor));
-          if (x.known) continue;  // visit would find it in the table and do nothing else
-          if (!visit(std::move(x.s), x.key, id, x.via, depth)) { finish(r, t0); return r; }
+          if (!x.first) {  // a hit: found first by another worker of the block, or kept for the fingerprint check
+            if (checking) {
+              const auto stored = id_of_tag.find(x.least);
+              if (stored == id_of_tag.end()) throw std::logic_error("explorer: breadth-first phase 3 met a hit before the state's first discovery (out of tag order)");
+              store.hit(stored->second, x.s);
+            }
+            continue;
+          }
+          if (!visit(std::move(x.s), x.key, (id + 1) << tag_action_bits | j, id, x.via, depth)) return true;
         }
+      }
+      return false;
+    };
+    block_t cur, nxt;
+    take(cur);
+    if (parallel) {
+      opt_.executor(cur.parents.size(), [&](std::size_t i, unsigned w) { phase1(cur, i, on_worker(w)); });
+      phase2(cur);
+      // Pipelined: the sequential phase of a block runs as one task beside the expansion of the next one
+      // (taken from the frontier before that phase adds to it). Sound because the next block's tags all
+      // exceed this block's, so its insertions cannot change this block's least tags, and phase 3 does not
+      // touch the table (it reads only its size, for the memory budget).
+      for (;;) {
+        take(nxt);
+        bool stop = false;
+        opt_.executor(1 + nxt.parents.size(), [&](std::size_t k, unsigned w) {
+          if (k == 0) stop = phase3(cur);
+          else phase1(nxt, k - 1, on_worker(w));
+        });
+        if (stop) { finish(r, t0); return r; }
+        if (nxt.parents.empty()) {  // the frontier was empty before cur's phase 3: take what it added
+          take(nxt);
+          if (nxt.parents.empty()) break;
+          opt_.executor(nxt.parents.size(), [&](std::size_t i, unsigned w) { phase1(nxt, i, on_worker(w)); });
+        }
+        phase2(nxt);
+        std::swap(cur, nxt);
+      }
+    } else {
+      while (!cur.parents.empty()) {
+        for (std::size_t i = 0; i < cur.parents.size(); ++i) phase1(cur, i, *this);
+        if (phase3(cur)) { finish(r, t0); return r; }
+        take(cur);
       }
     }
     if (const property* unmet = chk.unmet_sometimes()) { r.verdict = explore_verdict::violated; r.violated = unmet->name; }
@@ -1128,6 +1271,7 @@ private:
   mutable std::vector<effect<message>> outbox_;
   mutable std::vector<effect<message>> trial_outbox_;  ///< absorb: the effects of a trial delivery
   mutable std::uint64_t messages_sent_ = 0;
+  mutable std::uint64_t budget_calls_ = 0;  ///< out_of_budget's calls, to read the clock on every 256th
 };
 
 }  // namespace wsan

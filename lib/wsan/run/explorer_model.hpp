@@ -256,9 +256,12 @@ struct explore_options {
   bool testing_merge_senders_undeclared = false;
   /// Canonical labelling that forgets node classes (the broken variant the campaign must catch).
   bool testing_labeller_without_classes = false;
-  /// threads > 1: merge each chunk's successors in reverse order of their parents (as a merge in the order
-  /// the workers finish might), the broken variant ExplorerParallel must catch. Never set it otherwise.
+  /// threads > 1: take each block's parents in reverse order in the sequential phase (as a merge in the
+  /// order the workers finish might), the broken variant ExplorerParallel must catch. Never set it otherwise.
   bool testing_parallel_merge_reversed = false;
+  /// threads > 1: trust "first when inserted" without looking the key up again after the block (so two
+  /// workers that insert one state both keep it), the broken variant ExplorerParallel must catch.
+  bool testing_parallel_skip_recheck = false;
   /// search pct: keep the nodes' priorities in id order instead of drawing them (the broken scheduler the
   /// tests must catch: it misses bugs PCT's bound promises to find). Never set it otherwise.
   bool testing_pct_fixed_priorities = false;
