@@ -14,6 +14,11 @@ shards=400
 mkdir -p "$dir"
 [[ -x $dir/wsan ]] || cp "${WSAN:-build/bin/wsan}" "$dir/wsan"
 command -v parallel >/dev/null || { echo "run_levels_n8.sh: GNU parallel is missing (apt-get install parallel)" >&2; exit 2; }
+# With autogroup scheduling (Linux's default for sessions), `nice` only ranks processes within their own
+# session: a campaign started in a session of its own (setsid) took half of each core from a build at
+# nice 0 in another. Leading its own session, the script lowers its autogroup too (the whole session is
+# the campaign then; in a terminal's session it would lower the terminal, so it does not).
+if [[ $(ps -o sid= -p $$ | tr -d ' ') == "$$" && -w /proc/self/autogroup ]]; then echo "${NICE:-19}" >/proc/self/autogroup 2>/dev/null || true; fi
 todo=()
 for i in $(seq 0 $((shards - 1))); do [[ -s $dir/shard-$i.csv ]] || todo+=("$i"); done
 echo "run_levels_n8.sh: ${#todo[@]} of $shards shards to run in $dir" >&2
