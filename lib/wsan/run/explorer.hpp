@@ -1005,6 +1005,8 @@ private:
     std::unordered_map<std::uint64_t, std::uint64_t> id_of_tag;  // checking fingerprints: the stored state of a tag
     auto visit = [&](gstate&& s, const fp& key, std::uint64_t tag, std::uint64_t parent, const action& via, std::uint64_t depth) -> bool {
       const std::uint64_t id = rec.size();
+      // tags hold id + 1 in 40 bits: 10^12 states, far beyond any memory, but never wrapped silently
+      if ((id + 1) >> (64 - tag_action_bits)) throw std::length_error("explorer: more than 2^40 states for breadth-first tags");
       if (checking) id_of_tag.emplace(tag, id);
       store.fresh(id, s);
       rec.push_back({parent, via, depth});
@@ -1032,7 +1034,7 @@ private:
     }
     // A parent's successors that may be new (or, checking fingerprints, every successor), in action order.
     struct successor { std::uint32_t index; bool first; action via; gstate s; fp key; std::uint64_t least; };
-    struct expansion { std::uint64_t actions = 0; std::vector<successor> kept; };
+    struct expansion { std::uint64_t actions = 0; std::size_t parent_bytes = 0; std::vector<successor> kept; };
     auto expand_into = [&seen, checking](const explorer& x, std::uint64_t parent, const gstate& s, expansion& out) {
       const auto acts = x.expand(s);
       if (acts.size() >> tag_action_bits) throw std::length_error("explorer: a state with 2^24 actions or more");
@@ -1062,19 +1064,27 @@ private:
         frontier.pop_front();
       }
       b.out.resize(b.parents.size());
-      for (auto& e : b.out) e.actions = 0, e.kept.clear();
+      for (auto& e : b.out) e.actions = 0, e.parent_bytes = 0, e.kept.clear();
     };
     auto on_worker = [&](unsigned w) -> const explorer& {
       if (w >= workers.size()) throw std::logic_error("explorer: the executor named a worker beyond threads");
       return workers[w].x;
     };
-    auto phase1 = [&](block_t& b, std::size_t i, const explorer& x) { expand_into(x, b.parents[i].first, b.parents[i].second, b.out[i]); };
+    // The parent is freed by the worker that expanded it, and a demoted successor by the worker that
+    // re-checked it: freeing them all later on the calling thread cost 8 % of the 2-thread time (glibc's
+    // frees into another thread's arena); phase 3 needs only the parent's size.
+    auto phase1 = [&](block_t& b, std::size_t i, const explorer& x) {
+      expand_into(x, b.parents[i].first, b.parents[i].second, b.out[i]);
+      b.out[i].parent_bytes = x.state_bytes(b.parents[i].second);
+      { const gstate done = std::move(b.parents[i].second); }
+    };
     auto phase2 = [&](block_t& b) {
       if (opt_.testing_parallel_skip_recheck) return;
       opt_.executor(b.parents.size(), [&](std::size_t i, unsigned) {
         for (auto& x : b.out[i].kept) {
           x.least = seen.least(x.key);
           x.first = x.least == ((b.parents[i].first + 1) << tag_action_bits | x.index);
+          if (!x.first && !checking) { const gstate done = std::move(x.s); }
         }
       });
     };
@@ -1085,7 +1095,7 @@ private:
         for (const auto& x : e.kept) out_bytes += state_bytes(x.s) + sizeof(successor);
       for (std::size_t k = 0; k < b.parents.size(); ++k) {
         const std::size_t i = opt_.testing_parallel_merge_reversed ? b.parents.size() - 1 - k : k;
-        frontier_bytes -= std::min(frontier_bytes, state_bytes(b.parents[i].second));
+        frontier_bytes -= std::min(frontier_bytes, b.out[i].parent_bytes);
         const std::uint64_t id = b.parents[i].first, depth = rec[id].depth + 1;
         auto& kept = b.out[i].kept;
         std::size_t next = 0;
