@@ -64,4 +64,9 @@ expect_rc 2 "$bin" explore --graph grid:3
 expect_rc 2 "$bin" explore --graph edges:3:0-7
 expect_rc 2 "$bin" explore --graph path:4 --reduction dpor   # dpor needs --search dfs
 expect_rc 2 "$bin" explore --graph path:4 --frobnicate
+# --absorb and --bags need the program's declarations, which the echo does not make: refused, with the reason
+expect_rc 2 "$bin" explore --graph path:4 --absorb
+grep -q 'declares ignored_messages_stay_ignored' err.txt || fail "--absorb refusal does not name the declaration"
+expect_rc 2 "$bin" explore --graph path:4 --bags
+grep -q 'declares handler_ignores_sender' err.txt || fail "--bags refusal does not name the declaration"
 echo "echo example: all checks passed"

@@ -13,6 +13,9 @@
 //   ./my_explore view ce.json --out ce.html                           # the counterexample in a browser
 //
 // Graphs: path:N, cycle:N, complete:N, star:N, grid:WxH, edges:N:0-1,1-2,... and graph6:STRING (nauty).
+// --absorb and --bags (proofs/explorer.md) need the program's declarations (ignored_messages_stay_ignored,
+// handler_ignores_sender); without them they are refused with exit 2, naming the declaration. A
+// counterexample file records them, and replay takes the same semantics.
 // States and messages are printed with wsan::value_text (their ADL `describe(x)` if they have one, else
 // their members). A counterexample file records each step by its index among the enabled actions of the
 // state before it, with the action's text and every node's state after it, so it replays without any
@@ -132,6 +135,7 @@ namespace detail {
 struct explore_cli_args {
   std::string graph, search = "bfs", reduction = "none", semantics = "unordered", out;
   bool symmetry = false, lossy = false, timed = false, timers_at_quiescence = false, check_fingerprints = false, trace = false;
+  bool absorb = false, bags = false;  ///< explore_options::absorb / merge_senders (need the program's declarations)
   unsigned max_drops = ~0u, crashes = 0, duplicates = 0, delta = 1;
   std::uint64_t max_states = 10'000'000, max_memory_mib = 4096;
   double max_seconds = 1e300;
@@ -155,12 +159,15 @@ inline explore_options options_of(const explore_cli_args& a) {
   o.max_memory_mib = a.max_memory_mib;
   o.max_seconds = a.max_seconds;
   o.check_fingerprints = a.check_fingerprints;
+  o.absorb = a.absorb;
+  o.merge_senders = a.bags;
   return o;
 }
 
 inline nlohmann::json options_json(const explore_cli_args& a) {
   return {{"search", a.search}, {"reduction", a.reduction}, {"semantics", a.semantics}, {"symmetry", a.symmetry}, {"lossy", a.lossy},
-          {"max_drops", a.max_drops}, {"crashes", a.crashes}, {"duplicates", a.duplicates}, {"timed", a.timed}, {"delta", a.delta}, {"timers_at_quiescence", a.timers_at_quiescence}};
+          {"max_drops", a.max_drops}, {"crashes", a.crashes}, {"duplicates", a.duplicates}, {"timed", a.timed}, {"delta", a.delta}, {"timers_at_quiescence", a.timers_at_quiescence},
+          {"absorb", a.absorb}, {"bags", a.bags}};
 }
 
 /// The semantic options back from a counterexample file (the ones that decide which actions exist).
@@ -182,6 +189,8 @@ inline explore_cli_args args_from_json(const nlohmann::json& j, const std::strin
   get("timed", a.timed);
   get("delta", a.delta);
   get("timers_at_quiescence", a.timers_at_quiescence);
+  get("absorb", a.absorb);  // a path found with absorbed copies replays only with them absorbed
+  get("bags", a.bags);
   if (a.semantics != "unordered" && a.semantics != "fifo") throw std::runtime_error(file + ": options.semantics must be unordered or fifo");
   if (a.timed && a.delta == 0) throw std::runtime_error(file + ": options.delta must be >= 1");
   return a;
@@ -245,6 +254,8 @@ int explore_main(int argc, char** argv, const explore_main_config<P>& cfg) {
   ex->add_option("--max-memory-mib", a.max_memory_mib)->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 24));
   ex->add_option("--max-seconds", a.max_seconds)->check(CLI::PositiveNumber);
   ex->add_flag("--check-fingerprints", a.check_fingerprints, "Keep full states and compare them on every fingerprint hit");
+  ex->add_flag("--absorb", a.absorb, "Absorb dead copies (the program must declare ignored_messages_stay_ignored; proofs/explorer.md)");
+  ex->add_flag("--bags", a.bags, "Per-destination bags, senders forgotten (the program must declare handler_ignores_sender)");
   ex->add_flag("--trace", a.trace, "Print every node's state after each step of the counterexample");
   ex->add_option("--out", a.out, "Write the counterexample (if any) to this JSON file");
   std::string file, page;
@@ -279,7 +290,8 @@ int explore_main(int argc, char** argv, const explore_main_config<P>& cfg) {
       const auto props = cfg.properties ? cfg.properties(g, p) : std::vector<explore_property<P>>{};
       const auto r = x.run(props);
       std::cout << "program=" << cfg.name << "\ngraph=" << a.graph << "\nnodes=" << g.num_nodes() << "\nedges=" << g.num_edges() << "\nsearch=" << a.search
-                << "\nreduction=" << a.reduction << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nautomorphisms=" << x.symmetries().size() + 1;
+                << "\nreduction=" << a.reduction << "\nsymmetry=" << (a.symmetry ? "true" : "false") << "\nabsorb=" << (a.absorb ? "true" : "false")
+                << "\nbags=" << (a.bags ? "true" : "false") << "\nautomorphisms=" << x.symmetries().size() + 1;
       for (const auto& pr : props) std::cout << "\nproperty=" << pr.name;
       std::cout << "\nstates=" << r.states << "\ntransitions=" << r.transitions << "\nquiescent_states=" << r.quiescent_states << "\nmax_depth=" << r.max_depth;
       if (a.reduction == "dpor" || a.reduction == "sleep") std::cout << "\ndistinct_states=" << r.distinct_states;  // `states` counts re-entries
