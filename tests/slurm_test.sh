@@ -39,7 +39,7 @@ rm -f shards/shard-2.csv
 check "SHARDS=4 resubmits task 2 alone; tasks whose file exists end at once" bash -c \
   "env WSAN='$wsan' OUT='$work/shards' SHARDS=4 timeout 300 sbatch --wait --quiet --array=0,2 --chdir='$work' '$recipe' levels --max-nodes 5 --absorb && grep -q 'already there' wsan-prove-*_0.out && '$wsan' prove merge shards/shard-*.csv >m2.txt && cmp <(grep ^row m.txt | sed 's/ seconds=[^ ]*//') <(grep ^row m2.txt | sed 's/ seconds=[^ ]*//')"
 if ((fails)); then
-  echo "$fails Slurm check(s) failed; the daemons' logs:"; tail -n 20 "$work"/slurm/*.log
+  echo "$fails Slurm check(s) failed; the daemons' logs:"; tail -n 20 "$(cat "$work/slurm/rundir" 2>/dev/null || echo "$work/slurm")"/*.log
   exit 1
 fi
 echo "all Slurm checks passed"
