@@ -146,7 +146,7 @@ TEST(ExplorerParallel, EqualsTheSequentialSearchOnRandomPrograms) {
   // Random programs (timers, replies, names in states) with an always and a sometimes property that read
   // node states through their hashes, so violations and witnesses fall at many depths.
   using R = random_program<false, false, true>;
-  std::size_t cases = 0, violated = 0;
+  std::size_t cases = 0, violated = 0, caught_broken = 0;
   for (const graph& g : {path_graph(3), cycle_graph(4), complete_graph(4), star_graph(5)})
     for (std::uint64_t seed = 1; seed <= 12; ++seed) {
       random_program_spec spec;
@@ -161,10 +161,20 @@ TEST(ExplorerParallel, EqualsTheSequentialSearchOnRandomPrograms) {
       o.max_states = 30'000;
       const auto one = bfs(g, p, props, 1, o), two = bfs(g, p, props, 2, o);
       EXPECT_EQ(summary(two), summary(one)) << graph_name(g) << " " << spec.describe();
+      // and in the worst task order, deterministically (later tags reach the table first)
+      explore_options rev = o;
+      rev.search = search_order::bfs;
+      rev.threads = 3;
+      rev.executor = reversed_executor(3);
+      EXPECT_EQ(summary(explorer<R>(g, p, rev).run(props)), summary(one)) << graph_name(g) << " " << spec.describe() << ", tasks reversed";
+      rev.testing_parallel_skip_recheck = true;
+      caught_broken += summary(explorer<R>(g, p, rev).run(props)) != summary(one);
       ++cases;
       violated += one.verdict == explore_verdict::violated;
     }
-  std::cout << cases << " random-program cases on 2 threads equal to 1 (" << violated << " violated)\n";
+  std::cout << cases << " random-program cases on 2 threads and with the tasks reversed equal to 1 (" << violated << " violated); the search without the re-check differs in "
+            << caught_broken << "\n";
+  EXPECT_GT(caught_broken, 0u) << "the search without the re-check was never told apart on random programs";
   EXPECT_GT(violated, 0u);
   EXPECT_LT(violated, cases);
 }
