@@ -341,6 +341,34 @@ TEST(Explorer, FingerprintIgnoresTheStorageOrderOfTheMultiset) {
   EXPECT_EQ(x.fingerprint(s), x.fingerprint(s3));
 }
 
+TEST(Explorer, FingerprintsAreStableAcrossVersions) {
+  // Counterexample files record the final state's fingerprint and replay compares it, so its value is a
+  // file format: these are the values of the first implementation (before it was fused for speed).
+  const graph g = grid_graph(3, 3);
+  const std::vector<node_id> t{0};
+  const std::pair<std::uint64_t, std::uint64_t> want[] = {{0x2a47ebe5f2e55722ull, 0x69149921f8c60092ull},
+                                                          {0x2a47ebe5f2e55722ull, 0x69149921f8c60092ull},
+                                                          {0x2b1057a8bf0f77a6ull, 0x520f59c1d625aaecull}};
+  int i = 0;
+  for (int bags = 0; bags < 2; ++bags)
+    for (int fifo = 0; fifo < 2; ++fifo) {
+      if (bags && fifo) continue;
+      explore_options o;
+      o.merge_senders = bags;
+      o.semantics = fifo ? network_semantics::fifo : network_semantics::unordered;
+      const x_t x(g, level_assignment_program(9, t), o);
+      auto s = x.initial_state();
+      for (int k = 0; k < 6; ++k) {
+        const auto a = x.actions(s);
+        if (a.empty()) break;
+        s = x.apply(s, a[a.size() / 2]);
+      }
+      ASSERT_EQ(s.msgs.size(), 8u);
+      EXPECT_EQ(x.fingerprint(s), want[i]) << "bags=" << bags << " fifo=" << fifo;
+      ++i;
+    }
+}
+
 TEST(Explorer, SynchronousScheduleReachesTheRoundDriversState) {
   // The explorer's transition function against the ordinary driver: delivering every message of round k
   // (in any order) before those of round k+1 must end in the round driver's final states and counts.

@@ -465,20 +465,40 @@ TEST(ExplorerSymmetrySlow, EveryTrueOrbitOfTheEchoWaveOnK5IsCovered) {
 TEST(ExplorerSymmetry, ShortcutKeyOfProgramsWithoutNodeNamesEqualsTheRenamedFingerprint) {
   // For a program that declares values_hold_no_node_ids the explorer permutes cached hashes instead of
   // renaming whole states; on every state of K5 and of the 3x3 grid the two keys agree.
+  // With merge_senders too (each node's bag of copies is folded into its lanes there). The key must also
+  // split the states exactly as the orbits do: a bijection with the least plain fingerprint over the
+  // renamed states (an independent orbit invariant). A key that forgets the bags merges orbits.
   using P = level_assignment_program;
-  for (const graph& g : {complete_graph(5), grid_graph(3, 3)}) {
-    const std::vector<node_id> t{0};
-    const explorer<P> x(g, P(g.num_nodes(), t), {.symmetry = true});
-    ASSERT_FALSE(x.symmetries().empty());
-    std::size_t checked = 0;
-    for (const auto& s : all_states(x, 20'000)) {
-      auto slow = x.fingerprint(s);
-      for (const auto& perm : x.symmetries()) slow = std::min(slow, x.fingerprint(x.permuted(s, perm)));
-      ASSERT_EQ(x.visit_key(s), slow);
-      ++checked;
-    }
-    EXPECT_GT(checked, 100u);
-  }
+  using key = std::pair<std::uint64_t, std::uint64_t>;
+  for (const graph& g : {complete_graph(5), grid_graph(3, 3)})
+    for (bool bags : {false, true})
+      for (bool broken : {false, true}) {
+        if (broken && !bags) continue;
+        SCOPED_TRACE(std::string(bags ? "bags" : "links") + (broken ? ", key without bags" : ""));
+        const std::vector<node_id> t{0};
+        explore_options o{.symmetry = true};
+        o.merge_senders = bags;
+        o.testing_key_without_bags = broken;
+        const explorer<P> x(g, P(g.num_nodes(), t), o);
+        ASSERT_FALSE(x.symmetries().empty());
+        std::size_t checked = 0;
+        std::map<key, key> orbit_of_key, key_of_orbit;
+        bool bijection = true;
+        for (const auto& s : all_states(x, 20'000)) {
+          auto slow = x.symmetric_fingerprint(s), orbit = x.fingerprint(s);
+          for (const auto& perm : x.symmetries()) {
+            slow = std::min(slow, x.symmetric_fingerprint(x.permuted(s, perm)));
+            orbit = std::min(orbit, x.fingerprint(x.permuted(s, perm)));
+          }
+          const key k = x.visit_key(s);
+          ASSERT_EQ(k, slow);
+          bijection &= orbit_of_key.emplace(k, orbit).first->second == orbit;
+          bijection &= key_of_orbit.emplace(orbit, k).first->second == k;
+          ++checked;
+        }
+        EXPECT_GT(checked, 100u);
+        EXPECT_EQ(bijection, !broken) << orbit_of_key.size() << " keys, " << key_of_orbit.size() << " orbits";
+      }
 }
 
 TEST(ExplorerSymmetry, TheBuggyEchoIsCaughtWithAndWithoutSymmetry) {

@@ -396,7 +396,20 @@ public:
 
   /// 128-bit fingerprint: independent of the storage order of the multiset (unordered) and of the
   /// interleaving of different links (fifo), dependent on per-link order (fifo).
-  std::pair<std::uint64_t, std::uint64_t> fingerprint(const gstate& s) const { return fingerprint_under(s, hashes_of(s), nullptr); }
+  /// (fingerprint_under(s, hashes_of(s), nullptr), fused: no arrays of component hashes; the same value,
+  /// which ExplorerSymmetry.ShortcutKey... checks.)
+  std::pair<std::uint64_t, std::uint64_t> fingerprint(const gstate& s) const {
+    std::uint64_t a = 0, b = 0;
+    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
+      a += hash_mix(hash_mix(tag, x), y);
+      b += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
+    };
+    for (node_id v = 0; v < s.nodes.size(); ++v) add(1, v, node_hash(s, v));
+    for (std::size_t i = 0; i < s.msgs.size(); ++i)
+      add(2, (opt_.merge_senders ? std::uint64_t(0xffffffffu) << 32 : std::uint64_t(s.msgs[i].from) << 32) | s.msgs[i].to, msg_hash(s, i));
+    add_fixed_terms(s, nullptr, add);
+    return {a, b};
+  }
 
   /// The key under which a state is stored: its fingerprint, or with symmetry reduction the least
   /// fingerprint over the automorphisms (the same for every state of an orbit).
@@ -410,15 +423,23 @@ public:
     if (labels_states_) return canonical_key(s).first;
     if (aut_.empty()) return fingerprint(s);
     if (declares_no_node_ids<P> || opt_.testing_symmetry_without_renaming) {
-      const auto h = hashes_of(s);
-      auto best = fingerprint_under(s, h, nullptr);
-      for (const auto& p : aut_) best = std::min(best, fingerprint_under(s, h, p.data()));
+      const auto l = lanes_of(s, hashes_of(s));
+      auto best = key_under(s, l, nullptr);
+      for (const auto& p : aut_) best = std::min(best, key_under(s, l, p.data()));
       return best;
     }
-    auto best = fingerprint(s);
-    for (const auto& p : aut_) best = std::min(best, fingerprint(permuted(s, p)));
+    auto best = symmetric_fingerprint(s);
+    for (const auto& p : aut_) best = std::min(best, symmetric_fingerprint(permuted(s, p)));
     return best;
   }
+
+  /// The fingerprint that symmetry reduction by enumerated automorphisms minimises: a function of the
+  /// state like `fingerprint`, but with everything attached to one node (its state, the bag of copies to
+  /// it under merge_senders, its timers and actuators) folded into that node's two lanes first, so each
+  /// renaming costs two hash rounds per node instead of four per node and per copy (the DFS of the
+  /// 8-node case G]y~~{, 4 automorphisms, took 1.5x less CPU time). `fingerprint` itself is unchanged:
+  /// counterexample files record it (Explorer.FingerprintsAreStableAcrossVersions).
+  std::pair<std::uint64_t, std::uint64_t> symmetric_fingerprint(const gstate& s) const { return key_under(s, lanes_of(s, hashes_of(s)), nullptr); }
 
   /// The state s with every node v renamed perm[v]: node states and messages through the program's
   /// renaming (identity for programs that declare values_hold_no_node_ids), link ends, timer owners (and
@@ -613,20 +634,31 @@ private:
   struct component_hashes {
     std::vector<std::uint64_t> node, msg;
   };
+  std::uint64_t node_hash(const gstate& s, node_id v) const { return hash_mix(hash_value(s.nodes[v]), s.alive[v]); }
+  std::uint64_t msg_hash(const gstate& s, std::size_t i) const {
+    const auto& m = s.msgs[i];
+    std::uint64_t pos = 0;  // fifo: the copy's place on its link
+    if (opt_.semantics == network_semantics::fifo)
+      for (std::size_t j = 0; j < i; ++j) pos += (s.msgs[j].from == m.from && s.msgs[j].to == m.to);
+    return hash_mix(hash_mix(hash_value(m.msg), pos), m.age);
+  }
   component_hashes hashes_of(const gstate& s) const {
     component_hashes h;
     h.node.reserve(s.nodes.size());
-    for (node_id v = 0; v < s.nodes.size(); ++v) h.node.push_back(hash_mix(hash_value(s.nodes[v]), s.alive[v]));
-    const bool fifo = opt_.semantics == network_semantics::fifo;
+    for (node_id v = 0; v < s.nodes.size(); ++v) h.node.push_back(node_hash(s, v));
     h.msg.reserve(s.msgs.size());
-    for (std::size_t i = 0; i < s.msgs.size(); ++i) {
-      const auto& m = s.msgs[i];
-      std::uint64_t pos = 0;
-      if (fifo)
-        for (std::size_t j = 0; j < i; ++j) pos += (s.msgs[j].from == m.from && s.msgs[j].to == m.to);
-      h.msg.push_back(hash_mix(hash_mix(hash_value(m.msg), pos), m.age));
-    }
+    for (std::size_t i = 0; i < s.msgs.size(); ++i) h.msg.push_back(msg_hash(s, i));
     return h;
+  }
+  /// The terms of fingerprint_under that are neither a node's state nor a copy.
+  template <class Add>
+  void add_fixed_terms(const gstate& s, const node_id* perm, Add& add) const {
+    auto name = [perm](node_id v) { return perm ? perm[v] : v; };
+    for (const auto& tm : s.timers) add(3, (std::uint64_t(name(tm.node)) << 32) | tm.timer, tm.remaining);
+    for (const auto& [v, f] : s.actuators) add(4, name(v), f);
+    add(5, s.crashes, s.duplicates);
+    if (opt_.lossy && opt_.max_drops != ~0u) add(6, s.drops, 0);  // only a bounded count tells states apart
+    if (s.cursor != 0) add(7, name(s.cursor), 0);
   }
   fp fingerprint_under(const gstate& s, const component_hashes& h, const node_id* perm) const {
     std::uint64_t a = 0, b = 0;
@@ -638,10 +670,47 @@ private:
     for (node_id v = 0; v < s.nodes.size(); ++v) add(1, name(v), h.node[v]);
     for (std::size_t i = 0; i < s.msgs.size(); ++i)  // merge_senders: one bag per destination, senders forgotten
       add(2, (opt_.merge_senders ? std::uint64_t(0xffffffffu) << 32 : std::uint64_t(name(s.msgs[i].from)) << 32) | name(s.msgs[i].to), h.msg[i]);
-    for (const auto& tm : s.timers) add(3, (std::uint64_t(name(tm.node)) << 32) | tm.timer, tm.remaining);
-    for (const auto& [v, f] : s.actuators) add(4, name(v), f);
+    add_fixed_terms(s, perm, add);
+    return {a, b};
+  }
+
+  /// Per-node lanes of symmetric_fingerprint: a multiset hash (a sum of mixed terms, two independent
+  /// lanes) of what is attached to the node and renames with it. Copies are attached to their receiver
+  /// only under merge_senders (otherwise the sender's name is part of the copy: key_under adds them).
+  struct node_lanes {
+    std::vector<std::uint64_t> a, b, msg;  // msg: the copies' hashes, kept without merge_senders
+  };
+  node_lanes lanes_of(const gstate& s, component_hashes h) const {
+    const std::size_t n = s.nodes.size();
+    node_lanes l;
+    l.a.resize(n), l.b.resize(n);
+    auto add = [&](node_id v, std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
+      l.a[v] += hash_mix(hash_mix(tag, x), y);
+      l.b[v] += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
+    };
+    for (node_id v = 0; v < n; ++v) add(v, 1, 0, h.node[v]);
+    if (opt_.merge_senders && !opt_.testing_key_without_bags)
+      for (std::size_t i = 0; i < s.msgs.size(); ++i) add(s.msgs[i].to, 2, 0, h.msg[i]);
+    for (const auto& tm : s.timers) add(tm.node, 3, tm.timer, tm.remaining);
+    for (const auto& [v, f] : s.actuators) add(v, 4, 0, f);
+    if (!opt_.merge_senders) l.msg = std::move(h.msg);
+    return l;
+  }
+  fp key_under(const gstate& s, const node_lanes& l, const node_id* perm) const {
+    std::uint64_t a = 0, b = 0;
+    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
+      a += hash_mix(hash_mix(tag, x), y);
+      b += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
+    };
+    auto name = [perm](node_id v) { return perm ? perm[v] : v; };
+    for (node_id v = 0; v < s.nodes.size(); ++v) {  // l.a[v], l.b[v] are mixed already: one round each
+      a += hash_mix(l.a[v], 0x6e0de00000000ull + name(v));
+      b += hash_mix(l.b[v] ^ 0x27d4eb2fu, (std::uint64_t(name(v)) << 32) ^ 0x3a7e5ull);
+    }
+    if (!opt_.merge_senders)
+      for (std::size_t i = 0; i < s.msgs.size(); ++i) add(2, (std::uint64_t(name(s.msgs[i].from)) << 32) | name(s.msgs[i].to), l.msg[i]);
     add(5, s.crashes, s.duplicates);
-    if (opt_.lossy && opt_.max_drops != ~0u) add(6, s.drops, 0);  // only a bounded count tells states apart
+    if (opt_.lossy && opt_.max_drops != ~0u) add(6, s.drops, 0);
     if (s.cursor != 0) add(7, name(s.cursor), 0);
     return {a, b};
   }
@@ -785,52 +854,62 @@ private:
   static void canonicalise(gstate& s) {
     std::sort(s.timers.begin(), s.timers.end());
     std::sort(s.actuators.begin(), s.actuators.end());
-    std::stable_sort(s.msgs.begin(), s.msgs.end(), [](const auto& x, const auto& y) {
-      return x.to != y.to ? x.to < y.to : x.from < y.from;
-    });
+    auto before = [](const auto& x, const auto& y) { return x.to != y.to ? x.to < y.to : x.from < y.from; };
+    // Stable either way (the order among copies on one link is kept); insertion sort on the short and
+    // almost sorted arrays a transition leaves (std::stable_sort's buffer was 9 % of a DFS), identical result.
+    if (s.msgs.size() > 48) return std::stable_sort(s.msgs.begin(), s.msgs.end(), before);
+    for (std::size_t i = 1; i < s.msgs.size(); ++i) {
+      if (!before(s.msgs[i], s.msgs[i - 1])) continue;
+      auto m = std::move(s.msgs[i]);
+      std::size_t j = i;
+      for (; j > 0 && before(m, s.msgs[j - 1]); --j) s.msgs[j] = std::move(s.msgs[j - 1]);
+      s.msgs[j] = std::move(m);
+    }
   }
 
-  /// Open-addressing set of fingerprints with a parent record per state (for counterexamples).
+  /// Open-addressing set of fingerprints with a parent record per state (for counterexamples). Key and
+  /// id side by side in one slot, so a probe misses the cache once, not once in each of two arrays.
   struct visited_table {
-    std::vector<fp> keys;
-    std::vector<std::uint64_t> ids;  // ~0 = empty
+    struct slot {
+      fp key;
+      std::uint64_t id = ~std::uint64_t{0};  // ~0 = empty
+    };
+    std::vector<slot> slots;
     std::size_t count = 0;
-    visited_table() : keys(1024), ids(1024, ~std::uint64_t{0}) {}
+    visited_table() : slots(1024) {}
     /// Inserts; returns {id, inserted}.
     std::pair<std::uint64_t, bool> insert(const fp& k, std::uint64_t id) {
-      if (2 * (count + 1) > keys.size()) grow();
-      std::size_t i = std::size_t(k.first) & (keys.size() - 1);
-      while (ids[i] != ~std::uint64_t{0}) {
-        if (keys[i] == k) return {ids[i], false};
-        i = (i + 1) & (keys.size() - 1);
+      if (2 * (count + 1) > slots.size()) grow();
+      std::size_t i = std::size_t(k.first) & (slots.size() - 1);
+      while (slots[i].id != ~std::uint64_t{0}) {
+        if (slots[i].key == k) return {slots[i].id, false};
+        i = (i + 1) & (slots.size() - 1);
       }
-      keys[i] = k;
-      ids[i] = id;
+      slots[i] = {k, id};
       ++count;
       return {id, true};
     }
     /// Read-only lookup (safe from several threads while nobody inserts).
     bool contains(const fp& k) const {
-      std::size_t i = std::size_t(k.first) & (keys.size() - 1);
-      while (ids[i] != ~std::uint64_t{0}) {
-        if (keys[i] == k) return true;
-        i = (i + 1) & (keys.size() - 1);
+      std::size_t i = std::size_t(k.first) & (slots.size() - 1);
+      while (slots[i].id != ~std::uint64_t{0}) {
+        if (slots[i].key == k) return true;
+        i = (i + 1) & (slots.size() - 1);
       }
       return false;
     }
     void grow() {
       visited_table bigger;
-      bigger.keys.assign(keys.size() * 2, {});
-      bigger.ids.assign(keys.size() * 2, ~std::uint64_t{0});
-      for (std::size_t i = 0; i < keys.size(); ++i)
-        if (ids[i] != ~std::uint64_t{0}) bigger.insert(keys[i], ids[i]);
+      bigger.slots.assign(slots.size() * 2, {});
+      for (const auto& e : slots)
+        if (e.id != ~std::uint64_t{0}) bigger.insert(e.key, e.id);
       *this = std::move(bigger);
     }
-    std::size_t bytes() const { return keys.size() * (sizeof(fp) + sizeof(std::uint64_t)); }
+    std::size_t bytes() const { return slots.size() * sizeof(slot); }
     /// What the table may hold before the next budget check: when fewer than `margin` insertions are left
     /// before it doubles, the old and the new arrays at once (3 × bytes()). Counting only bytes() let the
     /// grow itself overshoot --max-memory-mib by 1.6× (issue #20, item 8).
-    std::size_t peak_bytes(std::size_t margin = explorer_growth_margin) const { return 2 * (count + margin) > keys.size() ? 3 * bytes() : bytes(); }
+    std::size_t peak_bytes(std::size_t margin = explorer_growth_margin) const { return 2 * (count + margin) > slots.size() ? 3 * bytes() : bytes(); }
   };
 
   struct checker {
@@ -906,10 +985,13 @@ private:
   /// search first found the state.
   struct tag_table {
     static constexpr std::uint64_t empty = ~std::uint64_t{0};
+    struct slot {
+      fp key;
+      std::uint64_t tag = empty;  // empty = free slot
+    };
     struct stripe {
       std::mutex m;
-      std::vector<fp> keys;
-      std::vector<std::uint64_t> tags;  // empty = free slot
+      std::vector<slot> slots;  // key and tag side by side: one cache line a probe (as visited_table)
       std::size_t count = 0;
     };
     std::unique_ptr<stripe[]> stripes;
@@ -922,20 +1004,16 @@ private:
     }
     stripe& of(const fp& k) const { return stripes[bits ? std::size_t(k.second >> (64 - bits)) : 0]; }
     static std::size_t probe(const stripe& st, const fp& k) {
-      std::size_t i = std::size_t(k.first) & (st.keys.size() - 1);
-      while (st.tags[i] != empty && !(st.keys[i] == k)) i = (i + 1) & (st.keys.size() - 1);
+      std::size_t i = std::size_t(k.first) & (st.slots.size() - 1);
+      while (st.slots[i].tag != empty && !(st.slots[i].key == k)) i = (i + 1) & (st.slots.size() - 1);
       return i;
     }
-    void grow(stripe& st, std::size_t slots) {
-      std::vector<fp> keys(slots);
-      std::vector<std::uint64_t> tags(slots, empty);
-      std::swap(keys, st.keys), std::swap(tags, st.tags);
-      for (std::size_t i = 0; i < keys.size(); ++i)
-        if (tags[i] != empty) {
-          const std::size_t j = probe(st, keys[i]);
-          st.keys[j] = keys[i], st.tags[j] = tags[i];
-        }
-      total_bytes += (slots - keys.size()) * (sizeof(fp) + sizeof(std::uint64_t));
+    void grow(stripe& st, std::size_t n) {
+      std::vector<slot> old(n);
+      std::swap(old, st.slots);
+      for (const auto& e : old)
+        if (e.tag != empty) st.slots[probe(st, e.key)] = e;
+      total_bytes += (n - old.size()) * sizeof(slot);
     }
     /// Records the discovery `tag` of key k; returns the key's least tag afterwards (== tag: this is,
     /// for now, the first discovery; another thread may still lower it within the block).
@@ -943,25 +1021,25 @@ private:
       stripe& st = of(k);
       std::unique_lock<std::mutex> lock(st.m, std::defer_lock);
       if (locking) lock.lock();
-      if (2 * (st.count + 1) > st.keys.size()) grow(st, 2 * st.keys.size());
-      const std::size_t i = probe(st, k);
-      if (st.tags[i] == empty) {
-        st.keys[i] = k, st.tags[i] = tag, ++st.count;
+      if (2 * (st.count + 1) > st.slots.size()) grow(st, 2 * st.slots.size());
+      slot& e = st.slots[probe(st, k)];
+      if (e.tag == empty) {
+        e = {k, tag}, ++st.count;
         return tag;
       }
-      return st.tags[i] = std::min(st.tags[i], tag);
+      return e.tag = std::min(e.tag, tag);
     }
     /// The key's least tag (empty if absent). Not concurrent with insert_min.
     std::uint64_t least(const fp& k) const {
       const stripe& st = of(k);
-      return st.tags[probe(st, k)];
+      return st.slots[probe(st, k)].tag;
     }
     std::size_t bytes() const { return total_bytes; }
     /// As visited_table::peak_bytes: a stripe about to double holds its old and new arrays at once (on
     /// one stripe exactly visited_table's figure; on many, a stripe's share of the table).
     std::size_t peak_bytes(std::size_t margin = explorer_growth_margin) const {
-      if (bits == 0) return 2 * (stripes[0].count + margin) > stripes[0].keys.size() ? 3 * bytes() : bytes();
-      return bytes() + 2 * (bytes() >> bits) + 2 * margin * (sizeof(fp) + sizeof(std::uint64_t));
+      if (bits == 0) return 2 * (stripes[0].count + margin) > stripes[0].slots.size() ? 3 * bytes() : bytes();
+      return bytes() + 2 * (bytes() >> bits) + 2 * margin * sizeof(slot);
     }
   };
   static constexpr unsigned tag_action_bits = 24;

@@ -203,6 +203,9 @@ struct explore_options {
   /// Symmetry: hash node states and messages unrenamed even when the program renames node ids (the
   /// defect found by an outside audit), only for the tests that show the campaign catches it.
   bool testing_symmetry_without_renaming = false;
+  /// Symmetry by enumerated automorphisms with merge_senders: leave each node's bag of copies out of its
+  /// lanes (explorer::symmetric_fingerprint), only for the test that shows the orbit check catches it.
+  bool testing_key_without_bags = false;
   /// Keep every visited state in full and compare it with `==` on every fingerprint hit (with symmetry:
   /// up to the automorphisms); two different states with one fingerprint throw std::logic_error naming
   /// the component whose hash_value failed to tell them apart. Costs the memory of every state. Also
