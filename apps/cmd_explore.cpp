@@ -72,7 +72,7 @@ explore_options to_options(const explore_args& a) {
   o.merge_senders = a.bags;
   if (a.symmetry) o.labeller = nauty_labeller();  // canonical labelling: no node cap
   if (a.threads > 1) {
-    if (o.search != search_order::bfs) throw usage_error("--threads is the breadth-first search: add --search bfs (the depth-first search, for termination and exact counts, runs on one thread)");
+    if (o.search != search_order::bfs && o.search != search_order::dfs) throw usage_error("--threads needs --search bfs or dfs (exhaustive searches; random and pct runs are independent: shard them)");
     if (o.reduction != explore_reduction::none && o.reduction != explore_reduction::noop) throw usage_error("--threads needs --reduction none or noop");
     o.threads = a.threads;
     o.executor = tbb_executor(a.threads);

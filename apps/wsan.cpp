@@ -406,7 +406,7 @@ int main(int argc, char** argv) {
   explore->add_flag("--symmetry", ea.symmetry, "Symmetry reduction: states equal up to a graph automorphism that keeps targets are one (canonical labelling by nauty, no node cap)");
   explore->add_flag("--absorb", ea.absorb, "Absorb dead copies: a copy its receiver would ignore is removed when it is sent or when its receiver starts to ignore it (untimed; no --lossy or --duplicates; combines with --symmetry, --bags and --reduction none|noop; not with dpor)");
   explore->add_flag("--bags", ea.bags, "Per-destination bags: the copies in flight to a node are one multiset, senders forgotten (Algorithm 2's handler ignores the sender; unordered; not with dpor or sleep)");
-  explore->add_option("--threads", ea.threads, "Breadth-first search on this many threads (oneTBB): the same states, verdict and shortest counterexample as one thread (--search bfs; reduction none or noop)")->check(CLI::Range(1u, 1024u));
+  explore->add_option("--threads", ea.threads, "Search on this many threads (oneTBB; reduction none or noop): bfs gives the same states, verdict and shortest counterexample as one thread; dfs stores the state graph in a parallel breadth-first search, then gives one thread's termination verdict and exact message counts (more memory: 12 bytes a transition)")->check(CLI::Range(1u, 1024u));
   explore->add_flag("--timed", ea.timed, "Discrete time: copies delivered 1..delta ticks after their send, timers at their tick");
   explore->add_option("--delta", ea.delta, "Timed mode: the largest delivery delay in ticks")->capture_default_str();
   explore->add_option("--crashes", ea.crashes, "At most this many node crashes per run")->capture_default_str();

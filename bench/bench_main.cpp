@@ -47,6 +47,7 @@
 #include <unistd.h>
 
 #include "wsan/boost_graph.hpp"
+#include "wsan/graph6.hpp"
 #include "wsan/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/tbb_executor.hpp"
@@ -418,6 +419,27 @@ speedup explore_bfs_speedup(unsigned threads, int reps) {
   return {med(wall_ratio), *std::min_element(wall_ratio.begin(), wall_ratio.end()), med(cpu_ratio), med(ceiling), states};
 }
 
+/// The depth-first search (termination, exact message counts) on t threads — one: run_dfs; more: the
+/// parallel breadth-first search storing the graph, then the depth-first search over it — on the 8-node
+/// case GCrvvw with target 5 (Algorithm 2, absorbed, bags: 386 057 states, 3.6·10⁶ transitions).
+/// Returns the largest broadcast count (the same on every thread count, or no figure), sets the seconds.
+std::uint64_t explore_dfs_run(unsigned t, double& wall, double& cpu) {
+  const graph g = parse_graph6("GCrvvw");
+  const std::vector<node_id> targets{5};
+  const level_assignment_program p(8, targets);
+  explore_options o;
+  o.search = search_order::dfs;
+  o.absorb = o.merge_senders = true;
+  if (t > 1) o.threads = t, o.executor = tbb_executor(t);
+  const explorer<level_assignment_program> x(g, p, o);
+  const auto c0 = std::clock();
+  const auto w0 = std::chrono::steady_clock::now();
+  const auto r = x.run({});
+  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  return r.verdict == explore_verdict::holds ? r.max_messages.value_or(0) * 1'000'000'000ull + r.states : 0;
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(holes_bench, betti, false)->Name("holes_betti")->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
@@ -486,6 +508,20 @@ int main(int argc, char** argv) {
                 sp.wall_median, sp.wall_best, sp.cpu_median, static_cast<unsigned long long>(sp.states));
     std::printf("explore_bfs_ceiling 2 independent 1-thread searches at once: throughput %.2f x one alone (median; the most 2 threads could give here)\n",
                 sp.ceiling_median);
+    std::vector<double> wall_ratio, cpu_ratio;
+    bool same = true;
+    for (int i = 0; i < 3; ++i) {
+      double w1 = 0, c1 = 0, w2 = 0, c2 = 0;
+      const auto a = explore_dfs_run(1, w1, c1), b = explore_dfs_run(2, w2, c2);
+      same = same && a != 0 && a == b;
+      wall_ratio.push_back(w1 / w2), cpu_ratio.push_back(c2 / c1);
+    }
+    std::sort(wall_ratio.begin(), wall_ratio.end()), std::sort(cpu_ratio.begin(), cpu_ratio.end());
+    if (same)
+      std::printf("explore_dfs_speedup 2 threads / 1 = %.2f median, %.2f least of 3 alternated runs (wall); CPU ratio %.2f; the same states and exact counts "
+                  "(8-node GCrvvw, absorbed, bags; 2 threads store the graph)\n", wall_ratio[1], wall_ratio[0], cpu_ratio[1]);
+    else
+      std::printf("explore_dfs_speedup: the searches on 1 and 2 threads disagreed (no figure)\n");
   }
   return 0;
 }

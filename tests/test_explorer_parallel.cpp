@@ -199,13 +199,110 @@ TEST(ExplorerParallel, StopsAtTheSameStateBudgetAndWithSymmetry) {
   }
 }
 
+// ---- The depth-first search on T threads: the parallel breadth-first search stores the graph ------------
+
+namespace {
+/// Everything a depth-first run reports (the counts, the depth, termination and its counterexample).
+/// For a run that never ends, what both report alike: the cycle and its counterexample (the sequential
+/// search stops there, the stored graph was built whole first, so their state counts differ).
+template <class P>
+std::string dfs_summary(const explore_result<P>& r) {
+  const bool cycle = r.violated == "termination";
+  std::string t = std::string(to_string(r.verdict)) + " depth=" + std::to_string(r.max_depth) + " violated=" + r.violated +
+                  " terminates=" + std::to_string(r.termination_checked) + " most=" + (r.max_messages ? std::to_string(*r.max_messages) : "-") +
+                  " fewest=" + (r.min_messages ? std::to_string(*r.min_messages) : "-") + " cex=" + path_text<P>(r.counterexample);
+  if (cycle) return t;
+  t += " states=" + std::to_string(r.states) + " transitions=" + std::to_string(r.transitions) + " quiescent=" + std::to_string(r.quiescent_states);
+  for (const auto& fp : r.quiescent_fingerprints) t += " q" + std::to_string(fp);
+  return t;
+}
+template <class P>
+explore_result<P> dfs_on(const graph& g, const P& p, const std::vector<explore_property<P>>& props, unsigned threads, explore_options o = {},
+                         bool reversed = false) {
+  o.search = search_order::dfs;
+  o.threads = threads;
+  if (threads > 1) o.executor = reversed ? reversed_executor(threads) : tbb_executor(threads);
+  return explorer<P>(g, p, o).run(props);
+}
+}  // namespace
+
+TEST(ExplorerParallelDfs, EqualsTheSequentialDepthFirstSearchOnAlgorithmTwo) {
+  // The same states, transitions, depth, quiescent states and exact largest and smallest broadcast
+  // counts as run_dfs, on 2 threads and in the worst task order; dropping the hits from the stored graph
+  // (the broken variant) loses folds and is told apart.
+  const graph k4 = complete_graph(4), c6 = cycle_graph(6), grid = grid_graph(3, 3), k5 = complete_graph(5);
+  std::size_t caught = 0, rows = 0;
+  for (const auto& [g, absorb, bags] : {std::tuple{&k4, false, false}, std::tuple{&c6, false, false}, std::tuple{&grid, true, false},
+                                        std::tuple{&k5, true, true}}) {
+    const level_assignment_program p = prog(g->num_nodes(), {0});
+    explore_options o;
+    o.absorb = absorb;
+    o.merge_senders = bags;
+    o.symmetry = bags;
+    const auto one = dfs_on(*g, p, {levels_match(*g, {0})}, 1, o);
+    ASSERT_EQ(one.verdict, explore_verdict::holds);
+    ASSERT_TRUE(one.max_messages.has_value());
+    EXPECT_EQ(dfs_summary(dfs_on(*g, p, {levels_match(*g, {0})}, 2, o)), dfs_summary(one)) << graph_name(*g);
+    EXPECT_EQ(dfs_summary(dfs_on(*g, p, {levels_match(*g, {0})}, 3, o, true)), dfs_summary(one)) << graph_name(*g) << ", tasks reversed";
+    o.testing_parallel_dfs_drop_hits = true;
+    caught += dfs_summary(dfs_on(*g, p, {levels_match(*g, {0})}, 2, o)) != dfs_summary(one);
+    ++rows;
+    std::cout << graph_name(*g) << (absorb ? ", absorbed" : "") << (bags ? ", bags, symmetry" : "") << ": " << one.states << " states, "
+              << *one.min_messages << ".." << *one.max_messages << " broadcasts, equal on 2 and 3 threads\n";
+  }
+  EXPECT_EQ(caught, rows) << "the stored graph without its hits was not told apart everywhere";
+}
+
+TEST(ExplorerParallelDfs, FindsTheSequentialSearchsCycleOnRandomPrograms) {
+  // Random programs with timers and replies, some of which run forever: the depth-first search over the
+  // stored graph is the sequential traversal, so it finds the same first cycle and reports the same
+  // termination counterexample (which replays to a state the run has been in), and otherwise the same
+  // counts. With safety properties only the verdict is compared (the breadth-first phase finds the
+  // shortest violation, the sequential depth-first search the first in its order).
+  using R = random_program<false, false, true>;
+  std::size_t cases = 0, cycles = 0, caught = 0, beyond_budget = 0;
+  for (const graph& g : {path_graph(3), cycle_graph(4), complete_graph(4), star_graph(5)})
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      random_program_spec spec;
+      spec.seed = 4200 + seed;
+      spec.timers = 1 + unsigned(seed % 2);
+      spec.may_loop = seed % 3 == 0;  // timers that re-arm without progress: runs that never end
+      const R p(spec);
+      explore_options o;
+      o.max_states = 50'000;
+      const auto one = dfs_on(g, p, {}, 1, o), two = dfs_on(g, p, {}, 2, o);
+      // A state budget stops the two searches in different places, and the sequential search may meet a
+      // cycle early in a space too large to store, which the stored graph reaches only whole: compared
+      // where both finish.
+      if (one.verdict == explore_verdict::bound || two.verdict == explore_verdict::bound) {
+        ++beyond_budget;
+        continue;
+      }
+      EXPECT_EQ(dfs_summary(two), dfs_summary(one)) << graph_name(g) << " " << spec.describe();
+      EXPECT_EQ(dfs_summary(dfs_on(g, p, {}, 3, o, true)), dfs_summary(one)) << graph_name(g) << " " << spec.describe() << ", tasks reversed";
+      const std::uint64_t m = 3 + seed % 5;
+      const std::vector<explore_property<R>> props = {
+          explore_property<R>::always("hash of node 0 not 0 mod m", [m](const global_state<R>& s) { return hash_value(s.nodes[0]) % (3 * m) != 0; })};
+      const auto safe1 = dfs_on(g, p, props, 1, o), safe2 = dfs_on(g, p, props, 2, o);
+      if (safe1.verdict != explore_verdict::bound && safe2.verdict != explore_verdict::bound) {
+        EXPECT_EQ(safe2.verdict, safe1.verdict) << graph_name(g) << " " << spec.describe();
+      }
+      o.testing_parallel_dfs_drop_hits = true;
+      caught += dfs_summary(dfs_on(g, p, {}, 2, o)) != dfs_summary(one);
+      ++cases;
+      cycles += one.violated == "termination";
+    }
+  std::cout << cases << " random-program cases within the budget (" << beyond_budget << " beyond it), " << cycles << " of them with a cycle: the depth-first search on 2 and 3 threads equals one; "
+            << "without the hits it differs in " << caught << "\n";
+  EXPECT_GE(cycles, 3u);
+  EXPECT_LT(cycles, cases);
+  EXPECT_GE(cases, 10u) << "too many cases stopped at the state budget to compare";
+  EXPECT_GT(caught, cases / 2) << "the stored graph without its hits was rarely told apart";
+}
+
 TEST(ExplorerParallel, RefusesWhatItDoesNotDo) {
   const graph g = path_graph(3);
   const level_assignment_program p = prog(3, {0});
-  explore_options dfs{.search = search_order::dfs};
-  dfs.threads = 2;
-  dfs.executor = tbb_executor(2);
-  EXPECT_THROW((void)explorer<level_assignment_program>(g, p, dfs).run({}), std::invalid_argument);
   explore_options sampled{.search = search_order::random};  // threads would be ignored: refused instead
   sampled.threads = 2;
   sampled.executor = tbb_executor(2);

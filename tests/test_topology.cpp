@@ -6,6 +6,7 @@
 #include "wsan/deployment.hpp"
 #include "wsan/graph6.hpp"
 #include "wsan/level_assignment.hpp"
+#include "wsan/random.hpp"
 #include "wsan/topology.hpp"
 
 using namespace wsan;
@@ -111,6 +112,40 @@ TEST(Graph6, AutomorphismsAndTargetSetsUpToSymmetry) {
   EXPECT_EQ(automorphisms(p3).size(), 2u);
   // Path 0-1-2: {0}~{2}, {1}, {0,1}~{1,2}, {0,2}, {0,1,2}.
   EXPECT_EQ(subsets_up_to_symmetry(3, automorphisms(p3)), (std::vector<std::uint32_t>{1, 2, 3, 5, 7}));
+}
+
+TEST(Graph6, AutomorphismsByBacktrackingEqualTheBruteForce) {
+  // The backtracking search against every one of the n! permutations, list for list (same order), on
+  // random graphs of 1..8 nodes of every density (seed 2026), K8 (8! automorphisms) and the empty graph.
+  auto brute = [](const graph& g) {
+    std::vector<node_id> p(g.num_nodes());
+    std::iota(p.begin(), p.end(), node_id{0});
+    std::vector<std::vector<node_id>> out;
+    const auto edges = g.edge_list();
+    do {
+      if (std::all_of(edges.begin(), edges.end(), [&](const auto& uv) { return g.adjacent(p[uv.first], p[uv.second]); })) out.push_back(p);
+    } while (std::next_permutation(p.begin(), p.end()));
+    return out;
+  };
+  std::vector<graph> gs = {complete_graph(8), graph::from_edges(7, std::vector<std::pair<node_id, node_id>>{})};
+  rng r(2026);
+  for (int i = 0; i < 120; ++i) {
+    const std::size_t n = 1 + i % 8;
+    std::vector<std::pair<node_id, node_id>> e;
+    const double density = double(i % 5) / 4.0;
+    for (node_id u = 0; u < n; ++u)
+      for (node_id v = u + 1; v < n; ++v)
+        if (r.uniform01() < density) e.emplace_back(u, v);
+    gs.push_back(graph::from_edges(n, e));
+  }
+  std::size_t nontrivial = 0;
+  for (const auto& g : gs) {
+    const auto a = automorphisms(g);
+    ASSERT_EQ(a, brute(g)) << g.num_nodes() << " nodes, " << g.num_edges() << " edges";
+    nontrivial += a.size() > 1;
+  }
+  EXPECT_EQ(automorphisms(complete_graph(8)).size(), 40320u);
+  EXPECT_GT(nontrivial, 60u);
 }
 
 TEST(Graph, WithIsolatedVerticesKeepsEveryEdge) {

@@ -39,18 +39,34 @@ inline graph parse_graph6(std::string_view line) {
   return graph::from_edges(n, e);
 }
 
-/// Every automorphism of g (brute force over n! permutations: meant for n <= 8). perm[v] = image of v.
+/// Every automorphism of g, perm[v] = image of v, in lexicographic order of perm (the order of the
+/// brute force over all n! permutations it replaced: the same list). Backtracking assigns images to
+/// 0, 1, ... in increasing order and keeps a partial map only while it preserves degrees and adjacency
+/// among the assigned nodes: the 11 117 connected 8-node graphs took 6 s by brute force (the fixed cost of
+/// every `wsan prove --shard` of n = 8), a few milliseconds this way. Limited to 9 nodes (the listing
+/// itself can be 9! long).
 inline std::vector<std::vector<node_id>> automorphisms(const graph& g) {
   const std::size_t n = g.num_nodes();
-  if (n > 9) throw std::invalid_argument("automorphisms: brute force is limited to 9 nodes");
+  if (n > 9) throw std::invalid_argument("automorphisms: the list is limited to 9 nodes");
   std::vector<node_id> p(n);
-  std::iota(p.begin(), p.end(), node_id{0});
-  const auto edges = g.edge_list();
+  std::vector<char> used(n, 0);
   std::vector<std::vector<node_id>> out;
-  do {
-    if (std::all_of(edges.begin(), edges.end(), [&](const auto& uv) { return g.adjacent(p[uv.first], p[uv.second]); }))
+  auto extend = [&](auto&& self, std::size_t v) -> void {
+    if (v == n) {
       out.push_back(p);
-  } while (std::next_permutation(p.begin(), p.end()));
+      return;
+    }
+    for (node_id img = 0; img < n; ++img) {
+      if (used[img] || g.degree(img) != g.degree(node_id(v))) continue;
+      bool ok = true;
+      for (std::size_t u = 0; u < v && ok; ++u) ok = g.adjacent(node_id(u), node_id(v)) == g.adjacent(p[u], img);
+      if (!ok) continue;
+      p[v] = img, used[img] = 1;
+      self(self, v + 1);
+      used[img] = 0;
+    }
+  };
+  extend(extend, 0);
   return out;
 }
 

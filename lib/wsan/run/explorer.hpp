@@ -518,9 +518,10 @@ public:
 
   /// Explores every reachable state and checks `props`.
   result run(const std::vector<property>& props) const {
-    if (opt_.threads > 1 && (opt_.search != search_order::bfs || (opt_.reduction != explore_reduction::none && opt_.reduction != explore_reduction::noop)))
-      throw std::invalid_argument("explorer: threads > 1 is the breadth-first search (--search bfs, reduction none or noop); "
-                                  "the depth-first search, which checks termination and counts messages exactly, runs on one thread");
+    if (opt_.threads > 1 && ((opt_.search != search_order::bfs && opt_.search != search_order::dfs) ||
+                             (opt_.reduction != explore_reduction::none && opt_.reduction != explore_reduction::noop)))
+      throw std::invalid_argument("explorer: threads > 1 is the breadth-first search, or the depth-first one over the graph it stores "
+                                  "(--search bfs|dfs, reduction none or noop)");
     if (opt_.search == search_order::random || opt_.search == search_order::pct) {
       if (std::any_of(props.begin(), props.end(), [](const property& p) { return p.liveness(); }))
         throw std::invalid_argument("explorer: --search random|pct samples finite runs; eventually and leads-to need the exhaustive search");
@@ -558,7 +559,7 @@ public:
       // and `sometimes` properties switch on the visibility dependence (run/explorer_dpor.hpp).
       return detail::dpor_search<P>(*this).run(props);
     }
-    return opt_.search == search_order::dfs ? run_dfs(props) : run_bfs(props);
+    return opt_.search == search_order::dfs && opt_.threads <= 1 ? run_dfs(props) : run_bfs(props);
   }
 
   /// Re-executes `path` from the initial state; the state it ends in.
@@ -1064,6 +1065,13 @@ private:
   result run_bfs(const std::vector<property>& props) const {
     const bool parallel = opt_.threads > 1;
     if (parallel && !opt_.executor) throw std::invalid_argument("explorer: threads > 1 needs explore_options::executor (wsan::tbb_executor in wsan/run/tbb_executor.hpp)");
+    // search dfs on T threads: store the state graph (every transition: its target's id and the messages
+    // it sends, by source in id order) and run the depth-first search over it afterwards
+    const bool graph = opt_.search == search_order::dfs;
+    // child_base[p]: the id of p's first child (ids are given in tag order, so p's children have the ids
+    // child_base[p] .. child_base[p + 1] - 1, in the order of their action indices, index_of_id)
+    std::vector<std::uint64_t> first_edge, edge_to, child_base;
+    std::vector<std::uint32_t> edge_sent, index_of_id;
     const auto t0 = std::chrono::steady_clock::now();
     result r;
     checker chk(props);
@@ -1086,6 +1094,7 @@ private:
       // tags hold id + 1 in 40 bits: 10^12 states, far beyond any memory, but never wrapped silently
       if ((id + 1) >> (64 - tag_action_bits)) throw std::length_error("explorer: more than 2^40 states for breadth-first tags");
       if (checking) id_of_tag.emplace(tag, id);
+      if (graph) index_of_id.push_back(std::uint32_t(tag & ((std::uint64_t{1} << tag_action_bits) - 1)));
       store.fresh(id, s);
       rec.push_back({parent, via, depth});
       ++r.states;
@@ -1111,18 +1120,36 @@ private:
       if (!visit(std::move(s0), k0, 0, ~std::uint64_t{0}, action{}, 0)) { finish(r, t0); return r; }
     }
     // A parent's successors that may be new (or, checking fingerprints, every successor), in action order.
-    struct successor { std::uint32_t index; bool first; action via; gstate s; fp key; std::uint64_t least; };
-    struct expansion { std::uint64_t actions = 0; std::size_t parent_bytes = 0; std::vector<successor> kept; };
-    auto expand_into = [&seen, checking](const explorer& x, std::uint64_t parent, const gstate& s, expansion& out) {
+    // A parent's successors that may be new (or, checking fingerprints, every successor; storing the graph,
+    // every successor too, hits without their state), in action order.
+    // Storing the graph, the other hits are kept too, as their key and least tag only (hit_record).
+    struct successor { std::uint32_t index; bool first; std::uint32_t sent; action via; gstate s; fp key; std::uint64_t least; };
+    struct hit_record { std::uint32_t index, sent; fp key; std::uint64_t least, to = ~std::uint64_t{0}; };
+    struct expansion { std::uint64_t actions = 0; std::size_t parent_bytes = 0; std::vector<successor> kept; std::vector<hit_record> hits; };
+    auto expand_into = [&seen, checking, graph](const explorer& x, std::uint64_t parent, const gstate& s, expansion& out) {
       const auto acts = x.expand(s);
       if (acts.size() >> tag_action_bits) throw std::length_error("explorer: a state with 2^24 actions or more");
       out.actions = acts.size();
       for (std::size_t j = 0; j < acts.size(); ++j) {
-        gstate t = x.apply(s, acts[j]);
+        std::uint64_t sent = 0;
+        gstate t = x.apply(s, acts[j], &sent);
         const fp k = x.visit_key(t);
         const std::uint64_t tag = ((parent + 1) << tag_action_bits) | j, least = seen.insert_min(k, tag);
-        if (least == tag || checking) out.kept.push_back({std::uint32_t(j), least == tag, acts[j], std::move(t), k, least});
+        if (least == tag || checking) out.kept.push_back({std::uint32_t(j), least == tag, std::uint32_t(sent), acts[j], std::move(t), k, least});
+        else if (graph) out.hits.push_back({std::uint32_t(j), std::uint32_t(sent), k, least, ~std::uint64_t{0}});
       }
+    };
+    // Storing the graph: the id of the state whose least tag is `least` (visited already: an earlier tag).
+    auto id_of_least = [&](std::uint64_t least) -> std::uint64_t {
+      if (least == 0) return 0;
+      const std::uint64_t p = (least >> tag_action_bits) - 1;
+      const auto j = std::uint32_t(least & ((std::uint64_t{1} << tag_action_bits) - 1));
+      if (p >= child_base.size()) throw std::logic_error("explorer: the stored graph met a hit before the state's first discovery (out of tag order)");
+      const std::uint64_t lo = child_base[p], hi = p + 1 < child_base.size() ? child_base[p + 1] : index_of_id.size();
+      const auto at = std::lower_bound(index_of_id.begin() + std::ptrdiff_t(lo), index_of_id.begin() + std::ptrdiff_t(hi), j);
+      if (at == index_of_id.begin() + std::ptrdiff_t(hi) || *at != j)
+        throw std::logic_error("explorer: the stored graph met a hit before the state's first discovery (out of tag order)");
+      return std::uint64_t(at - index_of_id.begin());
     };
     // Each worker's explorer on cache lines of its own: their outboxes and message counters are written on
     // every transition, and sharing a line with the next worker's read-mostly fields made the two threads
@@ -1142,7 +1169,7 @@ private:
         frontier.pop_front();
       }
       b.out.resize(b.parents.size());
-      for (auto& e : b.out) e.actions = 0, e.parent_bytes = 0, e.kept.clear();
+      for (auto& e : b.out) e.actions = 0, e.parent_bytes = 0, e.kept.clear(), e.hits.clear();
     };
     auto on_worker = [&](unsigned w) -> const explorer& {
       if (w >= workers.size()) throw std::logic_error("explorer: the executor named a worker beyond threads");
@@ -1164,29 +1191,59 @@ private:
           x.first = x.least == ((b.parents[i].first + 1) << tag_action_bits | x.index);
           if (!x.first && !checking) { const gstate done = std::move(x.s); }
         }
+        // Storing the graph, a hit on a state of an earlier block gets its id here, in parallel: those ids
+        // are final (the earlier block's phase 3 is done, and this block's has not begun).
+        const std::uint64_t block_first = (b.parents.front().first + 1) << tag_action_bits;
+        for (auto& h : b.out[i].hits) {
+          h.least = seen.least(h.key);
+          if (h.least < block_first) h.to = id_of_least(h.least);
+        }
       });
     };
     // phase 3: true when the search ends here (violation or budget; r is final)
     auto phase3 = [&](block_t& b) -> bool {
       std::size_t out_bytes = 0;
-      for (const auto& e : b.out)
+      for (const auto& e : b.out) {
+        out_bytes += e.hits.size() * sizeof(hit_record);
         for (const auto& x : e.kept) out_bytes += state_bytes(x.s) + sizeof(successor);
+      }
       for (std::size_t k = 0; k < b.parents.size(); ++k) {
         const std::size_t i = opt_.testing_parallel_merge_reversed ? b.parents.size() - 1 - k : k;
         frontier_bytes -= std::min(frontier_bytes, b.out[i].parent_bytes);
         const std::uint64_t id = b.parents[i].first, depth = rec[id].depth + 1;
+        if (graph) {
+          if (first_edge.size() != id) throw std::logic_error("explorer: the stored graph's sources out of id order");
+          first_edge.push_back(edge_to.size());
+          child_base.push_back(rec.size());
+        }
         auto& kept = b.out[i].kept;
-        std::size_t next = 0;
+        const auto& hits = b.out[i].hits;
+        std::size_t next = 0, next_hit = 0;
         for (std::uint64_t j = 0; j < b.out[i].actions; ++j) {
-          if (out_of_budget(r, seen.peak_bytes() + vector_peak_bytes(rec) + frontier_bytes + out_bytes + store.bytes(), depth, t0)) {
+          const std::size_t graph_bytes = graph ? vector_peak_bytes(edge_to, 12) + vector_peak_bytes(first_edge, 20) : 0;
+          if (out_of_budget(r, seen.peak_bytes() + vector_peak_bytes(rec) + frontier_bytes + out_bytes + store.bytes() + graph_bytes, depth, t0)) {
             r.verdict = explore_verdict::bound;
             return true;
           }
           ++r.transitions;
-          if (next == kept.size() || kept[next].index != j) continue;  // a hit, dropped in phase 1
+          if (next == kept.size() || kept[next].index != j) {  // a hit: dropped in phase 1, or its record for the graph
+            if (graph && !opt_.testing_parallel_dfs_drop_hits) {
+              if (next_hit == hits.size() || hits[next_hit].index != j) throw std::logic_error("explorer: the stored graph lost a transition");
+              edge_to.push_back(hits[next_hit].to != ~std::uint64_t{0} ? hits[next_hit].to : id_of_least(hits[next_hit].least));
+              edge_sent.push_back(hits[next_hit++].sent);
+              out_bytes -= std::min(out_bytes, sizeof(hit_record));
+            }
+            continue;
+          }
           successor& x = kept[next++];
           out_bytes -= std::min(out_bytes, state_bytes(x.s) + sizeof(successor));
-          if (!x.first) {  // a hit: found first by another worker of the block, or kept for the fingerprint check
+          if (graph && !(opt_.testing_parallel_dfs_drop_hits && !x.first)) {
+            // a first discovery gets the id visit gives next; a hit (demoted in phase 2, or kept for the
+            // fingerprint check) that of its state's first discovery
+            edge_to.push_back(x.first ? rec.size() : id_of_least(x.least));
+            edge_sent.push_back(x.sent);
+          }
+          if (!x.first) {  // a hit: found first by another worker of the block, kept for the fingerprint check, or for the graph
             if (checking) {
               const auto stored = id_of_tag.find(x.least);
               if (stored == id_of_tag.end()) throw std::logic_error("explorer: breadth-first phase 3 met a hit before the state's first discovery (out of tag order)");
@@ -1232,8 +1289,74 @@ private:
       }
     }
     if (const property* unmet = chk.unmet_sometimes()) { r.verdict = explore_verdict::violated; r.violated = unmet->name; }
+    if (graph && r.verdict == explore_verdict::holds) {
+      first_edge.push_back(edge_to.size());
+      r.max_depth = 0;  // the depth-first search's, below
+      dfs_over_graph(r, first_edge, edge_to, edge_sent);
+    }
     finish(r, t0);
     return r;
+  }
+
+  /// The depth-first search of run_dfs over a stored state graph (sources by id, each source's edges in
+  /// action order, state 0 the initial one): the same traversal, so the same cycle found first, the same
+  /// termination counterexample, the same depth and the same longest and shortest message counts.
+  void dfs_over_graph(result& r, const std::vector<std::uint64_t>& first, const std::vector<std::uint64_t>& to, const std::vector<std::uint32_t>& sent) const {
+    const std::size_t n = first.size() - 1;
+    constexpr std::uint64_t none = ~std::uint64_t{0};
+    std::vector<char> colour(n, 0);  // 0 new, 1 on the stack, 2 finished
+    std::vector<std::uint64_t> most(n, 0), fewest(n, none);
+    struct frame { std::uint64_t id, next; };
+    std::vector<frame> stack{{0, first[0]}};
+    colour[0] = 1;
+    bool cycle = false;
+    while (!stack.empty()) {
+      frame& top = stack.back();
+      if (top.next == first[top.id + 1]) {
+        const std::uint64_t id = top.id;
+        colour[id] = 2;
+        if (fewest[id] == none) fewest[id] = 0;
+        stack.pop_back();
+        if (!stack.empty()) {
+          const std::uint64_t p = stack.back().id, w = sent[stack.back().next - 1];
+          most[p] = std::max(most[p], w + most[id]);
+          fewest[p] = std::min(fewest[p], w + fewest[id]);
+        }
+        continue;
+      }
+      const std::uint64_t e = top.next++, v = to[e];
+      if (colour[v] == 0) {
+        colour[v] = 1;
+        stack.push_back({v, first[v]});
+        r.max_depth = std::max<std::uint64_t>(r.max_depth, stack.size() - 1);
+      } else if (colour[v] == 1) {
+        cycle = true;
+        if (opt_.check_termination) {  // the path of the stack and the back edge, as run_dfs gives it
+          gstate s = initial_state();
+          r.counterexample.clear();
+          for (const auto& f : stack) {
+            const auto acts = expand(s);
+            const action a = acts.at(f.next - 1 - first[f.id]);
+            r.counterexample.push_back(a);
+            s = apply(s, a);
+          }
+          r.verdict = explore_verdict::violated;
+          r.violated = "termination";
+          r.violating_state = std::move(s);
+          return;
+        }
+      } else {
+        const std::uint64_t p = top.id, w = sent[e];
+        most[p] = std::max(most[p], w + most[v]);
+        fewest[p] = std::min(fewest[p], w + fewest[v]);
+      }
+    }
+    r.termination_checked = !cycle;
+    if (!cycle) {
+      const std::uint64_t start_sent = initial_messages();
+      r.max_messages = start_sent + most[0];
+      r.min_messages = start_sent + fewest[0];
+    }
   }
 
   result run_dfs(const std::vector<property>& props) const {

@@ -152,7 +152,9 @@ struct explore_options {
   /// When set and true, the search stops at its next step with verdict bound and bound_reason
   /// "interrupted", its statistics intact (wsan explore sets it from SIGINT).
   const std::atomic<bool>* stop = nullptr;
-  /// Breadth-first search on this many threads through `executor` (proofs/explorer.md, "Every core"):
+  /// Breadth-first search on this many threads through `executor` (proofs/explorer.md, "Every core");
+  /// with search dfs, the parallel breadth-first search stores the state graph and the depth-first
+  /// search then runs over the stored graph (termination, exact message counts):
   /// each chunk of the frontier is expanded in parallel (successors and their keys) and merged in the
   /// sequential order, so states, ids, verdicts, counterexamples and witnesses are those of one thread.
   /// The program's const handlers then run concurrently on different states; properties do not.
@@ -265,6 +267,10 @@ struct explore_options {
   /// threads > 1: trust "first when inserted" without looking the key up again after the block (so two
   /// workers that insert one state both keep it), the broken variant ExplorerParallel must catch.
   bool testing_parallel_skip_recheck = false;
+  /// search dfs with threads > 1: leave out the transitions that end in a state found before (the
+  /// hits) from the stored graph, so back edges and folds through them are lost: the broken variant
+  /// ExplorerParallelDfs must catch (wrong counts, a cycle missed). Never set it otherwise.
+  bool testing_parallel_dfs_drop_hits = false;
   /// search pct: keep the nodes' priorities in id order instead of drawing them (the broken scheduler the
   /// tests must catch: it misses bugs PCT's bound promises to find). Never set it otherwise.
   bool testing_pct_fixed_priorities = false;
