@@ -351,6 +351,17 @@ double peak_memory_mib(std::size_t n) {
   return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+/// x.run({}), with its wall and CPU seconds.
+template <class X>
+auto timed_explore(const X& x, double& wall, double& cpu) {
+  const auto c0 = std::clock();
+  const auto w0 = std::chrono::steady_clock::now();
+  auto r = x.run({});
+  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  return r;
+}
+
 /// The explorer's workload for the speed-up: Algorithm 2 on the 4x4 grid, one target, absorbed, breadth
 /// first up to 400 000 states, on t threads; returns the states, sets wall and CPU seconds.
 std::uint64_t explore_bfs_run(unsigned t, double& wall, double& cpu) {
@@ -363,13 +374,7 @@ std::uint64_t explore_bfs_run(unsigned t, double& wall, double& cpu) {
     o.absorb = true;
     o.max_states = 400'000;
     if (t > 1) o.threads = t, o.executor = tbb_executor(t);
-    const explorer<level_assignment_program> x(g, p, o);
-    const auto c0 = std::clock();
-    const auto w0 = std::chrono::steady_clock::now();
-    const auto r = x.run({});
-    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
-    return r.states;
+    return timed_explore(explorer<level_assignment_program>(g, p, o), wall, cpu).states;
   }
 }
 
@@ -431,12 +436,7 @@ std::uint64_t explore_dfs_run(unsigned t, double& wall, double& cpu) {
   o.search = search_order::dfs;
   o.absorb = o.merge_senders = true;
   if (t > 1) o.threads = t, o.executor = tbb_executor(t);
-  const explorer<level_assignment_program> x(g, p, o);
-  const auto c0 = std::clock();
-  const auto w0 = std::chrono::steady_clock::now();
-  const auto r = x.run({});
-  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  const auto r = timed_explore(explorer<level_assignment_program>(g, p, o), wall, cpu);
   return r.verdict == explore_verdict::holds ? r.max_messages.value_or(0) * 1'000'000'000ull + r.states : 0;
 }
 

@@ -232,7 +232,7 @@ TEST(ExplorerParallelDfs, EqualsTheSequentialDepthFirstSearchOnAlgorithmTwo) {
   // (the broken variant) loses folds and is told apart.
   const graph k4 = complete_graph(4), c6 = cycle_graph(6), grid = grid_graph(3, 3), k5 = complete_graph(5);
   std::size_t caught = 0, rows = 0;
-  for (const auto& [g, absorb, bags] : {std::tuple{&k4, false, false}, std::tuple{&c6, false, false}, std::tuple{&grid, true, false},
+  for (const auto& [g, absorb, bags] : {std::tuple{&k4, true, false}, std::tuple{&c6, false, false}, std::tuple{&grid, true, false},
                                         std::tuple{&k5, true, true}}) {
     const level_assignment_program p = prog(g->num_nodes(), {0});
     explore_options o;

@@ -400,10 +400,7 @@ public:
   /// which ExplorerSymmetry.ShortcutKey... checks.)
   std::pair<std::uint64_t, std::uint64_t> fingerprint(const gstate& s) const {
     std::uint64_t a = 0, b = 0;
-    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
-      a += hash_mix(hash_mix(tag, x), y);
-      b += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
-    };
+    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) { add_term(a, b, tag, x, y); };
     for (node_id v = 0; v < s.nodes.size(); ++v) add(1, v, node_hash(s, v));
     for (std::size_t i = 0; i < s.msgs.size(); ++i)
       add(2, (opt_.merge_senders ? std::uint64_t(0xffffffffu) << 32 : std::uint64_t(s.msgs[i].from) << 32) | s.msgs[i].to, msg_hash(s, i));
@@ -635,6 +632,11 @@ private:
   struct component_hashes {
     std::vector<std::uint64_t> node, msg;
   };
+  /// One term (tag, x, y) of a two-lane multiset hash: added to both lanes through different mixes.
+  static void add_term(std::uint64_t& a, std::uint64_t& b, std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
+    a += hash_mix(hash_mix(tag, x), y);
+    b += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
+  }
   std::uint64_t node_hash(const gstate& s, node_id v) const { return hash_mix(hash_value(s.nodes[v]), s.alive[v]); }
   std::uint64_t msg_hash(const gstate& s, std::size_t i) const {
     const auto& m = s.msgs[i];
@@ -663,10 +665,7 @@ private:
   }
   fp fingerprint_under(const gstate& s, const component_hashes& h, const node_id* perm) const {
     std::uint64_t a = 0, b = 0;
-    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
-      a += hash_mix(hash_mix(tag, x), y);
-      b += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
-    };
+    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) { add_term(a, b, tag, x, y); };
     auto name = [perm](node_id v) { return perm ? perm[v] : v; };
     for (node_id v = 0; v < s.nodes.size(); ++v) add(1, name(v), h.node[v]);
     for (std::size_t i = 0; i < s.msgs.size(); ++i)  // merge_senders: one bag per destination, senders forgotten
@@ -685,10 +684,7 @@ private:
     const std::size_t n = s.nodes.size();
     node_lanes l;
     l.a.resize(n), l.b.resize(n);
-    auto add = [&](node_id v, std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
-      l.a[v] += hash_mix(hash_mix(tag, x), y);
-      l.b[v] += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
-    };
+    auto add = [&](node_id v, std::uint64_t tag, std::uint64_t x, std::uint64_t y) { add_term(l.a[v], l.b[v], tag, x, y); };
     for (node_id v = 0; v < n; ++v) add(v, 1, 0, h.node[v]);
     if (opt_.merge_senders && !opt_.testing_key_without_bags)
       for (std::size_t i = 0; i < s.msgs.size(); ++i) add(s.msgs[i].to, 2, 0, h.msg[i]);
@@ -699,10 +695,7 @@ private:
   }
   fp key_under(const gstate& s, const node_lanes& l, const node_id* perm) const {
     std::uint64_t a = 0, b = 0;
-    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) {
-      a += hash_mix(hash_mix(tag, x), y);
-      b += hash_mix(hash_mix(tag ^ 0x5bd1e995u, y), x ^ 0x27d4eb2fu);
-    };
+    auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) { add_term(a, b, tag, x, y); };
     auto name = [perm](node_id v) { return perm ? perm[v] : v; };
     for (node_id v = 0; v < s.nodes.size(); ++v) {  // l.a[v], l.b[v] are mixed already: one round each
       a += hash_mix(l.a[v], 0x6e0de00000000ull + name(v));
