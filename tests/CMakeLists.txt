@@ -4,7 +4,7 @@ include(GoogleTest)
 # One executable for all unit tests (one file per header): few heavy translation units on 2 cores.
 add_executable(wsan_unit_tests
   test_topology.cpp test_deployment.cpp test_scenario.cpp test_drivers.cpp test_level_assignment.cpp test_boost_graph.cpp
-  test_explorer.cpp test_explorer_soundness.cpp test_explorer_parallel.cpp test_explorer_random.cpp test_explore_main.cpp test_potential_field.cpp test_ugv_control.cpp test_ugv_protocol.cpp test_leader_election.cpp test_hop_maps.cpp test_touring.cpp test_task_allocation.cpp test_greedy_allocation.cpp
+  test_explorer.cpp test_explorer_soundness.cpp test_explorer_parallel.cpp test_explorer_threads.cpp test_explorer_random.cpp test_explore_main.cpp test_potential_field.cpp test_ugv_control.cpp test_ugv_protocol.cpp test_leader_election.cpp test_hop_maps.cpp test_touring.cpp test_task_allocation.cpp test_greedy_allocation.cpp
   test_allocation_mission.cpp test_genetic_allocator.cpp test_holes.cpp test_patching.cpp test_holes_gudhi.cpp test_hw_protocols.cpp test_one_beacon.cpp test_obstacles.cpp test_experiment.cpp test_hw_loop.cpp test_input_limits.cpp)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(GLPK REQUIRED)  # exact/glpk_allocation.hpp (the ILP of Eq. 3.5–3.7)
@@ -14,9 +14,10 @@ target_include_directories(wsan_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} $
 target_compile_definitions(wsan_unit_tests PRIVATE WSAN_CMAKE_VERSION="${PROJECT_VERSION}")
 gtest_discover_tests(wsan_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# ThreadSanitizer (.ci/run): the experiment runner and the hardware loop, the code that runs threads.
+# ThreadSanitizer (.ci/run): the experiment runner, the hardware loop and the explorer's parallel searches
+# (on std::thread: TSan cannot see through oneTBB), the code that runs threads.
 if(WSAN_TSAN)
-  add_executable(wsan_thread_tests test_experiment.cpp test_hw_loop.cpp)
+  add_executable(wsan_thread_tests test_experiment.cpp test_hw_loop.cpp test_explorer_threads.cpp)
   target_link_libraries(wsan_thread_tests PRIVATE wsan::wsan wsan_hw GTest::gtest_main wsan_project_options)
 endif()
 
