@@ -397,7 +397,7 @@ public:
   /// 128-bit fingerprint: independent of the storage order of the multiset (unordered) and of the
   /// interleaving of different links (fifo), dependent on per-link order (fifo).
   /// (fingerprint_under(s, hashes_of(s), nullptr), fused: no arrays of component hashes; the same value,
-  /// which ExplorerSymmetry.ShortcutKey... checks.)
+  /// pinned by Explorer.FingerprintsAreStableAcrossVersions.)
   std::pair<std::uint64_t, std::uint64_t> fingerprint(const gstate& s) const {
     std::uint64_t a = 0, b = 0;
     auto add = [&](std::uint64_t tag, std::uint64_t x, std::uint64_t y) { add_term(a, b, tag, x, y); };
