@@ -307,7 +307,15 @@ public:
 
   /// The successor of s under a (which must be enabled); `sent` receives the messages it sends.
   gstate apply(const gstate& s, const action& a, std::uint64_t* sent = nullptr) const {
-    gstate t = s;
+    gstate t;
+    apply_into(s, a, t, sent);
+    return t;
+  }
+  /// apply into t, whose buffers are reused (t = s copies into the capacity t already has): the searches
+  /// keep one scratch successor and allocate only for the states they keep, not for the hits, which are
+  /// most successors.
+  void apply_into(const gstate& s, const action& a, gstate& t, std::uint64_t* sent = nullptr) const {
+    t = s;
     using K = typename action::kind;
     std::uint64_t before = messages_sent_;
     node_id actor = no_node;                // deliver, fire: the node whose handler ran
@@ -391,7 +399,6 @@ public:
     }
     canonicalise(t);
     if (sent) *sent = messages_sent_ - before;
-    return t;
   }
 
   /// 128-bit fingerprint: independent of the storage order of the multiset (unordered) and of the
@@ -1123,9 +1130,10 @@ private:
       const auto acts = x.expand(s);
       if (acts.size() >> tag_action_bits) throw std::length_error("explorer: a state with 2^24 actions or more");
       out.actions = acts.size();
+      gstate t;  // the scratch successor: moved out when kept, its buffers reused for the hits
       for (std::size_t j = 0; j < acts.size(); ++j) {
         std::uint64_t sent = 0;
-        gstate t = x.apply(s, acts[j], &sent);
+        x.apply_into(s, acts[j], t, &sent);
         const fp k = x.visit_key(t);
         const std::uint64_t tag = ((parent + 1) << tag_action_bits) | j, least = seen.insert_min(k, tag);
         if (least == tag || checking) out.kept.push_back({std::uint32_t(j), least == tag, std::uint32_t(sent), acts[j], std::move(t), k, least});
@@ -1368,6 +1376,7 @@ private:
     };
     struct frame { std::uint64_t id; gstate s; std::vector<action> acts; std::size_t next = 0; std::uint64_t pending_sent = 0; };
     std::vector<frame> stack;
+    gstate scratch;
     std::size_t stack_bytes = 0;
     bool cycle = false, bounded = false;
     auto path_of_stack = [&]() {
@@ -1418,9 +1427,9 @@ private:
       const action a = top.acts[top.next++];
       ++r.transitions;
       std::uint64_t sent = 0;
-      gstate next = apply(top.s, a, &sent);
+      apply_into(top.s, a, scratch, &sent);  // enter moves it out only when the state is new
       top.pending_sent = sent;
-      const int e = enter(std::move(next));
+      const int e = enter(std::move(scratch));
       if (e < 0) { finish(r, t0); return r; }
       if (e == 0) {  // already seen: a back edge to the stack is a cycle; else fold its finished counts
         const std::uint64_t id = last_id;
