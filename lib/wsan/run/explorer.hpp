@@ -1120,9 +1120,8 @@ private:
       if (!visit(std::move(s0), k0, 0, ~std::uint64_t{0}, action{}, 0)) { finish(r, t0); return r; }
     }
     // A parent's successors that may be new (or, checking fingerprints, every successor), in action order.
-    // A parent's successors that may be new (or, checking fingerprints, every successor; storing the graph,
-    // every successor too, hits without their state), in action order.
-    // Storing the graph, the other hits are kept too, as their key and least tag only (hit_record).
+    // A parent's successors that may be new (or, checking fingerprints, every successor), in action order;
+    // storing the graph, the other hits too, as their key and least tag only (hit_record).
     struct successor { std::uint32_t index; bool first; std::uint32_t sent; action via; gstate s; fp key; std::uint64_t least; };
     struct hit_record { std::uint32_t index, sent; fp key; std::uint64_t least, to = ~std::uint64_t{0}; };
     struct expansion { std::uint64_t actions = 0; std::size_t parent_bytes = 0; std::vector<successor> kept; std::vector<hit_record> hits; };
