@@ -21,6 +21,23 @@ if(WSAN_TSAN)
   target_link_libraries(wsan_thread_tests PRIVATE wsan::wsan wsan_hw GTest::gtest_main wsan_project_options)
 endif()
 
+# Docs: every relative link resolves (and the check fails on a fixture with broken ones); the README's
+# command-line quick start runs line by line.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME doc_links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${PROJECT_SOURCE_DIR})
+add_test(NAME doc_links_catches_broken COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${CMAKE_CURRENT_SOURCE_DIR}/data/doc_links_broken)
+set_tests_properties(doc_links_catches_broken PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(doc_links doc_links_catches_broken PROPERTIES LABELS docs)
+if(TARGET wsan_cli)
+  add_test(NAME readme_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_cli.py ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:wsan_cli>
+           ${CMAKE_CURRENT_BINARY_DIR}/readme_cli_work)
+  set_tests_properties(readme_cli PROPERTIES LABELS "docs;readme")
+  # docs/cli-reference.md is generated from --help; this fails (with a diff) when it is stale.
+  add_test(NAME cli_reference COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_reference.py $<TARGET_FILE:wsan_cli>
+           ${PROJECT_SOURCE_DIR}/docs/cli-reference.md --check)
+  set_tests_properties(cli_reference PROPERTIES LABELS docs)
+endif()
+
 if(TARGET wsan_cli)
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wsan_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
   set_tests_properties(cli PROPERTIES LABELS cli)
@@ -56,12 +73,13 @@ add_test(NAME consumer_find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh find_package ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer_pkg ${CMAKE_CXX_COMPILER} ${PROJECT_BINARY_DIR})
 set_tests_properties(consumer_add_subdirectory consumer_find_package PROPERTIES LABELS consumer RUN_SERIAL TRUE)
 
-# The README's quick start, compiled and run: tests/readme_snippets.py writes every ```cpp block that starts
-# with "// file: NAME.cpp" at configure time (README.md is a configure dependency, so an edit re-extracts).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The README's quick start and docs/library.md's tour, compiled and run: tests/readme_snippets.py writes
+# every ```cpp block that starts with "// file: NAME.cpp" at configure time (the pages are configure
+# dependencies, so an edit re-extracts).
 find_package(CLI11 REQUIRED CONFIG)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
-execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.py ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_BINARY_DIR}/readme
+set(wsan_compiled_docs ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/library.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${wsan_compiled_docs})
+execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.py ${wsan_compiled_docs} ${CMAKE_CURRENT_BINARY_DIR}/readme
                 OUTPUT_VARIABLE readme_snippets RESULT_VARIABLE readme_rc ERROR_VARIABLE readme_err)
 if(NOT readme_rc EQUAL 0)
   message(FATAL_ERROR "README code blocks: ${readme_err}")
@@ -74,6 +92,7 @@ foreach(snippet IN LISTS readme_snippets)
   set_tests_properties(readme_${stem} PROPERTIES LABELS readme)
 endforeach()
 set_tests_properties(readme_readme_quickstart PROPERTIES PASS_REGULAR_EXPRESSION "correct: holds after [0-9]+ states.*buggy: violated")
+set_tests_properties(readme_library_tour PROPERTIES PASS_REGULAR_EXPRESSION "reached=1 ")
 
 # examples/echo: the echo wave through explore_main, with its buggy twin (tests/echo_test.sh).
 add_test(NAME example_echo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/echo_test.sh $<TARGET_FILE:echo_explore> ${CMAKE_CURRENT_BINARY_DIR}/echo_work)

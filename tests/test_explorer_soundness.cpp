@@ -612,12 +612,13 @@ using wsan::testing::random_program_spec;
 /// A deliberately broken reduction, to show that the campaign catches it (all false: the real ones).
 struct mutation {
   bool ignore_disabling = false, symmetry_without_renaming = false, wrong_independence = false, no_races = false, liveness_without_cycles = false,
-       ignore_visibility = false, merge_undeclared = false, labeller_without_classes = false, dpor_absorb = false;
+       ignore_visibility = false, merge_undeclared = false, labeller_without_classes = false, dpor_absorb = false,
+       key_without_bags = false;
   std::string name() const {
     return ignore_disabling ? "dpor ignores disabling" : symmetry_without_renaming ? "symmetry without renaming" : wrong_independence ? "wrong independence"
          : no_races ? "dpor without races" : liveness_without_cycles ? "liveness without cycles" : ignore_visibility ? "dpor ignores visibility"
          : merge_undeclared ? "bags for a program that reads its sender" : labeller_without_classes ? "canonical labelling without classes"
-         : dpor_absorb ? "absorb with dpor" : "none";
+         : dpor_absorb ? "absorb with dpor" : key_without_bags ? "symmetric key without the bags" : "none";
   }
 };
 
@@ -643,6 +644,7 @@ explore_options mutated(explore_options o, const mutation& m) {
   o.testing_ignore_visibility = m.ignore_visibility;
   o.testing_merge_senders_undeclared = m.merge_undeclared;
   o.testing_labeller_without_classes = m.labeller_without_classes;
+  o.testing_key_without_bags = m.key_without_bags;
   o.max_states = campaign_max_states;
   return o;
 }
@@ -683,6 +685,12 @@ void add_absorb_bag_nauty_variants(std::vector<variant<P>>& v, const mutation& m
   if (ignores_sender || m.merge_undeclared) {
     v.push_back({"bags", with(mutated({.search = S::dfs}, m), false, true, false)});
     if constexpr (stays) v.push_back({"bags+absorb", with(mutated({.search = S::dfs}, m), true, true, false)});
+    // Symmetry over the enumerated group (no labeller) keys states by per-node lanes, which under bags fold
+    // in each node's bag: the n = 8 campaign's configuration (`wsan prove --absorb --bags`).
+    if constexpr (declares_symmetric<P>) {
+      v.push_back({"symmetry+bags", with(mutated({.search = S::dfs, .symmetry = true}, m), false, true, false), true, true, true});
+      if constexpr (stays) v.push_back({"symmetry+absorb+bags", with(mutated({.search = S::dfs, .symmetry = true}, m), true, true, false), true, true, true});
+    }
   }
   if constexpr (nauty_ok) {
     v.push_back({"symmetry (nauty)", with(mutated({.search = S::dfs}, m), false, false, true), true, true, true});
@@ -1025,7 +1033,8 @@ TEST(ExplorerCampaign, TickOrderAgreesWithTheFullTimedSearch) {
 TEST(ExplorerCampaign, CatchesEveryDeliberatelyBrokenReduction) {
   for (const mutation m : {mutation{.ignore_disabling = true}, mutation{.symmetry_without_renaming = true}, mutation{.wrong_independence = true},
                            mutation{.no_races = true}, mutation{.liveness_without_cycles = true}, mutation{.ignore_visibility = true},
-                           mutation{.merge_undeclared = true}, mutation{.labeller_without_classes = true}, mutation{.dpor_absorb = true}}) {
+                           mutation{.merge_undeclared = true}, mutation{.labeller_without_classes = true}, mutation{.dpor_absorb = true},
+                           mutation{.key_without_bags = true}}) {
     const auto c = run_campaign(m, 4, campaign_seeds(4), true);
     print(c, "broken: " + m.name());
     EXPECT_FALSE(c.disagreements.empty()) << m.name() << " was not caught";
