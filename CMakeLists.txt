@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.21)
-project(wsan VERSION 0.1.0 DESCRIPTION "UGV navigation and coverage-hole patching in coordinate-free WSANs" LANGUAGES CXX)
+project(wsan VERSION 0.2.0 DESCRIPTION "UGV navigation and coverage-hole patching in coordinate-free WSANs" LANGUAGES CXX)
 
 # One header-only INTERFACE target over lib/; everything else is gated by options.
 option(WSAN_BUILD_TESTS "Build unit tests, properties and consumer checks" ${PROJECT_IS_TOP_LEVEL})

@@ -7,11 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
-#include "wsan/allocation_mission.hpp"
+#include "wsan/multi/allocation_mission.hpp"
 #include "wsan/detail/atomic_file.hpp"
-#include "wsan/scenario.hpp"
-#include "wsan/task_allocation.hpp"
+#include "wsan/core/scenario.hpp"
+#include "wsan/multi/task_allocation.hpp"
 #include "wsan_baselines/genetic_allocator.hpp"
 
 namespace wsan::cli {
@@ -114,6 +115,31 @@ int run_allocate(const allocate_args& a, const world* given, std::ostream& out) 
     out << "trace=" << a.trace << "\n";
   }
   return r.complete ? 0 : 4;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_allocate_command(CLI::App& app, command_list& out) {
+  auto aa = std::make_shared<allocate_args>();
+  auto* allocate = app.add_subcommand("allocate", "Many UGVs serving a scenario's targets: Algorithm 8 (greedy), the simple allocation, the genetic allocator or the exact optimum");
+  allocate->add_option("--scenario", aa->scenario, "Scenario file with positions, targets (the tasks) and UGVs")->required();
+  allocate->add_option("--method", aa->method, "greedy (Algorithm 8) | simple (no coordination) | ga (genetic, the seed's benchmark) | exact (subset DP, <= 16 tasks)")
+      ->capture_default_str()->check(CLI::IsMember({"greedy", "simple", "ga", "exact"}));
+  allocate->add_option("--travel", aa->travel, "greedy/simple: hops (node to node) | controller (Algorithm 3's listener ring)")->capture_default_str()->check(CLI::IsMember({"hops", "controller"}));
+  allocate->add_option("--driver", aa->driver, "greedy: allocation rounds under rounds | async")->capture_default_str()->check(CLI::IsMember({"rounds", "async"}));
+  allocate->add_option("--delay", aa->delay, "Async delay model: fixed:D | uniform:A,B | exponential:MEAN")->capture_default_str();
+  allocate->add_option("--metric", aa->metric, "ga/exact: euclidean (straight lines) | descent (the hop model's paths)")->capture_default_str()->check(CLI::IsMember({"euclidean", "descent"}));
+  allocate->add_option("--population", aa->population, "ga: population size")->capture_default_str();
+  allocate->add_option("--generations", aa->generations, "ga: generations")->capture_default_str();
+  allocate->add_option("--speed", aa->speed, "UGV speed (distance per time unit), for the makespan")->capture_default_str()->check(positive);
+  allocate->add_option("--seed", aa->seed, "Seed of the genetic allocator and the asynchronous driver")->capture_default_str();
+  allocate->add_option("--trace", aa->trace, "greedy/simple: write the rounds and the UGVs' paths as JSON");
+  out.push_back({allocate, [aa] {
+    refuse_overwriting_inputs({{"--trace", aa->trace}}, {{"--scenario", aa->scenario}});
+    return run_allocate(*aa);
+  }});
 }
 
 }  // namespace wsan::cli

@@ -4,13 +4,14 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
-#include "wsan/hop_maps.hpp"
-#include "wsan/random.hpp"
+#include "wsan/multi/hop_maps.hpp"
+#include "wsan/core/random.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/observer.hpp"
 #include "wsan/run/rounds.hpp"
-#include "wsan/scenario.hpp"
+#include "wsan/core/scenario.hpp"
 
 namespace wsan::cli {
 
@@ -93,6 +94,29 @@ int run_elect(const elect_args& a, const world* given, std::ostream& out) {
   }
   out << "\nseed=" << a.seed << "\n";
   return agreed ? 0 : 4;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_elect_command(CLI::App& app, command_list& out) {
+  auto ela = std::make_shared<elect_args>();
+  auto* elect = app.add_subcommand("elect", "Leader election of each event cluster (Algorithm 6), optionally followed by the hop count (Algorithm 7)");
+  elect->add_option("--scenario", ela->scenario, "Scenario file (JSON); its targets are the nodes that sensed the event")->required();
+  elect->add_flag("--all", ela->all, "Every node sensed the event (one cluster per component; the setting of Fig. 7.7)");
+  elect->add_option("--hop-time", ela->hop_time, "T_p + T_t: the time one hop takes (default: the delay model's longest delay)")->check(nonnegative);
+  elect->add_option("--d-max", ela->d_max, "Estimated cluster diameter in hops (default: the largest cluster's true diameter)");
+  elect->add_option("--initial-delay", ela->initial_delay, "Delay before a member's first broadcast")->capture_default_str()->check(nonnegative);
+  elect->add_option("--skew", ela->skew, "Members detect the event up to this much late (uniform, seeded)")->capture_default_str()->check(nonnegative);
+  elect->add_option("--driver", ela->driver, "async | rounds")->capture_default_str()->check(CLI::IsMember({"async", "rounds"}));
+  elect->add_option("--delay", ela->delay, "Async delay model: fixed:D | uniform:A,B | exponential:MEAN")->capture_default_str();
+  elect->add_option("--loss", ela->loss, "Async: per-copy message loss probability in [0, 1)")->capture_default_str()->check(probability);
+  elect->add_option("--seed", ela->seed, "Seed of the skews and the asynchronous driver")->capture_default_str();
+  elect->add_flag("--hop-count", ela->hop_count, "Then run Algorithm 7 and check every node's map against BFS");
+  out.push_back({elect, [ela] {
+    return run_elect(*ela);
+  }});
 }
 
 }  // namespace wsan::cli

@@ -8,16 +8,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "replay.hpp"
 #include "wsan/detail/atomic_file.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/nauty_labeller.hpp"
 #include "wsan/run/tbb_executor.hpp"
-#include "wsan/run/levels_counterexample.hpp"
-#include "wsan/scenario.hpp"
-#include "wsan/version.hpp"
+#include "wsan/levels/levels_counterexample.hpp"
+#include "wsan/core/scenario.hpp"
+#include "wsan/core/version.hpp"
 #include "wsan/detail/input_file.hpp"
 #include "wsan/detail/strict_json.hpp"
 
@@ -266,6 +267,53 @@ int run_replay(const replay_args& a) {
   for (node_id v = 0; v < w.num_nodes(); ++v) std::cout << (v ? "," : "") << level_text(s.nodes[v].l);
   std::cout << "\n";
   return same && via_sim != "false" ? 0 : 1;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_explore_command(CLI::App& app, command_list& out) {
+  auto ea = std::make_shared<explore_args>();
+  auto* explore = app.add_subcommand("explore", "Every interleaving of a node program on a small scenario: a proof or the shortest counterexample");
+  explore->add_option("program", ea->program, "The node program: levels (Algorithm 2)")->required();
+  explore->add_option("--scenario", ea->scenario, "Scenario file (JSON)")->required();
+  explore->add_option("--semantics", ea->semantics, "unordered | fifo (per-link order)")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
+  explore->add_option("--search", ea->search, "bfs (shortest counterexamples; the default) | dfs (termination, exact message counts; the default and only choice under dpor and sleep) | random (random walks: bug finding, never a proof) | pct (PCT prioritised scheduling with bug depth --depth)")->check(CLI::IsMember({"bfs", "dfs", "random", "pct"}));
+  explore->add_option("--runs", ea->runs, "--search random|pct: runs to sample")->capture_default_str()->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+  explore->add_option("--depth", ea->pct_depth, "--search pct: the bug depth d (d-1 priority change points per run)")->capture_default_str()->check(CLI::Range(1u, 64u));
+  explore->add_option("--seed", ea->seed, "--search random|pct: run i draws from a stream derived from this seed and i")->capture_default_str();
+  explore->add_option("--reduction", ea->reduction, "none | noop (a delivery that changes nothing is taken alone; needs a program whose ignored messages stay ignored) | tick-order (with --timed: the events of one tick in node order) | dpor (dynamic partial-order reduction with sleep sets and a table of explored states; untimed, unordered, no faults; at-quiescence properties) | sleep (sleep sets alone: every state, fewer transitions; same restrictions, every property)")->capture_default_str()->check(CLI::IsMember({"none", "noop", "tick-order", "dpor", "sleep"}));
+  explore->add_flag("--lossy", ea->lossy, "Messages may be dropped");
+  explore->add_option("--max-drops", ea->max_drops, "With --lossy: at most this many drops per run (default unbounded)");
+  explore->add_flag("--symmetry", ea->symmetry, "Symmetry reduction: states equal up to a graph automorphism that keeps targets are one (canonical labelling by nauty, no node cap)");
+  explore->add_flag("--absorb", ea->absorb, "Absorb dead copies: a copy its receiver would ignore is removed when it is sent or when its receiver starts to ignore it (untimed; no --lossy or --duplicates; combines with --symmetry, --bags and --reduction none|noop; not with dpor)");
+  explore->add_flag("--bags", ea->bags, "Per-destination bags: the copies in flight to a node are one multiset, senders forgotten (Algorithm 2's handler ignores the sender; unordered; not with dpor or sleep)");
+  explore->add_option("--threads", ea->threads, "Search on this many threads (oneTBB; reduction none or noop): bfs gives the same states, verdict and shortest counterexample as one thread; dfs stores the state graph in a parallel breadth-first search, then gives one thread's termination verdict and exact message counts (more memory: 12 bytes a transition)")->check(CLI::Range(1u, 1024u));
+  explore->add_flag("--timed", ea->timed, "Discrete time: copies delivered 1..delta ticks after their send, timers at their tick");
+  explore->add_option("--delta", ea->delta, "Timed mode: the largest delivery delay in ticks")->capture_default_str();
+  explore->add_option("--crashes", ea->crashes, "At most this many node crashes per run")->capture_default_str();
+  explore->add_option("--duplicates", ea->duplicates, "At most this many duplicated messages per run")->capture_default_str();
+  explore->add_option("--max-states", ea->max_states, "Stop with verdict=bound after this many states")->capture_default_str();
+  explore->add_option("--max-depth", ea->max_depth, "Stop with verdict=bound beyond this depth");
+  explore->add_option("--max-memory-mib", ea->max_memory_mib, "Stop with verdict=bound when the explorer's tables exceed this")->capture_default_str();
+  explore->add_option("--max-seconds", ea->max_seconds, "Stop with verdict=bound after this long")->capture_default_str()->check(nonnegative);
+  explore->add_option("--counterexample", ea->counterexample, "Write the counterexample (JSON) here, for wsan replay");
+  explore->add_flag("--strict", ea->strict, "Unknown scenario keys are errors, not warnings");
+  out.push_back({explore, [ea] {
+    refuse_overwriting_inputs({{"--counterexample", ea->counterexample}}, {{"--scenario", ea->scenario}});
+    return run_explore(*ea);
+  }});
+}
+
+void add_replay_command(CLI::App& app, command_list& out) {
+  auto ra = std::make_shared<replay_args>();
+  auto* replay = app.add_subcommand("replay", "Replay a counterexample saved by wsan explore and check it reaches the same state");
+  replay->add_option("file", ra->file, "Counterexample file (JSON)")->required();
+  replay->add_option("--scenario", ra->scenario, "Scenario file to use instead of the path saved in the counterexample");
+  out.push_back({replay, [ra] {
+    return run_replay(*ra);
+  }});
 }
 
 }  // namespace wsan::cli

@@ -6,12 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
-#include "wsan/coverage.hpp"
+#include "wsan/holes/coverage.hpp"
 #include "wsan/detail/atomic_file.hpp"
-#include "wsan/holes.hpp"
-#include "wsan/patching.hpp"
-#include "wsan/scenario.hpp"
+#include "wsan/holes/holes.hpp"
+#include "wsan/holes/patching.hpp"
+#include "wsan/core/scenario.hpp"
 
 namespace wsan::cli {
 
@@ -114,6 +115,41 @@ int run_patch(const patch_args& a, const world* given, std::ostream& out) {
     out << "out=" << a.out << "\n";
   }
   return r.complete ? 0 : 4;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_holes_command(CLI::App& app, command_list& out) {
+  auto ha = std::make_shared<holes_args>();
+  auto* holes = app.add_subcommand("holes", "Coverage holes from connectivity alone (Rips complex, H1 over GF(2)), against the ground truth");
+  holes->add_option("--scenario", ha->scenario, "Scenario file (positions for the ground truth)")->required();
+  holes->add_option("--out", ha->out, "Write the hole boundaries and the ground truth as JSON");
+  holes->add_option("--step", ha->step, "Ground-truth grid step (default r_s/20)")->check(nonnegative);
+  holes->add_flag("--loose", ha->loose, "Fundamental cycles instead of tight hole boundaries (faster)");
+  holes->add_flag("--allow-small-rs", ha->allow_small_rs, "Go on when r_s < r_c/sqrt(3) (detection can then miss holes)");
+  out.push_back({holes, [ha] {
+    refuse_overwriting_inputs({{"--out", ha->out}}, {{"--scenario", ha->scenario}});
+    return run_holes(*ha);
+  }});
+}
+
+void add_patch_command(CLI::App& app, command_list& out) {
+  auto pa2 = std::make_shared<patch_args>();
+  auto* patch = app.add_subcommand("patch", "Patch every coverage hole with UGVs (Algorithm 10) and write the patched scenario");
+  patch->add_option("--scenario", pa2->scenario, "Scenario file with positions")->required();
+  patch->add_option("--out", pa2->out, "The patched scenario (JSON)")->required();
+  patch->add_option("--ugvs", pa2->ugvs, "UGVs (the scenario's first, then the field's corners)")->capture_default_str();
+  patch->add_option("--reach", pa2->reach, "Placement distance from both ends of the edge, in r_c")->capture_default_str()->check(positive);
+  patch->add_option("--max-added", pa2->max_added, "Stop after this many nodes")->capture_default_str();
+  patch->add_flag("--audit", pa2->audit, "Ground truth after every placement (new_holes, uncovered_splits)");
+  patch->add_flag("--reference", pa2->reference, "Also count the farthest-point reference placement (needs coordinates)");
+  patch->add_flag("--allow-small-rs", pa2->allow_small_rs, "Go on when r_s < r_c/sqrt(3)");
+  out.push_back({patch, [pa2] {
+    refuse_overwriting_inputs({{"--out", pa2->out}}, {{"--scenario", pa2->scenario}});
+    return run_patch(*pa2);
+  }});
 }
 
 }  // namespace wsan::cli

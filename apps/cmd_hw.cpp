@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "wsan/detail/atomic_file.hpp"
 #include "wsan_hw/cricket_emulator.hpp"
@@ -235,6 +236,36 @@ int run_hw_emulate(const hw_emulate_args& a) {
   }
   std::cout << "sessions=" << sessions << "\ntotal_violations=" << violations << "\n";
   return violations ? 4 : 0;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_hw_command(CLI::App& app, command_list& out) {
+  auto* hw = app.add_subcommand("hw", "The hardware testbed of Ch. 6: a Pioneer 3-DX over ARCOS and Cricket motes (or their emulators)");
+  hw->require_subcommand(1);
+  auto hna = std::make_shared<hw_navigate_args>();
+  auto* hw_nav = hw->add_subcommand("navigate", "Potential-field navigation on the hardware stack; logs the trajectory, minima and potentials");
+  hw_nav->add_option("--robot", hna->robot, "tcp:HOST:PORT or serial:DEVICE[@BAUD] (default 9600)")->required();
+  hw_nav->add_option("--listeners", hna->listeners, "The listeners' ports in the lab file's order: serial:DEV[@BAUD],... (default 115200)")->required();
+  hw_nav->add_option("--lab", hna->lab, "Lab file (JSON): beacons, listeners, target, step")->required();
+  hw_nav->add_option("--step", hna->step, "Step length in metres (default: the lab's, 0.15)")->check(nonnegative);
+  hw_nav->add_option("--samples", hna->samples, "Fresh ranged readings averaged per listener and beacon at each step")->capture_default_str()->check(CLI::Range(1, 100));
+  hw_nav->add_option("--log", hna->log, "Directory for trajectory.csv, potentials.csv, minima.csv");
+  auto hea = std::make_shared<hw_emulate_args>();
+  auto* hw_emu = hw->add_subcommand("emulate", "Start the Pioneer emulator (TCP and a pseudo-terminal) and the Cricket listener emulators; ports printed");
+  hw_emu->add_option("--lab", hea->lab, "Lab file (JSON)")->required();
+  hw_emu->add_option("--port", hea->port, "TCP port (0: any free one; the standard simulator uses 8101)")->capture_default_str()->check(CLI::Range(0, 65535));
+  hw_emu->add_option("--watchdog-ms", hea->watchdog_ms, "Stop the robot after this long without a command (default: the lab's, 2000)");
+  hw_emu->add_flag("--once", hea->once, "Exit after the first client session");
+  hw_emu->add_option("--seconds", hea->seconds, "Exit after this long (0: until SIGINT)")->capture_default_str()->check(nonnegative);
+  out.push_back({hw_nav, [hna] {
+    return run_hw_navigate(*hna);
+  }});
+  out.push_back({hw_emu, [hea] {
+    return run_hw_emulate(*hea);
+  }});
 }
 
 }  // namespace wsan::cli

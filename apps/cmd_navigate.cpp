@@ -3,13 +3,14 @@
 #include <cmath>
 #include <iostream>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "wsan/detail/atomic_file.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/scenario.hpp"
-#include "wsan/ugv_control.hpp"
-#include "wsan/ugv_mission.hpp"
-#include "wsan/obstacles.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/core/scenario.hpp"
+#include "wsan/navigation/ugv_control.hpp"
+#include "wsan/navigation/ugv_mission.hpp"
+#include "wsan/core/obstacles.hpp"
 #include "wsan_baselines/one_beacon.hpp"
 #include "wsan_baselines/ompl_path.hpp"
 
@@ -143,6 +144,43 @@ int run_navigate(const navigate_args& a, const world* given, std::ostream& out) 
   if (!a.triplets.empty()) out << "\ntriplets=" << a.triplets;
   out << "\n";
   return r.reached ? 0 : 4;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_navigate_command(CLI::App& app, command_list& out) {
+  auto na = std::make_shared<navigate_args>();
+  auto* navigate = app.add_subcommand("navigate", "One UGV mission through actuator-triplet potential fields (Algorithm 3 or 5)");
+  navigate->add_option("--scenario", na->scenario, "Scenario file with positions and a UGV (JSON)")->required();
+  navigate->add_option("--control", na->control, "centralized (Algorithm 3) | distributed (Algorithm 5, a message protocol) | one-beacon (baseline: node to node down the levels, O'Hara et al.) | one-beacon-early (baseline: switch as soon as a lower level is heard, Li et al.)")->capture_default_str()->check(CLI::IsMember({"centralized", "distributed", "one-beacon", "one-beacon-early"}));
+  navigate->add_option("--driver", na->driver, "distributed: async (event simulator, delays 0.5..1.5) | rounds")->capture_default_str()->check(CLI::IsMember({"async", "rounds"}));
+  navigate->add_option("--dead-fraction", na->dead_fraction, "distributed: probability that a node fails when switched on as an actuator (§7)")->capture_default_str()->check(probability);
+  navigate->add_option("--loss", na->loss, "distributed, async: per-copy message loss probability")->capture_default_str()->check(probability);
+  navigate->add_option("--retries", na->retries, "distributed: repetitions of a request, query, wake-up or switch-off")->capture_default_str()->check(CLI::Range(0u, 1000u));
+  navigate->add_option("--amplitudes", na->amplitudes, "Amplitudes a_A a_B a_C (Eq. 3.1)")->expected(3)->capture_default_str();
+  navigate->add_option("--amplitude-policy", na->amplitude_policy, "clamp (to the admissible range) | refuse | as_is, for unequal amplitudes")->capture_default_str()->check(CLI::IsMember({"clamp", "refuse", "as_is"}));
+  navigate->add_flag("--drop-node", na->drop_node, "The seed's degree-one remedy: a node dropped at the start acts as A in the first phase");
+  navigate->add_flag("--backtracking", na->backtracking, "distributed: return to the previous spot and try another B when stuck (not in the seed)");
+  navigate->add_option("--actuators", na->actuators, "3 (triplets) | 1 (the one-actuator variant: only base nodes)")->capture_default_str()->check(CLI::IsMember({1u, 3u}));
+  navigate->add_option("--assist", na->assist, "common (a neighbour of both B and C, default) | any (as printed in Algorithm 3)")->capture_default_str()->check(CLI::IsMember({"common", "any"}));
+  navigate->add_option("--ugv", na->ugv, "Index of the UGV in the scenario")->capture_default_str();
+  navigate->add_option("--listeners", na->listeners, "Ring listeners k (>= 3)")->capture_default_str();
+  navigate->add_option("--ring-radius", na->ring_radius, "Ring radius rho (default r_c/20)")->check(nonnegative);
+  navigate->add_option("--step", na->step, "Step length (default: the ring radius, as in the seed's simulation)")->check(nonnegative);
+  navigate->add_option("--exponent", na->exponent, "Path-loss exponent m >= 1")->capture_default_str()->check(at_least_one);
+  navigate->add_option("--noise", na->noise, "Gaussian ranging noise sigma")->capture_default_str()->check(nonnegative);
+  navigate->add_option("--miss", na->miss, "Probability that a listener misses a reading")->capture_default_str()->check(probability);
+  navigate->add_option("--tolerance", na->tolerance, "Relative local-minimum tolerance")->capture_default_str()->check(nonnegative);
+  navigate->add_option("--ompl", na->ompl_iterations, "Also plan OMPL's optimal path (RRT*, this many iterations) from the start to where the UGV ended: R_ompl = d / d_OMPL");
+  navigate->add_option("--seed", na->seed, "Seed of the reading noise, the failures and the radio")->capture_default_str();
+  navigate->add_option("--trace", na->trace, "Write the trajectory (CSV)");
+  navigate->add_option("--triplets", na->triplets, "Write the (A, B, C) triplets, their levels and the stops (CSV)");
+  out.push_back({navigate, [na] {
+    refuse_overwriting_inputs({{"--trace", na->trace}, {"--triplets", na->triplets}}, {{"--scenario", na->scenario}});
+    return run_navigate(*na);
+  }});
 }
 
 }  // namespace wsan::cli

@@ -8,10 +8,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "wsan/detail/atomic_file.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/scenario.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/core/scenario.hpp"
 
 namespace wsan::cli {
 
@@ -96,6 +97,23 @@ int run_promela(const promela_args& a) {
     std::cout << "program=levels\nsemantics=" << a.semantics << "\nnodes=" << n << "\nedges=" << g.num_edges() << "\nout=" << a.out << "\n";
   }
   return 0;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_promela_command(CLI::App& app, command_list& out) {
+  auto ma = std::make_shared<promela_args>();
+  auto* promela = app.add_subcommand("promela", "Write a Promela model of a node program on a scenario, for SPIN (baselines/spin)");
+  promela->add_option("program", ma->program, "The node program: levels (Algorithm 2)")->required();
+  promela->add_option("--scenario", ma->scenario, "Scenario file (JSON)")->required();
+  promela->add_option("--semantics", ma->semantics, "unordered | fifo")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
+  promela->add_option("--out", ma->out, "Model file (default: stdout)");
+  out.push_back({promela, [ma] {
+    refuse_overwriting_inputs({{"--out", ma->out}}, {{"--scenario", ma->scenario}});
+    return run_promela(*ma);
+  }});
 }
 
 }  // namespace wsan::cli

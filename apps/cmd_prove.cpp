@@ -18,13 +18,14 @@
 #include <memory>
 #include <sstream>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "shard.hpp"
 #include "wsan/detail/atomic_file.hpp"
 #include "wsan/detail/input_file.hpp"
-#include "wsan/graph6.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/trace_files.hpp"  // read_text_file
+#include "wsan/core/graph6.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/present/trace_files.hpp"  // read_text_file
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/nauty_labeller.hpp"
 
@@ -320,6 +321,40 @@ int run_prove_merge(const prove_merge_args& a, std::ostream& out) {
   out << "shards=" << count << "\ntotal_cases=" << total << "\n";
   if (!a.out.empty()) out << "out=" << a.out << "\n";
   return code;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_prove_command(CLI::App& app, command_list& out) {
+  auto pa = std::make_shared<prove_args>();
+  auto* prove = app.add_subcommand("prove", "The explorer on every connected graph up to N nodes (nauty geng) and every target set up to symmetry");
+  prove->add_option("program", pa->program, "The node program: levels (Algorithm 2)");
+  prove->add_option("--min-nodes", pa->min_nodes, "Smallest graph size")->capture_default_str();
+  prove->add_option("--max-nodes", pa->max_nodes, "Largest graph size (1..8)")->capture_default_str();
+  prove->add_option("--semantics", pa->semantics, "unordered | fifo")->capture_default_str()->check(CLI::IsMember({"unordered", "fifo"}));
+  prove->add_option("--reduction", pa->reduction, "none | noop | dpor (with --no-symmetry, unordered, no --bags); default noop, and none with --absorb (which leaves noop nothing to skip but costs it a trial delivery per action)")->check(CLI::IsMember({"none", "noop", "dpor"}));
+  prove->add_flag("--absorb", pa->absorb, "Absorb dead copies (wsan explore --absorb): the same verdicts and exact broadcast counts, far fewer states");
+  prove->add_flag("--bags", pa->bags, "Per-destination bags, senders forgotten (wsan explore --bags; unordered)");
+  prove->add_option("--k", pa->k, "Only target sets of this size (default: every size)")->check(CLI::Range(std::size_t{1}, std::size_t{8}));
+  prove->add_option("--shard", pa->shard, "I/N: only the cases whose number is I modulo N (N processes cover every case once; wsan prove merge joins them)")->capture_default_str();
+  prove->add_option("--max-states-per-case", pa->max_states_per_case, "State limit of each exploration (verdict=bound beyond)")->capture_default_str();
+  prove->add_flag("--symmetry,!--no-symmetry", pa->symmetry, "Symmetry reduction (default on)");
+  prove->add_flag("--progress", pa->progress, "Report progress on stderr every 50 graphs");
+  prove->add_option("--geng", pa->geng, "nauty's geng program")->capture_default_str();
+  prove->add_option("--out", pa->out, "Write one CSV row per (graph, target set); each completed size is checkpointed in OUT.n<N>.part");
+  prove->add_flag("--resume", pa->resume, "With --out: reuse the checkpoints of the sizes an interrupted run completed");
+  auto pma = std::make_shared<prove_merge_args>();
+  auto* prove_merge = prove->add_subcommand("merge", "Check that shard files of one campaign are complete, disjoint and made with the same settings; write the joined table");
+  prove_merge->add_option("shards", pma->shards, "The --out files of wsan prove --shard I/N, one per shard")->required();
+  prove_merge->add_option("--out", pma->out, "The joined table (CSV)");
+  out.push_back({prove_merge, [pma] {
+    return run_prove_merge(*pma);
+  }});
+  out.push_back({prove, [pa] {
+    return run_prove(*pa);
+  }});
 }
 
 }  // namespace wsan::cli

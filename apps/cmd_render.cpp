@@ -1,4 +1,4 @@
-// wsan render — a drawing of a scenario and what happened on it, as SVG (wsan/render.hpp);
+// wsan render — a drawing of a scenario and what happened on it, as SVG (wsan/present/render.hpp);
 // wsan view — one self-contained HTML file that replays a run step by step: a UGV mission (trajectory,
 // the active triplet of each phase), the messages of a distributed level assignment, or an explorer
 // counterexample. No network access and no external script: the data and a small player are inlined.
@@ -10,16 +10,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "replay.hpp"
 #include "wsan/detail/atomic_file.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/render.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/present/render.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/explorer.hpp"
-#include "wsan/scenario.hpp"
-#include "wsan/trace_files.hpp"
-#include "wsan/version.hpp"
+#include "wsan/core/scenario.hpp"
+#include "wsan/present/trace_files.hpp"
+#include "wsan/core/version.hpp"
 
 namespace wsan::cli {
 
@@ -311,6 +312,46 @@ int run_view(const view_args& a) {
   detail::write_file_atomically(a.out, [&](std::ostream& f) { f << html; });
   std::cout << "out=" << a.out << "\nframes=" << data["frames"].size() << "\nnodes=" << w.num_nodes() << "\nsource=" << kind << "\nbytes=" << html.size() << "\n";
   return 0;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_render_command(CLI::App& app, command_list& out) {
+  auto rna = std::make_shared<render_args>();
+  auto* render = app.add_subcommand("render", "Draw a scenario and a run as SVG: levels, edges, targets, triplets, minima, trajectories, coverage, holes, patch nodes");
+  render->add_option("--scenario", rna->scenario, "Scenario file (a patched one from wsan patch draws its added nodes as patch nodes)")->required();
+  render->add_option("--trace", rna->trace, "Trajectory: wsan navigate --trace (CSV) or wsan allocate --trace (JSON)");
+  render->add_option("--triplets", rna->triplets, "wsan navigate --triplets (CSV): the triplets and local minima");
+  render->add_option("--holes", rna->holes, "wsan holes --out (JSON): hole boundary cycles");
+  render->add_flag("--coverage", rna->coverage, "Draw the sensing disks (radius r_s)");
+  render->add_flag("--no-edges", rna->no_edges, "Leave out the communication edges");
+  render->add_option("--title", rna->title, "Title above the drawing");
+  render->add_option("--width", rna->width, "Width in pixels")->capture_default_str();
+  render->add_option("--out", rna->out, "SVG file to write")->required();
+  out.push_back({render, [rna] {
+    refuse_overwriting_inputs({{"--out", rna->out}}, {{"--scenario", rna->scenario}, {"--trace", rna->trace}, {"--triplets", rna->triplets}, {"--holes", rna->holes}});
+    return run_render(*rna);
+  }});
+}
+
+void add_view_command(CLI::App& app, command_list& out) {
+  auto vwa = std::make_shared<view_args>();
+  auto* view = app.add_subcommand("view", "One self-contained HTML file that replays a run step by step (play/pause/step, slider)");
+  view->add_option("--scenario", vwa->scenario, "Scenario file")->required();
+  view->add_option("--counterexample", vwa->counterexample, "An explorer counterexample (wsan explore --counterexample)");
+  view->add_option("--trace", vwa->trace, "A UGV mission: wsan navigate --trace (CSV)");
+  view->add_option("--triplets", vwa->triplets, "With --trace: wsan navigate --triplets (CSV), to show the active actuators of each phase");
+  view->add_flag("--levels-run", vwa->levels_run, "Run Algorithm 2 under the event simulator and replay its messages");
+  view->add_option("--seed", vwa->seed, "--levels-run: the simulator's seed")->capture_default_str();
+  view->add_option("--delay", vwa->delay, "--levels-run: delay model")->capture_default_str();
+  view->add_option("--title", vwa->title, "Page title");
+  view->add_option("--out", vwa->out, "HTML file to write")->required();
+  out.push_back({view, [vwa] {
+    refuse_overwriting_inputs({{"--out", vwa->out}}, {{"--scenario", vwa->scenario}, {"--counterexample", vwa->counterexample}, {"--trace", vwa->trace}, {"--triplets", vwa->triplets}});
+    return run_view(*vwa);
+  }});
 }
 
 }  // namespace wsan::cli

@@ -3,10 +3,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/scenario.hpp"
-#include "wsan/touring.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/core/scenario.hpp"
+#include "wsan/multi/touring.hpp"
 
 namespace wsan::cli {
 
@@ -52,6 +53,23 @@ int run_tour(const tour_args& a, const world* given, std::ostream& out) {
             << "\ndistance=" << r.distance << "\nturning=" << r.turning_degrees << "\ncost=" << r.cost << "\nP=" << a.p << "\nQ=" << a.q
             << "\nstart_node=" << start << "\n";
   return r.complete ? 0 : 4;
+}
+
+}  // namespace wsan::cli
+
+namespace wsan::cli {
+
+void add_tour_command(CLI::App& app, command_list& out) {
+  auto ta = std::make_shared<tour_args>();
+  auto* tour = app.add_subcommand("tour", "One UGV visiting every target (Algorithm 9, nearest neighbour, or the exact tour for Eq. 4.1)");
+  tour->add_option("--scenario", ta->scenario, "Scenario file with positions, targets (the destinations) and a UGV")->required();
+  tour->add_option("--method", ta->method, "wsan-nn (Algorithm 9) | wsan-nn-literal (as printed) | nn | exact")->capture_default_str()->check(CLI::IsMember({"wsan-nn", "wsan-nn-literal", "nn", "exact"}));
+  tour->add_option("--P", ta->p, "Weight of distance in Eq. 4.1")->capture_default_str()->check(nonnegative);
+  tour->add_option("--Q", ta->q, "Weight of heading change (degrees) in Eq. 4.1")->capture_default_str()->check(nonnegative);
+  tour->add_option("--ugv", ta->ugv, "Index of the UGV in the scenario")->capture_default_str();
+  out.push_back({tour, [ta] {
+    return run_tour(*ta);
+  }});
 }
 
 }  // namespace wsan::cli

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "wsan/run/event_sim.hpp"  // delay_model
-#include "wsan/scenario.hpp"
+#include "wsan/core/scenario.hpp"
 
 namespace wsan::cli {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "wsan/level_assignment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
-#include "wsan/scenario.hpp"
+#include "wsan/core/scenario.hpp"
 
 namespace wsan::cli {
 

@@ -46,16 +46,16 @@
 #include <string>
 #include <unistd.h>
 
-#include "wsan/boost_graph.hpp"
-#include "wsan/graph6.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/core/boost_graph.hpp"
+#include "wsan/core/graph6.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/tbb_executor.hpp"
-#include "wsan/deployment.hpp"
-#include "wsan/holes.hpp"
-#include "wsan/scenario.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/ugv_mission.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/holes/holes.hpp"
+#include "wsan/core/scenario.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/navigation/ugv_mission.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/rounds.hpp"
 

@@ -28,6 +28,10 @@ add_test(NAME doc_links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR
 add_test(NAME doc_links_catches_broken COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${CMAKE_CURRENT_SOURCE_DIR}/data/doc_links_broken)
 set_tests_properties(doc_links_catches_broken PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(doc_links doc_links_catches_broken PROPERTIES LABELS docs)
+# lib/wsan's include graph: acyclic and one-directional (docs/layout.md); --self-test shows it can fail.
+add_test(NAME include_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${PROJECT_SOURCE_DIR}/lib)
+add_test(NAME include_layers_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${PROJECT_SOURCE_DIR}/lib --self-test)
+set_tests_properties(include_layers include_layers_self_test PROPERTIES LABELS docs)
 if(TARGET wsan_cli)
   add_test(NAME readme_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_cli.py ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:wsan_cli>
            ${CMAKE_CURRENT_BINARY_DIR}/readme_cli_work)

@@ -255,6 +255,9 @@ meta = json.load(open('rq/metadata.json'))
 assert meta['seed'] == 1 and meta['quick'] is True and meta['git_revision'] and len(meta['figures']) == 13
 "
 check "report --resume reuses every figure" bash -c "'$wsan' report --quick --resume --out rq >rr.txt 2>/dev/null && grep -qx resumed=13 rr.txt && cmp <(grep ^verdict rq.txt) <(grep ^verdict rr.txt)"
+check "report: the reproduce lines of fig7.3 and fig7.5 regenerate their trial" python3 "$root/tests/report_reproduce.py" "$wsan" rq rrepro
+check "report: the reproduce check fails on a line whose --rc is 2 % off" bash -c "! python3 '$root/tests/report_reproduce.py' '$wsan' rq rrepro_round --perturb-rc >/dev/null"
+check "report --only reruns one figure and keeps the other twelve in the documents" bash -c "cp -r rq rk && '$wsan' report --quick --only fig7.6 --out rk >rk.txt 2>/dev/null && grep -qx figures=13 rk.txt && grep -qx kept=12 rk.txt && test \$(grep -c '<h2' rk/index.html) -eq \$(grep -c '<h2' rq/index.html) && cmp <(grep ^verdict rq.txt | sort) <(grep ^verdict rk.txt | sort) && python3 -c 'import json; assert len(json.load(open(\"rk/metadata.json\"))[\"figures\"]) == 13'"
 check "report --only runs one figure" bash -c "'$wsan' report --quick --only fig7.8 --out ro >ro.txt 2>/dev/null && grep -qx figures=1 ro.txt && test -s ro/data/fig7_8.csv && test ! -e ro/data/fig7_2.csv"
 check "report --only refuses an unknown figure" expect_exit 2 "unknown figure" "$wsan" report --only fig9.9 --out rbad
 check "report: another seed gives other networks, the same seed the same table" bash -c "'$wsan' report --quick --only fig7.5 --seed 7 --out rs1 >/dev/null 2>&1 && '$wsan' report --quick --only fig7.5 --seed 7 --threads 1 --out rs2 >/dev/null 2>&1 && cmp rs1/data/fig7_5.csv rs2/data/fig7_5.csv && ! cmp -s rs1/data/fig7_5.csv rq/data/fig7_5.csv"

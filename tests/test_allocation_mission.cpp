@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <iostream>
 
-#include "wsan/allocation_mission.hpp"
-#include "wsan/deployment.hpp"
-#include "wsan/task_allocation.hpp"
+#include "wsan/multi/allocation_mission.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/multi/task_allocation.hpp"
 #include "wsan_baselines/genetic_allocator.hpp"
 
 using namespace wsan;

@@ -4,9 +4,9 @@
 #include <boost/graph/connected_components.hpp>
 #include <boost/graph/graph_concepts.hpp>
 
-#include "wsan/boost_graph.hpp"
-#include "wsan/deployment.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/core/boost_graph.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 
 using namespace wsan;
 

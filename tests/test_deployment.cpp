@@ -2,8 +2,8 @@
 
 #include <set>
 
-#include "wsan/deployment.hpp"
-#include "wsan/version.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/core/version.hpp"
 
 using namespace wsan;
 

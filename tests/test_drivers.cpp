@@ -5,7 +5,7 @@
 #include <queue>
 #include <tuple>
 
-#include "wsan/deployment.hpp"
+#include "wsan/core/deployment.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/rounds.hpp"
 

@@ -1,16 +1,16 @@
-// The experiment runner (wsan/experiment.hpp), the SVG charts (wsan/plot.hpp) and the network drawings
-// (wsan/render.hpp): results in trial order whatever the thread count, errors kept as records,
+// The experiment runner (wsan/present/experiment.hpp), the SVG charts (wsan/present/plot.hpp) and the network drawings
+// (wsan/present/render.hpp): results in trial order whatever the thread count, errors kept as records,
 // cancellation, statistics, CSV quoting, and drawings that contain what they must.
 #include <gtest/gtest.h>
 
 #include <atomic>
 
-#include "wsan/deployment.hpp"
-#include "wsan/experiment.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/plot.hpp"
-#include "wsan/random.hpp"
-#include "wsan/render.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/present/experiment.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/present/plot.hpp"
+#include "wsan/core/random.hpp"
+#include "wsan/present/render.hpp"
 
 using namespace wsan;
 using experiment::record;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "wsan/level_assignment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/tools/explore_main.hpp"
 
 using namespace wsan;

@@ -11,8 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "wsan/deployment.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/rounds.hpp"
 

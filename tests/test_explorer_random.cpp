@@ -8,9 +8,9 @@
 
 #include "examples/echo/echo.hpp"
 #include "support/explorer_props.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
-#include "wsan/value_hash.hpp"
+#include "wsan/core/value_hash.hpp"
 
 using namespace wsan;
 using wsan::testing::decides_after_everyone;

@@ -16,13 +16,13 @@
 #include "examples/echo/echo.hpp"
 #include "support/explorer_props.hpp"
 #include "support/random_program.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/nauty_labeller.hpp"
 #include "wsan/run/tbb_executor.hpp"
 #include "wsan/run/rounds.hpp"
-#include "wsan/value_hash.hpp"
+#include "wsan/core/value_hash.hpp"
 
 using namespace wsan;
 using wsan::testing::decides_after_everyone;

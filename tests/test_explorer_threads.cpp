@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "wsan/level_assignment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/thread_executor.hpp"
-#include "wsan/topology.hpp"
+#include "wsan/core/topology.hpp"
 
 using namespace wsan;
 

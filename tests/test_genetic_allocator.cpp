@@ -5,9 +5,9 @@
 
 #include <iostream>
 
-#include "wsan/deployment.hpp"
-#include "wsan/random.hpp"
-#include "wsan/task_allocation.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/core/random.hpp"
+#include "wsan/multi/task_allocation.hpp"
 #include "wsan_baselines/genetic_allocator.hpp"
 
 using namespace wsan;

@@ -4,8 +4,8 @@
 
 #include <iostream>
 
-#include "wsan/deployment.hpp"
-#include "wsan/greedy_allocation.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/multi/greedy_allocation.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/rounds.hpp"

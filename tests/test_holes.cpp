@@ -6,9 +6,9 @@
 #include <cmath>
 #include <iostream>
 
-#include "wsan/coverage.hpp"
-#include "wsan/deployment.hpp"
-#include "wsan/holes.hpp"
+#include "wsan/holes/coverage.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/holes/holes.hpp"
 #include "support/hole_worlds.hpp"
 
 using namespace wsan;

@@ -7,9 +7,9 @@
 #include <gudhi/Persistent_cohomology.h>
 #include <gudhi/Simplex_tree.h>
 
-#include "wsan/deployment.hpp"
-#include "wsan/holes.hpp"
-#include "wsan/world.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/holes/holes.hpp"
+#include "wsan/core/world.hpp"
 
 using namespace wsan;
 

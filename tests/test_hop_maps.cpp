@@ -2,8 +2,8 @@
 // interleaving of small networks, and a mutant.
 #include <gtest/gtest.h>
 
-#include "wsan/deployment.hpp"
-#include "wsan/hop_maps.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/multi/hop_maps.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/rounds.hpp"

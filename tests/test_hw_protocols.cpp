@@ -6,7 +6,7 @@
 
 #include <sstream>
 
-#include "wsan/random.hpp"
+#include "wsan/core/random.hpp"
 #include "wsan_hw/arcos.hpp"
 #include "wsan_hw/cricket.hpp"
 

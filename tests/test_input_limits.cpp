@@ -13,16 +13,16 @@
 
 #include <unistd.h>
 
-#include "wsan/coverage.hpp"
+#include "wsan/holes/coverage.hpp"
 #include "wsan/detail/input_file.hpp"
 #include "wsan/detail/json_depth.hpp"
 #include "wsan/detail/memory_budget.hpp"
 #include "wsan/detail/strict_json.hpp"
-#include "wsan/obstacles.hpp"
-#include "wsan/scenario.hpp"
-#include "wsan/topology.hpp"
-#include "wsan/trace_files.hpp"
-#include "wsan/world.hpp"
+#include "wsan/core/obstacles.hpp"
+#include "wsan/core/scenario.hpp"
+#include "wsan/core/topology.hpp"
+#include "wsan/present/trace_files.hpp"
+#include "wsan/core/world.hpp"
 
 using namespace wsan;
 

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <iostream>
 
-#include "wsan/deployment.hpp"
-#include "wsan/leader_election.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/multi/leader_election.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/rounds.hpp"

@@ -1,10 +1,10 @@
 #include <gtest/gtest.h>
 
-#include "wsan/deployment.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/rounds.hpp"
-#include "wsan/world.hpp"
+#include "wsan/core/world.hpp"
 
 using namespace wsan;
 

@@ -1,12 +1,12 @@
-// Convex obstacles (wsan/obstacles.hpp), their scenario form, the exact visibility-graph shortest path,
+// Convex obstacles (wsan/core/obstacles.hpp), their scenario form, the exact visibility-graph shortest path,
 // and the OMPL baseline (wsan_baselines/ompl_path.hpp) against it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "wsan/deployment.hpp"
-#include "wsan/obstacles.hpp"
-#include "wsan/scenario.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/core/obstacles.hpp"
+#include "wsan/core/scenario.hpp"
 #include "wsan_baselines/ompl_path.hpp"
 
 using namespace wsan;

@@ -5,9 +5,9 @@
 
 #include <iostream>
 
-#include "wsan/deployment.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/random.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/core/random.hpp"
 #include "wsan_baselines/one_beacon.hpp"
 
 using namespace wsan;

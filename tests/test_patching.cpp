@@ -7,8 +7,8 @@
 #include <cmath>
 #include <iostream>
 
-#include "wsan/deployment.hpp"
-#include "wsan/patching.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/holes/patching.hpp"
 #include "support/hole_worlds.hpp"
 
 using namespace wsan;

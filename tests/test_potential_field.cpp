@@ -3,9 +3,9 @@
 #include <cmath>
 #include <vector>
 
-#include "wsan/listener_ring.hpp"
-#include "wsan/potential_field.hpp"
-#include "wsan/ugv_body.hpp"
+#include "wsan/navigation/listener_ring.hpp"
+#include "wsan/navigation/potential_field.hpp"
+#include "wsan/navigation/ugv_body.hpp"
 
 using namespace wsan;
 

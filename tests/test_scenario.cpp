@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "wsan/scenario.hpp"
+#include "wsan/core/scenario.hpp"
 
 using namespace wsan;
 

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <numeric>
 
-#include "wsan/exact/glpk_allocation.hpp"
-#include "wsan/deployment.hpp"
-#include "wsan/random.hpp"
-#include "wsan/task_allocation.hpp"
+#include "wsan/multi/glpk_allocation.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/core/random.hpp"
+#include "wsan/multi/task_allocation.hpp"
 
 using namespace wsan;
 

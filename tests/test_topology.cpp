@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <numeric>
 
-#include "wsan/deployment.hpp"
-#include "wsan/graph6.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/random.hpp"
-#include "wsan/topology.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/core/graph6.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/core/random.hpp"
+#include "wsan/core/topology.hpp"
 
 using namespace wsan;
 

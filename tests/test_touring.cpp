@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <numeric>
 
-#include "wsan/deployment.hpp"
-#include "wsan/random.hpp"
-#include "wsan/touring.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/core/random.hpp"
+#include "wsan/multi/touring.hpp"
 
 using namespace wsan;
 

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "wsan/deployment.hpp"
-#include "wsan/level_assignment.hpp"
-#include "wsan/ugv_control.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/navigation/ugv_control.hpp"
 
 using namespace wsan;
 

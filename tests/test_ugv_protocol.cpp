@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <iostream>
 
-#include "wsan/deployment.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
-#include "wsan/ugv_mission.hpp"
+#include "wsan/navigation/ugv_mission.hpp"
 
 using namespace wsan;
 

@@ -13,9 +13,9 @@
 #include <span>     // std::span
 #include <vector>   // std::vector
 
-#include "wsan/program.hpp"
-#include "wsan/topology.hpp"
-#include "wsan/value_hash.hpp"
+#include "wsan/core/program.hpp"
+#include "wsan/core/topology.hpp"
+#include "wsan/core/value_hash.hpp"
 
 namespace echo {
 

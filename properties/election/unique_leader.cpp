@@ -8,7 +8,7 @@
 
 #include "support/networks.hpp"
 #include "support/quiet_check.hpp"
-#include "wsan/leader_election.hpp"
+#include "wsan/multi/leader_election.hpp"
 #include "wsan/run/event_sim.hpp"
 
 using namespace wsan;

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "support/networks.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/rounds.hpp"
 

@@ -13,8 +13,8 @@
 #include <limits>
 #include <vector>
 
-#include "wsan/potential_field.hpp"
-#include "wsan/random.hpp"
+#include "wsan/navigation/potential_field.hpp"
+#include "wsan/core/random.hpp"
 
 using namespace wsan;
 

@@ -9,7 +9,7 @@
 #include <limits>  // std::numeric_limits
 
 #include "support/networks.hpp"
-#include "wsan/ugv_control.hpp"
+#include "wsan/navigation/ugv_control.hpp"
 
 using namespace wsan;
 using namespace wsan::props;

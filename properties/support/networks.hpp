@@ -10,9 +10,9 @@
 #include <ostream>
 #include <vector>
 
-#include "wsan/deployment.hpp"
+#include "wsan/core/deployment.hpp"
 #include "wsan/run/event_sim.hpp"
-#include "wsan/world.hpp"
+#include "wsan/core/world.hpp"
 
 namespace wsan::props {
 

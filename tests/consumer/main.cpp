@@ -1,5 +1,5 @@
 // Uses the public headers and checks a known answer: a 5-node path with target 0 has levels 0..4.
-#include <wsan/level_assignment.hpp>
+#include <wsan/levels/level_assignment.hpp>
 #include <wsan/run/rounds.hpp>
 
 #include <cstdio>

@@ -1,4 +1,4 @@
-// libFuzzer target: counterexample steps of `wsan explore levels` (wsan/run/levels_counterexample.hpp),
+// libFuzzer target: counterexample steps of `wsan explore levels` (wsan/levels/levels_counterexample.hpp),
 // replayed through the explorer on a 5-cycle with loss and one crash allowed: a step that does not parse
 // is a std::runtime_error, a step that is not enabled is skipped (as `wsan replay` refuses it); a crash,
 // a sanitizer report or any other exception is a bug.
@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "wsan/run/levels_counterexample.hpp"
-#include "wsan/topology.hpp"
+#include "wsan/levels/levels_counterexample.hpp"
+#include "wsan/core/topology.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace wsan;

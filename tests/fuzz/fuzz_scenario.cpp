@@ -1,4 +1,4 @@
-// libFuzzer target: scenario JSON (wsan/scenario.hpp). Any input may be rejected with scenario_error (or
+// libFuzzer target: scenario JSON (wsan/core/scenario.hpp). Any input may be rejected with scenario_error (or
 // std::invalid_argument from world construction); a crash, a sanitizer report, a hang or any other
 // exception is a bug.
 #include <cstddef>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "wsan/scenario.hpp"
+#include "wsan/core/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 1 << 16) return 0;  // keep the unit-disk graph build small

@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "wsan/scenario.hpp"
-#include "wsan/trace_files.hpp"
+#include "wsan/core/scenario.hpp"
+#include "wsan/present/trace_files.hpp"
 #include "wsan_hw/lab.hpp"
 
 namespace {

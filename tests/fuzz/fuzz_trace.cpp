@@ -1,4 +1,4 @@
-// libFuzzer target: the run files read back by `wsan render` / `wsan view` (wsan/trace_files.hpp): the
+// libFuzzer target: the run files read back by `wsan render` / `wsan view` (wsan/present/trace_files.hpp): the
 // navigate trace and triplets CSVs, the allocate trace JSON and the holes JSON. The first input byte
 // picks the reader. Any input may be rejected with std::runtime_error; anything else is a bug.
 #include <cstddef>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "wsan/trace_files.hpp"
+#include "wsan/present/trace_files.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

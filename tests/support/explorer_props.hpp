@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "examples/echo/echo.hpp"
-#include "wsan/level_assignment.hpp"
+#include "wsan/levels/level_assignment.hpp"
 #include "wsan/run/explorer.hpp"
 
 namespace wsan::testing {

@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "wsan/deployment.hpp"
-#include "wsan/world.hpp"
+#include "wsan/core/deployment.hpp"
+#include "wsan/core/world.hpp"
 
 namespace wsan::test {
 

@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#include "wsan/program.hpp"
-#include "wsan/value_hash.hpp"
+#include "wsan/core/program.hpp"
+#include "wsan/core/value_hash.hpp"
 
 namespace wsan::testing {
 

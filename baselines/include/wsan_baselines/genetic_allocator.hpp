@@ -22,7 +22,7 @@
 #include <vector>     // std::vector
 
 #include "wsan/detail/memory_budget.hpp"
-#include "wsan/random.hpp"
+#include "wsan/core/random.hpp"
 
 namespace wsan::baselines {
 

@@ -1,6 +1,6 @@
 // wsan_baselines/ompl_path.hpp — the OMPL optimal-path baseline: for a navigation trial, the shortest
 // collision-free path of a point UGV from start to end in the field, among the scenario's convex
-// obstacles (wsan/obstacles.hpp), by an asymptotically optimal OMPL planner with a path-length objective
+// obstacles (wsan/core/obstacles.hpp), by an asymptotically optimal OMPL planner with a path-length objective
 // and a bounded number of iterations, then shortcut-simplified.
 //
 // OMPL is compiled into one translation unit (baselines/src/ompl_path.cpp, target wsan_baselines_ompl);
@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "wsan/geometry.hpp"
-#include "wsan/obstacles.hpp"
+#include "wsan/core/geometry.hpp"
+#include "wsan/core/obstacles.hpp"
 
 namespace wsan::baselines {
 

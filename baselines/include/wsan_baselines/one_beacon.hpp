@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "wsan/level_assignment.hpp"  // level, unreached
-#include "wsan/ugv_body.hpp"          // point_mass
-#include "wsan/ugv_control.hpp"       // mission_result (the same metrics as Algorithm 3's missions)
-#include "wsan/world.hpp"
+#include "wsan/levels/level_assignment.hpp"  // level, unreached
+#include "wsan/navigation/ugv_body.hpp"          // point_mass
+#include "wsan/navigation/ugv_control.hpp"       // mission_result (the same metrics as Algorithm 3's missions)
+#include "wsan/core/world.hpp"
 
 namespace wsan::baselines {
 

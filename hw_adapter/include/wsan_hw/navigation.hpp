@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "wsan/level_assignment.hpp"
-#include "wsan/topology.hpp"
-#include "wsan/ugv_control.hpp"
+#include "wsan/levels/level_assignment.hpp"
+#include "wsan/core/topology.hpp"
+#include "wsan/navigation/ugv_control.hpp"
 #include "wsan_hw/cricket.hpp"
 #include "wsan_hw/lab.hpp"
 #include "wsan_hw/pioneer.hpp"

@@ -12,9 +12,9 @@
 #include <utility>        // std::pair
 #include <vector>         // std::vector
 
-#include "wsan/program.hpp"
+#include "wsan/core/program.hpp"
 #include "wsan/run/observer.hpp"
-#include "wsan/topology.hpp"
+#include "wsan/core/topology.hpp"
 
 namespace wsan::detail {
 

@@ -15,7 +15,7 @@
 #include <string>     // std::string
 #include <vector>     // std::vector
 
-#include "wsan/random.hpp"
+#include "wsan/core/random.hpp"
 #include "wsan/run/driver_common.hpp"
 #include "wsan/run/event_queue.hpp"
 

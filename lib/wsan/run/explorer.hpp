@@ -64,11 +64,11 @@
 #include <utility>     // std::pair, std::move
 #include <vector>      // std::vector
 
-#include "wsan/graph6.hpp"  // automorphisms, for symmetry reduction
-#include "wsan/program.hpp"
+#include "wsan/core/graph6.hpp"  // automorphisms, for symmetry reduction
+#include "wsan/core/program.hpp"
 #include "wsan/run/explorer_model.hpp"   // options, actions, states, properties, results
 #include "wsan/run/explorer_replay.hpp"  // replay_through_simulator (kept here for the users of this header)
-#include "wsan/topology.hpp"
+#include "wsan/core/topology.hpp"
 
 namespace wsan {
 
@@ -613,7 +613,7 @@ private:
       if (x->labels_states_ && x->in_one_orbit(old, s)) return;
       throw std::logic_error("explorer: fingerprint collision: two different states have one fingerprint; they differ in " +
                              x->first_difference(old, s) +
-                             ". A hash_value that ignores a member does this: derive it with wsan::hash_fields (wsan/value_hash.hpp)");
+                             ". A hash_value that ignores a member does this: derive it with wsan::hash_fields (wsan/core/value_hash.hpp)");
     }
     std::size_t bytes() const { return total; }
   };
@@ -1488,6 +1488,9 @@ private:
 
 }  // namespace wsan
 
+// The parts that define the rest of explorer<P>'s members; each refuses to be included on its own, so the
+// include graph has no cycle (tests/include_layers.py).
+#define WSAN_RUN_EXPLORER_PARTS
 #include "wsan/run/explorer_dpor.hpp"      // the reductions dpor and sleep
 #include "wsan/run/explorer_liveness.hpp"  // eventually and leads-to
 #include "wsan/run/explorer_random.hpp"    // random walks and PCT

@@ -6,7 +6,9 @@
 // to include on its own.
 #pragma once
 
-#include "wsan/run/explorer.hpp"
+#ifndef WSAN_RUN_EXPLORER_PARTS
+#error "wsan/run/explorer_dpor.hpp is a part of wsan/run/explorer.hpp: include that instead"
+#endif
 
 namespace wsan::detail {
 

@@ -4,7 +4,9 @@
 // include on its own.
 #pragma once
 
-#include "wsan/run/explorer.hpp"
+#ifndef WSAN_RUN_EXPLORER_PARTS
+#error "wsan/run/explorer_liveness.hpp is a part of wsan/run/explorer.hpp: include that instead"
+#endif
 
 namespace wsan::detail {
 

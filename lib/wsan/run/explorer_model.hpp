@@ -16,8 +16,8 @@
 #include <utility>     // std::pair, std::move
 #include <vector>      // std::vector
 
-#include "wsan/program.hpp"
-#include "wsan/topology.hpp"
+#include "wsan/core/program.hpp"
+#include "wsan/core/topology.hpp"
 
 namespace wsan {
 

@@ -21,10 +21,12 @@
 //   which the bound does not cover. k is max_depth when set, else the longest run so far (the first run
 //   is then a random walk, which measures it; with d = 1 no k is needed). explore_result::pct_bound
 //   uses the k of the last run.
-// Not a header to include on its own (it includes run/explorer.hpp, which includes it).
+// Not a header to include on its own: run/explorer.hpp includes it at its end.
 #pragma once
 
-#include "wsan/run/explorer.hpp"
+#ifndef WSAN_RUN_EXPLORER_PARTS
+#error "wsan/run/explorer_random.hpp is a part of wsan/run/explorer.hpp: include that instead"
+#endif
 
 #include <algorithm>  // std::max, std::sort
 #include <chrono>     // std::chrono::steady_clock
@@ -33,7 +35,7 @@
 #include <set>        // std::set
 #include <vector>     // std::vector
 
-#include "wsan/random.hpp"  // rng
+#include "wsan/core/random.hpp"  // rng
 
 namespace wsan::detail {
 

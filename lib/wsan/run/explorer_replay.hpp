@@ -9,7 +9,7 @@
 #include <utility>    // std::pair
 #include <vector>     // std::vector
 
-#include "wsan/program.hpp"
+#include "wsan/core/program.hpp"
 #include "wsan/run/event_sim.hpp"
 #include "wsan/run/explorer_model.hpp"
 

@@ -9,7 +9,7 @@
 #include <tuple>        // std::tuple
 #include <vector>       // std::vector
 
-#include "wsan/program.hpp"
+#include "wsan/core/program.hpp"
 
 namespace wsan {
 

@@ -39,10 +39,10 @@
 #include <nlohmann/json.hpp>
 
 #include "wsan/detail/atomic_file.hpp"
-#include "wsan/graph6.hpp"
+#include "wsan/core/graph6.hpp"
 #include "wsan/run/explorer.hpp"
-#include "wsan/value_hash.hpp"
-#include "wsan/version.hpp"
+#include "wsan/core/value_hash.hpp"
+#include "wsan/core/version.hpp"
 #include "wsan/detail/input_file.hpp"
 #include "wsan/detail/strict_json.hpp"
 

@@ -1,0 +1,78 @@
+// apps/report/fig7_10_11.cpp — Fig. 7.10–7.11 — coverage holes before and after patching.
+#include "report.hpp"
+
+namespace wsan::cli::report {
+namespace {
+
+figure_output fig7_11(const context& ctx) {
+  const std::size_t per = ctx.per_point(20, 1);
+  deploy_args d;
+  if (ctx.quick) d.nodes = 300, d.width = 450, d.height = 340, d.rc = 45, d.holes = 2, d.hole_radius = 45;
+  else d.nodes = 800, d.width = 600, d.height = 450, d.rc = 45, d.holes = 3, d.hole_radius = 50;
+  d.connected = true, d.targets = 1, d.ugvs = 1;
+  figure_output f;
+  f.setting = std::to_string(d.nodes) + " nodes in " + fixed(d.width, 0) + "×" + fixed(d.height, 0) + ", r_c = 45, r_s = r_c/√3, connected, " +
+              std::to_string(d.holes) + " holes of radius " + fixed(d.hole_radius, 0) + " carved; holes detected from neighbour lists only (Rips "
+              "complex, H₁ over GF(2)); Algorithm 10 with 2 UGVs; the farthest-point placement with coordinates as the reference; " +
+              std::to_string(per) + " networks.";
+  f.seed_finding = "The hole patching algorithm works well when the coverage holes are of irregular shape (Fig. 7.10–7.11; no statistics given).";
+  f.trials = ctx.run(
+      "fig7.11", per,
+      [&](std::size_t t) {
+        deploy_args dd = d;
+        dd.seed = ctx.seed + t;
+        const world w = deploy_world(dd);
+        patch_args a;
+        a.ugvs = 2, a.reference = true;
+        const record x = summary_of([&](std::ostream& o) { return run_patch(a, &w, o); });
+        record r;
+        r.set("seed", std::int64_t(dd.seed));
+        for (const char* k : {"complete", "holes_before", "ground_truth_before", "uncovered_area_before", "added", "reference_added", "lower_bound",
+                              "ugv_distance", "holes_after", "ground_truth_after", "uncovered_area_after"})
+          r.set(k, x.num(k));
+        return r;
+      });
+  record row;
+  for (auto& x : aggregate(f.trials, [](const record&) { return true; },
+                           {{"networks", "added", column::agg::count}, {"patched (share)", "complete"}, {"Rips holes before", "holes_before"},
+                            {"uncovered components before", "ground_truth_before"}, {"nodes added (Alg. 10)", "added"},
+                            {"nodes added (farthest-point reference)", "reference_added"}, {"area lower bound", "lower_bound"},
+                            {"UGV distance", "ugv_distance"}, {"uncovered components after", "ground_truth_after"},
+                            {"uncovered area after", "uncovered_area_after"}}).fields)
+    row.set(x.first, x.second);
+  f.table.push_back(row);
+  // Fig. 7.10 and 7.11: the first network, before and after, drawn.
+  deploy_args dd = d;
+  dd.seed = ctx.seed;
+  const world w = deploy_world(dd);
+  const auto before = detect_holes(w.comm, w.dead);
+  render::layer_options lo;
+  lo.title = "Fig. 7.10: a random network with " + std::to_string(before.beta1) + " Rips holes (boundaries in red), sensing disks in blue";
+  lo.coverage = true;
+  lo.holes = before.cycles;
+  f.svgs.emplace_back("fig7_10.svg", render::to_svg(w, lo, 720));
+  const fs::path patched_file = ctx.dir / "data" / "fig7_11_patched.json";
+  patch_args a;
+  a.ugvs = 2, a.out = patched_file.string();
+  (void)summary_of([&](std::ostream& o) { return run_patch(a, &w, o); });
+  const world after = load_scenario(a.out).w;
+  render::layer_options la;
+  la.coverage = true;
+  la.first_patch_node = w.num_nodes();
+  la.holes = detect_holes(after.comm, after.dead).cycles;
+  la.title = "Fig. 7.11: after Algorithm 10: " + std::to_string(after.num_nodes() - w.num_nodes()) + " nodes added (green squares)";
+  f.svgs.emplace_back("fig7_11.svg", render::to_svg(after, la, 720));
+  f.finding = "Patched " + fixed(100 * row.num("patched (share)"), 0) + " % of the networks; mean " + fixed(row.num("nodes added (Alg. 10)"), 1) +
+              " nodes added against " + fixed(row.num("nodes added (farthest-point reference)"), 1) + " for the coordinate-based reference and an area "
+              "bound of " + fixed(row.num("area lower bound"), 1) + "; uncovered components after: " + fixed(row.num("uncovered components after"), 2) + ".";
+  f.rule = "reproduced when Algorithm 10 patches every network (β₁ = 0 afterwards, checked by re-detection); node counts against the farthest-point reference are reported, not part of the rule (the seed gives none).";
+  f.verdict = row.num("patched (share)") == 1 ? "reproduced (every hole patched; at a cost the seed does not report)" : "not reproduced";
+  f.reproduce = "wsan deploy --nodes 800 --width 600 --height 450 --rc 45 --connected --holes 3 --hole-radius 50 --ugvs 1 --seed 1 --out s.json && "
+                "wsan patch --scenario s.json --ugvs 2 --reference --out patched.json";
+  return f;
+}
+
+const figure_registration registered{100, {"fig7.11", "Fig. 7.10–7.11 — coverage holes before and after patching", fig7_11}};
+
+}  // namespace
+}  // namespace wsan::cli::report

@@ -1,0 +1,81 @@
+// apps/report/fig7_3.cpp — Fig. 7.3 — R₁, centralized vs distributed control, and d / d_OMPL.
+#include "report.hpp"
+
+namespace wsan::cli::report {
+namespace {
+
+figure_output fig7_3(const context& ctx) {
+  const auto& sigmas = navigation_densities(ctx);
+  const std::size_t per = ctx.per_point(100, 3);
+  figure_output f;
+  f.setting = "400 nodes in 800×600, connected, one target and one UGV at random; listener ring k = 8, ρ = step = r_c/20; Algorithm 3 "
+              "(centralized plan) and Algorithm 5 (distributed, asynchronous radio); " + std::to_string(per) +
+              " networks per density. d_OMPL: OMPL's RRT* (path-length objective, 1500 iterations, shortcut) from the start to where the UGV stopped.";
+  f.seed_finding = "No significant difference between the centralized and the distributed control regarding R₁ (Fig. 7.3).";
+  f.trials = sweep(ctx, "fig7.3", sigmas.size(), per, [&](std::size_t p, std::uint64_t s) {
+    const world w = navigation_world(sigmas[p], s);
+    record r;
+    r.set("sigma", sigmas[p]);
+    auto c = navigation("centralized");
+    c.ompl_iterations = 1500;
+    const record rc = navigate_on(c, w);
+    const record rd = navigate_on(navigation("distributed"), w);
+    r.set("R1_centralized", rc.num("R1")).set("R1_distributed", rd.num("R1")).set("R_ompl", rc.num("R_ompl"));
+    r.set("ompl_over_straight", rc.num("ompl_over_optimal")).set("reached_centralized", rc.num("reached")).set("reached_distributed", rd.num("reached"));
+    r.set("difference", rd.num("R1") - rc.num("R1"));
+    return r;
+  });
+  // Decision (issue #22): the seed claims no significant difference, so the rule is an equivalence test.
+  // Per density, the paired difference d = R₁(distributed) − R₁(centralized) over the networks where both
+  // arrive, with its 95 % bootstrap interval; the margin δ = 0.05 (a detour of 5 % of the straight line).
+  constexpr double margin = 0.05;
+  double worst_ompl = 0;
+  std::size_t equivalent = 0, different = 0, detectable = 0;
+  std::string diffs;
+  for (std::size_t p = 0; p < sigmas.size(); ++p) {
+    record row;
+    row.set("sigma", sigmas[p]);
+    for (auto& x : aggregate(f.trials, at_point(p), {{"R1 centralized", "R1_centralized"}, {"sd c", "R1_centralized", column::agg::sd},
+                                                      {"R1 distributed", "R1_distributed"}, {"sd d", "R1_distributed", column::agg::sd},
+                                                      {"d / d_OMPL (centralized)", "R_ompl"}, {"max d_OMPL / straight", "ompl_over_straight", column::agg::max},
+                                                      {"reached c", "reached_centralized"}, {"reached d", "reached_distributed"}}).fields)
+      row.set(x.first, x.second);
+    const paired_stats d = paired_difference(f.trials, at_point(p), "R1_centralized", "R1_distributed", "fig7.3/" + std::to_string(p));
+    put_paired(row, "d − c", d);
+    equivalent += d.within(margin), different += d.beyond(margin), detectable += d.excludes_zero();
+    diffs += (diffs.empty() ? "" : "; ") + ("σ = " + fixed(sigmas[p], 0) + ": " + with_interval(d));
+    worst_ompl = std::max(worst_ompl, row.num("max d_OMPL / straight"));
+    f.table.push_back(row);
+  }
+  plot::chart c{"Fig. 7.3: R₁ = d / d′, centralized vs distributed", "density σ", "R₁", {}, {{"straight line", 1.0}}, false};
+  c.lines.push_back(line_of(f.table, "sigma", "R1 centralized", "centralized (Alg. 3)", "sd c"));
+  c.lines.push_back(line_of(f.table, "sigma", "R1 distributed", "distributed (Alg. 5)", "sd d"));
+  c.lines.push_back(line_of(f.table, "sigma", "d / d_OMPL (centralized)", "d / d_OMPL", "", true));
+  f.svgs.emplace_back("fig7_3.svg", plot::to_svg(c));
+  const std::size_t n = f.table.size();
+  f.finding = "Paired over the networks where both arrive, R₁(distributed) − R₁(centralized) (mean [95 % bootstrap interval]): " + diffs +
+              ". The interval lies within ±" + fixed(margin, 2) + " at " + std::to_string(equivalent) + " of " + std::to_string(n) +
+              " densities and excludes 0 at " + std::to_string(detectable) + "." + (detectable && equivalent == n ? " The gap is detectable but smaller than the margin." : "") +
+              " In the open field OMPL's path is within " + fixed(100 * (worst_ompl - 1), 2) +
+              " % of the straight line in every trial (stated tolerance 1 %), so d / d_OMPL ≈ R₁.";
+  f.rule = "reproduced when, at every density, the 95 % bootstrap interval of the paired difference R₁(distributed) − R₁(centralized) lies within "
+           "±0.05 (equivalence); differs when at some density it lies wholly outside ±0.05; inconclusive otherwise. OMPL must stay within 1 % of "
+           "the straight line.";
+  f.verdict = worst_ompl > 1.01 ? "OMPL outside its tolerance"
+            : equivalent == n ? (detectable ? "reproduced (equivalent within ±0.05; a small systematic gap at " + std::to_string(detectable) + " of " +
+                                                  std::to_string(n) + " densities)"
+                                            : "reproduced")
+            : different ? "differs" : "inconclusive";
+  {
+    const deploy_args d = navigation_deployment(sigmas[0], ctx.seed);
+    auto c3 = navigation("centralized");
+    c3.ompl_iterations = 1500;
+    f.reproduce = "trial 0 at σ = " + fixed(sigmas[0], 0) + ": " + command_line(d) + " && " + command_line(navigation("distributed")) + " && " + command_line(c3);
+  }
+  return f;
+}
+
+const figure_registration registered{30, {"fig7.3", "Fig. 7.3 — R₁, centralized vs distributed control, and d / d_OMPL", fig7_3}};
+
+}  // namespace
+}  // namespace wsan::cli::report

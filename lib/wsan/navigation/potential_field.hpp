@@ -1,0 +1,168 @@
+// wsan/navigation/potential_field.hpp — actuator signals and the artificial potential field (dissertation §3,
+// Eq. 3.1–3.3).
+//   Eq. 3.1: a listener j hears actuator i with strength U_ij = a_i · e_ij, e_ij = d_ij^(−m), m >= 1.
+//   Eq. 3.2: per frequency f_k the listener receives the sum over the nodes actuating at f_k; with at most
+//            one node per frequency (Assumption 1) each frequency isolates one actuator.
+//   Eq. 3.3: the UGV's artificial potential at listener j is U_j = Σ_k 1 / U_ijk = Σ_i d_ij^m / a_i.
+// Decisions, each tested:
+// - The printed Eq. 3.3 has a single amplitude a; the issue makes amplitudes per node, so each term is
+//   divided by its own a_i (equal amplitudes give the printed form up to the factor 1/a).
+// - d = 0 (a listener exactly under an actuator) is floored at `distance_floor` (the seed: "set d
+//   artificially to a very small value"); the potential is then finite and continuous.
+// - An actuator farther than r_a is not heard (Assumption 6 promises it never happens on a correct run);
+//   its term is +infinity, so a direction in which an actuator is lost is never preferred.
+#pragma once
+
+#include <algorithm>  // std::max, std::clamp
+#include <cmath>      // std::pow, std::isfinite
+#include <limits>     // std::numeric_limits
+#include <span>       // std::span
+#include <stdexcept>  // std::invalid_argument
+#include <string>     // std::to_string
+#include <utility>    // std::pair
+#include <vector>     // std::vector
+
+#include "wsan/core/geometry.hpp"
+#include "wsan/core/program.hpp"  // frequency
+
+namespace wsan {
+
+/// Parameters of the actuation signal (Eq. 3.1).
+struct signal_model {
+  double exponent = 2.0;         ///< path-loss exponent m >= 1
+  double range = std::numeric_limits<double>::infinity();  ///< r_a: beyond it an actuator is not heard
+  double distance_floor = 1e-9;  ///< d below this is read as this (d = 0 handling)
+
+  void validate() const {
+    if (!(exponent >= 1) || !std::isfinite(exponent)) throw std::invalid_argument("signal model: exponent m must be finite and >= 1, got " + std::to_string(exponent));
+    if (!(range > 0)) throw std::invalid_argument("signal model: actuation range r_a must be > 0");
+    if (!(distance_floor > 0) || !std::isfinite(distance_floor)) throw std::invalid_argument("signal model: distance floor must be finite and > 0");
+  }
+};
+
+/// A node currently actuating (ground truth: only the physics sees positions).
+struct actuator {
+  point position;
+  double amplitude = 1.0;  ///< a_i > 0
+  frequency freq = 0;      ///< f_k, k in {0, 1, 2}
+};
+
+/// Eq. 3.1: the strength a · d^(−m) a listener at distance d receives; 0 beyond r_a.
+inline double signal_strength(const signal_model& s, double amplitude, double d) {
+  if (d > s.range) return 0.0;
+  return amplitude * std::pow(std::max(d, s.distance_floor), -s.exponent);
+}
+
+/// One term of Eq. 3.3, 1 / (a · d^(−m)) = d^m / a; +infinity when the actuator is not heard.
+inline double potential_term(const signal_model& s, double amplitude, double d) {
+  if (d > s.range) return std::numeric_limits<double>::infinity();
+  return std::pow(std::max(d, s.distance_floor), s.exponent) / amplitude;
+}
+
+/// Eq. 3.3 at point p from the true distances: U(p) = Σ_i d(p, i)^m / a_i.
+inline double artificial_potential(const signal_model& s, std::span<const actuator> active, const point& p) {
+  double u = 0;
+  for (const auto& a : active) u += potential_term(s, a.amplitude, distance(p, a.position));
+  return u;
+}
+
+/// Checks Assumption 1 (at most one actuator per frequency, three frequencies) and positive amplitudes.
+inline void validate_actuators(std::span<const actuator> active) {
+  bool used[3] = {false, false, false};
+  for (const auto& a : active) {
+    if (a.freq > 2) throw std::invalid_argument("actuator frequency index must be 0, 1 or 2 (Assumption 1), got " + std::to_string(a.freq));
+    if (used[a.freq]) throw std::invalid_argument("two actuators share frequency f" + std::to_string(a.freq) + " (Assumption 1)");
+    used[a.freq] = true;
+    if (!(a.amplitude > 0) || !std::isfinite(a.amplitude)) throw std::invalid_argument("actuator amplitude must be finite and > 0");
+    if (!is_finite(a.position)) throw std::invalid_argument("actuator position must be finite");
+  }
+}
+
+/// The minimiser of Eq. 3.3 over the plane, by grid search with zooming (no derivatives, so it also
+/// handles m = 1, where U is not smooth at the actuators). U is convex for m >= 1 (a positively weighted
+/// sum of convex d^m), so its local minimum is global and lies in the convex hull of the actuators; the
+/// search starts on their bounding box. Accuracy: a search by values resolves U only to its rounding
+/// error, so the minimiser is found to about 1e-7 of the box size (√ε). Pre: all actuators heard
+/// everywhere in the hull (r_a large enough), at least one actuator.
+inline point locate_minimum(const signal_model& s, std::span<const actuator> active) {
+  if (active.empty()) throw std::invalid_argument("locate_minimum: no actuator");
+  point lo = active[0].position, hi = lo;
+  for (const auto& a : active) { lo = lo.cwiseMin(a.position); hi = hi.cwiseMax(a.position); }
+  point centre = (lo + hi) / 2;
+  double half = std::max({(hi - lo).maxCoeff() / 2, 1e-12});
+  constexpr int cells = 40;
+  for (int round = 0; round < 60 && half > 1e-12 * std::max(1.0, (hi - lo).maxCoeff()); ++round) {
+    point best = centre;
+    double best_u = artificial_potential(s, active, centre);
+    for (int i = 0; i <= cells; ++i)
+      for (int j = 0; j <= cells; ++j) {
+        const point p = centre + half * point(2.0 * i / cells - 1, 2.0 * j / cells - 1);
+        const double u = artificial_potential(s, active, p);
+        if (u < best_u) { best_u = u; best = p; }
+      }
+    centre = best;
+    half *= 4.0 / cells;  // the minimiser of a convex U lies within one cell of the best grid point
+  }
+  return centre;
+}
+
+/// Lemma 4.1's conclusion for this triplet and these amplitudes: the minimum of Eq. 3.3 is within r_c
+/// of every actuator. Lemma 4.1 proves it for equal amplitudes when |AB|, |BC| <= r_c; for unequal
+/// amplitudes the seed's claim (end of §4.1.2) is false in general (proofs/lemma_4_1.md), so controllers
+/// that adjust amplitudes must check it.
+/// `tolerance` (relative to r_c) absorbs the minimiser's accuracy; configurations exactly on the boundary
+/// (e.g. A, B, C collinear at spacing r_c) count as inside.
+inline bool minimum_within_range_of_all(const signal_model& s, std::span<const actuator> active, double rc,
+                                        double tolerance = 1e-6) {
+  const point m = locate_minimum(s, active);
+  for (const auto& a : active)
+    if (distance(m, a.position) > rc * (1 + tolerance)) return false;
+  return true;
+}
+
+/// The range [lo, hi] of factors s such that multiplying actuator `which`'s amplitude by s (the others
+/// fixed) keeps the minimum of Eq. 3.3 within r_c of every actuator. Found by bisection outwards from
+/// s = 1 on each side, so it is the connected interval around 1 (to relative precision 1e-6), searched up
+/// to factors of 1e-3 and 1e3. Throws std::invalid_argument when the configuration fails already at s = 1.
+/// A controller that adjusts amplitudes clamps them to this range (see proofs/lemma_4_1.md).
+inline std::pair<double, double> admissible_amplitude_range(const signal_model& s, std::vector<actuator> active, std::size_t which,
+                                                            double rc) {
+  if (which >= active.size()) throw std::invalid_argument("admissible_amplitude_range: no actuator " + std::to_string(which));
+  const double a0 = active[which].amplitude;
+  auto ok = [&](double factor) {
+    active[which].amplitude = a0 * factor;
+    return minimum_within_range_of_all(s, active, rc);
+  };
+  if (!ok(1.0)) throw std::invalid_argument("admissible_amplitude_range: the minimum is out of range already at the given amplitudes");
+  auto edge = [&](double limit) {  // the last admissible factor between 1 and limit, by bisection in log scale
+    if (ok(limit)) return limit;
+    double good = 0, bad = std::log(limit);
+    while (std::abs(bad - good) > 1e-6) {
+      const double mid = (good + bad) / 2;
+      (ok(std::exp(mid)) ? good : bad) = mid;
+    }
+    return std::exp(good);
+  };
+  return {edge(1e-3), edge(1e3)};
+}
+
+/// Amplitudes as close to the wanted ones (each actuator's `amplitude`) as keeps the minimum of Eq. 3.3
+/// within r_c of every actuator: starting from equal amplitudes (Lemma 4.1), each actuator in turn gets
+/// its wanted factor clamped to its admissible range given the ones already set. Needs only the
+/// actuators' mutual distances (in a deployment: ranging), not absolute coordinates. Throws
+/// std::invalid_argument when even equal amplitudes put the minimum out of range.
+inline std::vector<actuator> clamp_amplitudes(const signal_model& s, std::vector<actuator> active, double rc) {
+  std::vector<double> want;
+  for (auto& a : active) {
+    if (!(a.amplitude > 0) || !std::isfinite(a.amplitude)) throw std::invalid_argument("clamp_amplitudes: amplitudes must be finite and > 0");
+    want.push_back(a.amplitude);
+    a.amplitude = 1.0;
+  }
+  for (std::size_t i = 0; i < active.size(); ++i) {
+    const auto [lo, hi] = admissible_amplitude_range(s, active, i, rc);
+    active[i].amplitude = std::clamp(want[i], lo, hi);
+  }
+  return active;
+}
+
+}  // namespace wsan
