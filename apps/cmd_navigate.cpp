@@ -11,6 +11,7 @@
 #include "wsan/navigation/ugv_control.hpp"
 #include "wsan/navigation/ugv_mission.hpp"
 #include "wsan/core/obstacles.hpp"
+#include "wsan/core/random.hpp"
 #include "wsan_baselines/one_beacon.hpp"
 #include "wsan_baselines/ompl_path.hpp"
 
@@ -133,6 +134,7 @@ int run_navigate(const navigate_args& a, const world* given, std::ostream& out) 
   if (a.ompl_iterations > 0) {
     baselines::ompl_path_options po;
     po.iterations = a.ompl_iterations;
+    po.seed = rng::derive(a.seed, 7) | 1;  // reproducible: the same scenario and --seed give the same OMPL path (never 0, which is unseeded)
     const auto op = baselines::ompl_shortest_path(w.field, w.obstacles, start, end, po);
     out << "\nompl_solved=" << (op.solved ? "true" : "false") << "\nompl_length=" << op.length
         << "\nR_ompl=" << (op.solved && op.length > 0 ? r.distance / op.length : 0.0)
@@ -174,7 +176,7 @@ void add_navigate_command(CLI::App& app, command_list& out) {
   navigate->add_option("--miss", na->miss, "Probability that a listener misses a reading")->capture_default_str()->check(probability);
   navigate->add_option("--tolerance", na->tolerance, "Relative local-minimum tolerance")->capture_default_str()->check(nonnegative);
   navigate->add_option("--ompl", na->ompl_iterations, "Also plan OMPL's optimal path (RRT*, this many iterations) from the start to where the UGV ended: R_ompl = d / d_OMPL");
-  navigate->add_option("--seed", na->seed, "Seed of the reading noise, the failures and the radio")->capture_default_str();
+  navigate->add_option("--seed", na->seed, "Seed of the reading noise, the failures, the radio and OMPL's planner")->capture_default_str();
   navigate->add_option("--trace", na->trace, "Write the trajectory (CSV)");
   navigate->add_option("--triplets", na->triplets, "Write the (A, B, C) triplets, their levels and the stops (CSV)");
   out.push_back({navigate, [na] {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "wsan/core/deployment.hpp"
 #include "wsan/core/obstacles.hpp"
@@ -73,6 +74,35 @@ TEST(OmplBaseline, ComesWithinOnePercentOfTheExactPathInTheOpenAndAroundObstacle
   EXPECT_THROW(baselines::ompl_shortest_path(field, obs, point(50, 50), point(95, 50), o), std::invalid_argument);
   o.planner = "astar";
   EXPECT_THROW(baselines::ompl_shortest_path(field, none, point(5, 5), point(9, 9), o), std::invalid_argument);
+}
+
+// Issue #22: the same seed gives the same OMPL path, whatever RNGs the process made before and on any
+// thread; unseeded (the old behaviour, the "broken variant" of this check) two runs differ.
+TEST(Obstacles, OmplWithASeedIsReproducibleWhateverTheProcessDidBefore) {
+  const rectangle field{0, 0, 100, 100};
+  const std::vector<convex_polygon> obs{square(40, 10, 60, 90), make_convex_obstacle({{70, 40}, {85, 50}, {70, 60}})};
+  baselines::ompl_path_options o;
+  o.iterations = 800, o.seed = 42;
+  const auto a = baselines::ompl_shortest_path(field, obs, point(10, 50), point(95, 50), o);
+  ASSERT_TRUE(a.solved);
+  baselines::ompl_path_options unseeded = o;
+  unseeded.seed = 0;
+  const auto u1 = baselines::ompl_shortest_path(field, obs, point(10, 50), point(95, 50), unseeded);
+  const auto u2 = baselines::ompl_shortest_path(field, obs, point(10, 50), point(95, 50), unseeded);
+  EXPECT_NE(u1.length, u2.length) << "unseeded runs should differ: the check below would then prove nothing";
+  const auto b = baselines::ompl_shortest_path(field, obs, point(10, 50), point(95, 50), o);
+  EXPECT_EQ(a.length, b.length);
+  EXPECT_EQ(a.path, b.path);
+  baselines::ompl_path_result c, d;
+  std::thread t1([&] { c = baselines::ompl_shortest_path(field, obs, point(10, 50), point(95, 50), o); });
+  std::thread t2([&] { d = baselines::ompl_shortest_path(field, obs, point(10, 50), point(95, 50), o); });
+  t1.join(), t2.join();
+  EXPECT_EQ(c.path, a.path);
+  EXPECT_EQ(d.path, a.path);
+  o.seed = 43;
+  EXPECT_NE(baselines::ompl_shortest_path(field, obs, point(10, 50), point(95, 50), o).length, a.length);
+  o.planner = "prmstar";
+  EXPECT_THROW(baselines::ompl_shortest_path(field, obs, point(10, 50), point(95, 50), o), std::invalid_argument);
 }
 
 TEST(Obstacles, ScenarioFilesRoundTripAndBadObstaclesAreNamed) {

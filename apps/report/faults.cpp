@@ -7,7 +7,7 @@ namespace {
 figure_output faults(const context& ctx) {
   const std::size_t per = ctx.per_point(30, 3);
   figure_output f;
-  f.setting = "Fault campaign (issue #11): 400 nodes in 800×600 (σ = 10), connected; " + std::to_string(per) + " networks per point. Algorithm 2 "
+  f.setting = "Fault campaign: 400 nodes in 800×600 (σ = 10), connected; " + std::to_string(per) + " networks per point. Algorithm 2 "
               "under message loss, delay spread and node crashes during the run; Algorithm 6 (100 nodes, σ = 10) under loss; Algorithm 5 "
               "(distributed navigation, 3 repetitions per request) under loss. Each run is classified against the ground truth: exact, stale "
               "(a finite level that is wrong), missing (no level though reachable), or, for navigation, the failure reason.";

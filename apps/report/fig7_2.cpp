@@ -23,6 +23,10 @@ figure_output fig7_2(const context& ctx) {
       la.driver = drv, la.seed = s;
       const record x = summary_of([&](std::ostream& o) { return run_levels(la, &w, o); });
       r.set(drv + "_per_node", x.num("messages_per_node")).set(drv + "_total", x.num("messages")).set(drv + "_matches", x.num("matches_centralized"));
+      // Deployments here are not conditioned on connectivity: at low density the per-node count mixes in the
+      // nodes no message reaches, so the count per reached node is kept apart (issue #22).
+      const double reached = double(n) - x.num("unreached");
+      r.set("unreached_share", x.num("unreached") / double(n)).set(drv + "_per_reached_node", reached > 0 ? x.num("messages") / reached : NAN);
     }
     return r;
   });
@@ -33,7 +37,8 @@ figure_output fig7_2(const context& ctx) {
     row.set("sigma", sigmas[p]).set("rc", rc_for_density(sigmas[p], n, 800, 600)).set("n", double(n));
     for (auto& x : aggregate(f.trials, at_point(p), {{"rounds per node", "rounds_per_node"}, {"async per node", "async_per_node"},
                                                       {"async sd", "async_per_node", column::agg::sd}, {"async max total", "async_total", column::agg::max},
-                                                      {"levels correct (share)", "async_matches"}}).fields)
+                                                      {"levels correct (share)", "async_matches"}, {"unreached (share)", "unreached_share"},
+                                                      {"rounds per reached node", "rounds_per_reached_node"}, {"async per reached node", "async_per_reached_node"}}).fields)
       row.set(x.first, x.second);
     row.set("max total / n²", row.num("async max total") / double(n * n));
     worst = std::max(worst, row.num("max total / n²"));
@@ -41,8 +46,11 @@ figure_output fig7_2(const context& ctx) {
     f.table.push_back(row);
   }
   plot::chart c{"Fig. 7.2: messages per node, Algorithm 2", "density σ", "messages sent per node", {}, {}, true};
+  c.nonnegative = true;
   c.lines.push_back(line_of(f.table, "sigma", "rounds per node", "synchronous rounds"));
   c.lines.push_back(line_of(f.table, "sigma", "async per node", "asynchronous", "async sd"));
+  c.lines.push_back(line_of(f.table, "sigma", "async per reached node", "asynchronous, per reached node", "", true));
+  c.lines.push_back(line_of(f.table, "sigma", "unreached (share)", "unreached nodes (share)", "", true));
   f.svgs.emplace_back("fig7_2.svg", plot::to_svg(c));
   // Against n: the same density (σ = 10, r_c = 50) in a field that grows with n (4:3), total messages
   // next to n and the seed's bound k + (n − k)² (§4.1.1.2), on a log scale.
@@ -83,6 +91,9 @@ figure_output fig7_2(const context& ctx) {
               (all_match ? "every" : "not every") + " trial. Against n at σ = 10, asynchronous messages per node grow slowly, from " + fixed(f.table[sigmas.size()].num("async per node"), 2) +
               " at n = " + std::to_string(ns.front()) + " to " + fixed(f.table.back().num("async per node"), 2) + " at n = " + std::to_string(ns.back()) +
               ": far below n per node.";
+  f.finding += " The deployments are not conditioned on connectivity: at σ = " + fixed(sigmas.front(), 0) + ", " + fixed(100 * f.table.front().num("unreached (share)"), 0) +
+               " % of the nodes are cut off from the target, so the per-node count there (" + fixed(f.table.front().num("async per node"), 2) +
+               ") mixes in silent nodes; per reached node it is " + fixed(f.table.front().num("async per reached node"), 2) + ".";
   f.rule = "reproduced when every trial gives the centralized levels (Algorithm 1) and no trial sends more than 10 % of n² messages (the seed: \"far below n²\"); a deterministic bound, checked in every trial, so no interval.";
   f.verdict = worst < 0.1 && all_match ? "reproduced" : "not reproduced";
   f.reproduce = "wsan deploy --nodes 400 --width 800 --height 600 --rc 35 --seed 1 --out s.json && wsan levels --scenario s.json --driver async --seed 1";

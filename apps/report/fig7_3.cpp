@@ -48,9 +48,14 @@ figure_output fig7_3(const context& ctx) {
     f.table.push_back(row);
   }
   plot::chart c{"Fig. 7.3: R₁ = d / d′, centralized vs distributed", "density σ", "R₁", {}, {{"straight line", 1.0}}, false};
-  c.lines.push_back(line_of(f.table, "sigma", "R1 centralized", "centralized (Alg. 3)", "sd c"));
+  // In the open field d_OMPL is the straight line, so d / d_OMPL lies on the centralized curve and hid it:
+  // drawn only where it differs, else named in the centralized curve's legend.
+  double ompl_gap = 0;
+  for (const auto& r : f.table) ompl_gap = std::max(ompl_gap, std::abs(r.num("d / d_OMPL (centralized)") - r.num("R1 centralized")));
+  const bool coincide = ompl_gap < 0.005;
+  c.lines.push_back(line_of(f.table, "sigma", "R1 centralized", coincide ? "centralized (Alg. 3) = d / d_OMPL" : "centralized (Alg. 3)", "sd c"));
   c.lines.push_back(line_of(f.table, "sigma", "R1 distributed", "distributed (Alg. 5)", "sd d"));
-  c.lines.push_back(line_of(f.table, "sigma", "d / d_OMPL (centralized)", "d / d_OMPL", "", true));
+  if (!coincide) c.lines.push_back(line_of(f.table, "sigma", "d / d_OMPL (centralized)", "d / d_OMPL", "", true));
   f.svgs.emplace_back("fig7_3.svg", plot::to_svg(c));
   const std::size_t n = f.table.size();
   f.finding = "Paired over the networks where both arrive, R₁(distributed) − R₁(centralized) (mean [95 % bootstrap interval]): " + diffs +

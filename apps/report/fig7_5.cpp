@@ -36,7 +36,8 @@ figure_output fig7_5(const context& ctx) {
     for (auto& x : aggregate(f.trials, at_point(p), {{"R1 three", "R1_three"}, {"sd three", "R1_three", column::agg::sd}, {"reached three", "reached_three"},
                                                       {"R1 one", "R1_one"}, {"sd one", "R1_one", column::agg::sd}, {"reached one", "reached_one"},
                                                       {"R1 one-beacon", "R1_beacon"}, {"R1 one-beacon early", "R1_beacon_early"},
-                                                      {"messages three", "messages_three"}, {"messages one", "messages_one"}}).fields)
+                                                      {"messages three", "messages_three"}, {"messages one", "messages_one"},
+                                                      {"messages one-beacon early", "messages_beacon_early"}}).fields)
       row.set(x.first, x.second);
     const paired_stats d = paired_difference(f.trials, at_point(p), "R1_three", "R1_one", "fig7.5/one/" + std::to_string(p));
     const paired_stats b = paired_difference(f.trials, at_point(p), "R1_three", "R1_beacon_early", "fig7.5/beacon/" + std::to_string(p));
@@ -55,15 +56,20 @@ figure_output fig7_5(const context& ctx) {
   f.svgs.emplace_back("fig7_5.svg", plot::to_svg(c));
   const std::size_t n = f.table.size();
   const stats reach_one = experiment::summarize(f.trials, "reached_one"), reach_three = experiment::summarize(f.trials, "reached_three");
-  const stats msg_one = experiment::summarize(f.trials, "messages_one"), msg_three = experiment::summarize(f.trials, "messages_three");
+  const stats msg_one = experiment::summarize(f.trials, "messages_one"), msg_three = experiment::summarize(f.trials, "messages_three"),
+              msg_beacon = experiment::summarize(f.trials, "messages_beacon_early");
   f.finding = "Paired over the missions both complete, R₁(one) − R₁(three) (mean [95 % bootstrap interval]): " + diffs + ". Three actuators are "
               "shorter (interval above 0) at " + std::to_string(above) + " of " + std::to_string(n) + " densities and longer at " + std::to_string(below) +
               ". Without any failure, three actuators arrive in " + fixed(100 * reach_three.mean, 1) + " % of the missions and one in " +
               fixed(100 * reach_one.mean, 1) + " % (one actuator stops up to ρ/(2cos(π/k)) from B, whose lower neighbours can be almost r_c away). "
-              "Cost: " + fixed(msg_three.mean, 0) + " messages per mission with three actuators, " + fixed(msg_one.mean, 0) + " with one. "
+              "Cost (the seed's energy argument): " + fixed(msg_three.mean, 0) + " messages per mission with three actuators, " + fixed(msg_one.mean, 0) +
+              " with one, " + fixed(msg_beacon.mean, 0) + " for the early-switch one-beacon walk. "
               "The early-switch one-beacon baseline against the field, paired: " + beacon_diffs + "; shorter (interval below 0) at " +
               std::to_string(beacon_shorter) + " of " + std::to_string(n) + " densities: the straight drive to the lowest node heard cuts the "
-              "corners that the field's minima (inside each triangle ABC) add.";
+              "corners that the field's minima (inside each triangle ABC) add." +
+              (beacon_shorter == n && msg_beacon.mean < msg_three.mean
+                   ? std::string(" So the baseline the seed argues against is both shorter and cheaper in messages than the three-actuator field on these networks.")
+                   : std::string());
   f.rule = "per density, the 95 % bootstrap interval of the paired difference R₁(one) − R₁(three) over missions both complete: reproduced when it "
            "lies above 0 at every density, partly reproduced when at some, differs when it lies below 0 somewhere, not reproduced otherwise. "
            "Arrival rates are reported, not part of the rule.";

@@ -60,6 +60,7 @@ figure_output fig7_6(const context& ctx) {
   for (std::size_t si = 0; si < sigmas.size(); ++si) {
     std::vector<record> rows(f.table.begin() + long(si * dead.size()), f.table.begin() + long((si + 1) * dead.size()));
     plot::chart c{"Fig. 7.6: failure rate F, σ = " + fixed(sigmas[si], 0), "fraction of failing actuators", "F", {}, {}, true};
+    c.nonnegative = true;
     c.lines.push_back(line_of(rows, "dead fraction", "F three", "three actuators"));
     c.lines.push_back(line_of(rows, "dead fraction", "F one", "one actuator"));
     c.lines.push_back(line_of(rows, "dead fraction", "F three + backtracking", "three + backtracking", "", true));

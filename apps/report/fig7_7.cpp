@@ -35,6 +35,7 @@ figure_output fig7_7(const context& ctx) {
     f.table.push_back(row);
   }
   plot::chart c{"Fig. 7.7: leader election, messages per node", "density σ", "messages per node", {}, {}, true};
+  c.nonnegative = true;
   c.lines.push_back(line_of(f.table, "sigma", "messages per node", "Algorithm 6", "sd"));
   f.svgs.emplace_back("fig7_7.svg", plot::to_svg(c));
   f.finding = "Mean messages per node go from " + fixed(f.table.front().num("messages per node"), 2) + " at σ = " + fixed(sigmas.front(), 0) + " to " +

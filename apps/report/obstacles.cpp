@@ -33,9 +33,12 @@ figure_output obstacles(const context& ctx) {
     f.table.push_back(row);
   }
   const stats og = experiment::summarize(f.trials, "ompl_over_optimal");
-  plot::chart c{"Obstacles: d / d_opt and missions that enter an obstacle", "method (0 centralized, 1 distributed, 2 one-beacon, 3 early switch)", "value", {}, {}, true};
+  plot::chart c{"Obstacles: d / d_opt and missions that enter an obstacle", "method", "value", {}, {}, true};
+  c.nonnegative = true;
+  c.x_categories = {"centralized", "distributed", "one-beacon", "early switch"};
   c.lines.push_back(line_of(f.table, "method", "d / d_opt", "d / d_opt", "sd"));
   c.lines.push_back(line_of(f.table, "method", "missions entering an obstacle (share)", "share entering an obstacle", "", true));
+  for (auto& l : c.lines) l.points_only = true;  // methods are categories: no line joins them
   f.svgs.emplace_back("obstacles.svg", plot::to_svg(c));
   std::string shares;
   for (const auto& r : f.table)

@@ -10,6 +10,8 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
@@ -52,12 +54,43 @@ public:
 private:
   std::span<const convex_polygon> obstacles_;
 };
+
+// Seeded runs (ompl_path_options::seed != 0). OMPL gives every RNG a seed from one process-wide generator,
+// so a planner's result depended on how many RNGs the process had made before (two identical report runs
+// gave worst excesses of 2.71 % and 9.73 %). Every generator RRT* consults is given the run's own seed
+// instead: the state sampler's, the planner's (goal bias) and the path simplifier's; and the default
+// nearest-neighbour structure (GNAT, whose pivot selection draws from its own unseeded generator) is
+// replaced by the exact linear one, which draws nothing. Then a run is a function of its inputs and seed.
+struct seeded_sampler : ob::RealVectorStateSampler {
+  seeded_sampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) { rng_.setLocalSeed(seed); }
+};
+struct seeded_rrtstar : og::RRTstar {
+  seeded_rrtstar(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::RRTstar(si) {
+    rng_.setLocalSeed(seed);
+    nn_ = std::make_shared<ompl::NearestNeighborsLinear<Motion*>>();  // setup() keeps a structure that is already set
+  }
+};
+struct seeded_simplifier : og::PathSimplifier {
+  seeded_simplifier(const ob::SpaceInformationPtr& si, const ob::GoalPtr& goal, const ob::OptimizationObjectivePtr& obj, std::uint32_t seed)
+      : og::PathSimplifier(si, goal, obj) {
+    rng_.setLocalSeed(seed);
+  }
+};
+/// A 32-bit seed for OMPL (its RNG takes std::uint_fast32_t) from a 64-bit one, never 0.
+std::uint32_t ompl_seed(std::uint64_t seed) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  const auto s = std::uint32_t(z ^ (z >> 31));
+  return s ? s : 1;
+}
 }  // namespace
 
 void ompl_path_options::validate() const {
   if (planner != "rrtstar" && planner != "prmstar" && planner != "bitstar")
     throw std::invalid_argument("ompl: planner must be rrtstar, prmstar or bitstar, got \"" + planner + "\"");
   if (iterations == 0) throw std::invalid_argument("ompl: iterations must be >= 1");
+  if (seed != 0 && planner != "rrtstar") throw std::invalid_argument("ompl: a seed is supported for rrtstar only (" + planner + " draws from OMPL's process-wide generator)");
   if (!(max_seconds > 0) || !std::isfinite(max_seconds)) throw std::invalid_argument("ompl: max_seconds must be finite and > 0");
 }
 
@@ -77,6 +110,8 @@ ompl_path_result ompl_shortest_path(rectangle field, std::span<const convex_poly
   bounds.setLow(0, field.x0), bounds.setHigh(0, field.x1);
   bounds.setLow(1, field.y0), bounds.setHigh(1, field.y1);
   space->setBounds(bounds);
+  const std::uint32_t seed = o.seed ? ompl_seed(o.seed) : 0;
+  if (seed) space->setStateSamplerAllocator([seed](const ob::StateSpace* sp) -> ob::StateSamplerPtr { return std::make_shared<seeded_sampler>(sp, seed); });
   og::SimpleSetup ss(space);
   const auto si = ss.getSpaceInformation();
   ss.setStateValidityChecker([space, obstacles](const ob::State* s) { return space->satisfiesBounds(s) && !inside_any(obstacles, to_point(s)); });
@@ -85,7 +120,8 @@ ompl_path_result ompl_shortest_path(rectangle field, std::span<const convex_poly
   s[0] = start.x(), s[1] = start.y(), g[0] = goal.x(), g[1] = goal.y();
   ss.setStartAndGoalStates(s, g);
   ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-  if (o.planner == "rrtstar") ss.setPlanner(std::make_shared<og::RRTstar>(si));
+  if (o.planner == "rrtstar" && seed) ss.setPlanner(std::make_shared<seeded_rrtstar>(si, seed));
+  else if (o.planner == "rrtstar") ss.setPlanner(std::make_shared<og::RRTstar>(si));
   else if (o.planner == "prmstar") ss.setPlanner(std::make_shared<og::PRMstar>(si));
   else ss.setPlanner(std::make_shared<og::BITstar>(si));
   ss.setup();
@@ -95,8 +131,12 @@ ompl_path_result ompl_shortest_path(rectangle field, std::span<const convex_poly
   ompl_path_result r;
   r.planner = o.planner;
   if (st == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath()) {
-    if (o.simplify) ss.simplifySolution();
-    const og::PathGeometric& p = ss.getSolutionPath();
+    og::PathGeometric p = ss.getSolutionPath();
+    if (o.simplify && seed) seeded_simplifier(si, ss.getProblemDefinition()->getGoal(), ss.getProblemDefinition()->getOptimizationObjective(), seed).simplifyMax(p);
+    else if (o.simplify) {
+      ss.simplifySolution();
+      p = ss.getSolutionPath();
+    }
     r.solved = true;
     r.length = p.length();
     for (unsigned i = 0; i < p.getStateCount(); ++i) r.path.push_back(to_point(p.getState(i)));

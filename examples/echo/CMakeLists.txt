@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.21)
 project(wsan_echo_example LANGUAGES CXX)
 if(NOT TARGET wsan::wsan)
-  find_package(wsan 0.1 REQUIRED)
+  find_package(wsan 0.2 REQUIRED)
 endif()
 find_package(CLI11 REQUIRED CONFIG)  # explore_main's command line
 add_executable(echo_explore main.cpp)

@@ -4,9 +4,11 @@
 // and a bounded number of iterations, then shortcut-simplified.
 //
 // OMPL is compiled into one translation unit (baselines/src/ompl_path.cpp, target wsan_baselines_ompl);
-// this header does not include OMPL. OMPL's samplers draw seeds from a process-wide generator, so runs
-// are not bit-reproducible (../shared/reference/dependencies.md): compare lengths with a tolerance. The
-// exact reference is visibility_shortest_path; the report states OMPL's gap to it.
+// this header does not include OMPL. Unseeded (seed 0), OMPL's samplers draw seeds from a process-wide
+// generator, so runs are not bit-reproducible (../shared/reference/dependencies.md); with a seed, RRT*'s
+// run depends on its inputs and the seed alone (every generator it consults is seeded; see the .cpp), and
+// the wall-clock cap is the only thing left that can change a result (it does not bind at the report's
+// budgets). The exact reference is visibility_shortest_path; the report states OMPL's gap to it.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +26,7 @@ struct ompl_path_options {
   unsigned iterations = 4000;       ///< planner iterations (a deterministic budget, unlike wall-clock time)
   double max_seconds = 2.0;         ///< and a wall-clock cap, whichever comes first
   bool simplify = true;             ///< OMPL's PathSimplifier (shortcutting) after planning
+  std::uint64_t seed = 0;           ///< rrtstar: != 0 makes the run reproducible from this seed; 0: OMPL's process-wide generator
   void validate() const;
 };
 

@@ -8,6 +8,7 @@
 #include <cstdio>     // std::snprintf
 #include <sstream>    // std::ostringstream
 #include <string>     // std::string
+#include <utility>    // std::move
 #include <vector>     // std::vector
 
 namespace wsan::plot {
@@ -16,6 +17,7 @@ struct series {
   std::string name;
   std::vector<double> x, y, err;  ///< err empty or one per point (drawn as ± err)
   bool dashed = false;
+  bool points_only = false;  ///< markers without a joining line (categories on the x axis have no order)
 };
 
 struct reference_line {
@@ -24,10 +26,18 @@ struct reference_line {
 };
 
 struct chart {
+  chart() = default;
+  /// The common case in one line; the options below are set as members afterwards.
+  chart(std::string title_, std::string x_label_, std::string y_label_, std::vector<series> lines_ = {}, std::vector<reference_line> references_ = {},
+        bool y_from_zero_ = false)
+      : title(std::move(title_)), x_label(std::move(x_label_)), y_label(std::move(y_label_)), lines(std::move(lines_)),
+        references(std::move(references_)), y_from_zero(y_from_zero_) {}
   std::string title, x_label, y_label;
   std::vector<series> lines;
   std::vector<reference_line> references;
   bool y_from_zero = false;  ///< include 0 on the y axis
+  bool nonnegative = false;  ///< a count or a share: the y axis never goes below 0 (error bars are cut there)
+  std::vector<std::string> x_categories;  ///< non-empty: x = 0, 1, … are these categories, labelled so
 };
 
 /// Escapes &, <, >, " for SVG/HTML text.
@@ -91,8 +101,23 @@ inline std::string to_svg(const chart& c, int width = 640, int height = 400) {
   if (any)
     for (const auto& r : c.references) grow(x0, r.y);
   if (c.y_from_zero && any) y0 = std::min(y0, 0.0), y1 = std::max(y1, 0.0);
-  const auto xt = detail::ticks(x0, x1), yt = detail::ticks(y0, y1);
-  const double L = 70, R = 190, T = 36, B = 52;
+  if (c.nonnegative && any) y0 = std::max(y0, 0.0), y1 = std::max(y1, y0);
+  std::vector<double> xt;
+  if (c.x_categories.empty()) xt = detail::ticks(x0, x1);
+  else {
+    x0 = -0.5, x1 = double(c.x_categories.size()) - 0.5;
+    for (std::size_t i = 0; i < c.x_categories.size(); ++i) xt.push_back(double(i));
+  }
+  auto yt = detail::ticks(y0, y1);
+  if (c.nonnegative && y0 < 0) {  // ticks() rounds outward; a count's axis starts at 0
+    y0 = 0;
+    yt.erase(std::remove_if(yt.begin(), yt.end(), [](double t) { return t < 0; }), yt.end());
+  }
+  // The legend's column is as wide as its longest entry (about 7 px a character at 12 px), so no name is cut.
+  std::size_t longest = 0;
+  for (const auto& s : c.lines) longest = std::max(longest, s.name.size());
+  for (const auto& r : c.references) longest = std::max(longest, r.name.size());
+  const double L = 70, R = std::min(0.45 * width, std::max(190.0, 52 + 7.0 * double(longest))), T = 36, B = 52;
   const double pw = width - L - R, ph = height - T - B;
   auto X = [&](double x) { return L + (x - x0) / (x1 - x0) * pw; };
   auto Y = [&](double y) { return T + ph - (y - y0) / (y1 - y0) * ph; };
@@ -103,7 +128,7 @@ inline std::string to_svg(const chart& c, int width = 640, int height = 400) {
   for (double t : xt)
     o << "<line x1=\"" << detail::px(X(t)) << "\" y1=\"" << detail::px(T) << "\" x2=\"" << detail::px(X(t)) << "\" y2=\"" << detail::px(T + ph)
       << "\" stroke=\"#eee\"/><text x=\"" << detail::px(X(t)) << "\" y=\"" << detail::px(T + ph + 16) << "\" text-anchor=\"middle\">"
-      << detail::num(t) << "</text>\n";
+      << (c.x_categories.empty() ? detail::num(t) : escape(c.x_categories[std::size_t(t)])) << "</text>\n";
   for (double t : yt)
     o << "<line x1=\"" << detail::px(L) << "\" y1=\"" << detail::px(Y(t)) << "\" x2=\"" << detail::px(L + pw) << "\" y2=\"" << detail::px(Y(t))
       << "\" stroke=\"#eee\"/><text x=\"" << detail::px(L - 6) << "\" y=\"" << detail::px(Y(t) + 4) << "\" text-anchor=\"end\">"
@@ -132,11 +157,12 @@ inline std::string to_svg(const chart& c, int width = 640, int height = 400) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       pts << detail::px(X(s.x[i])) << ',' << detail::px(Y(s.y[i])) << ' ';
       if (i < s.err.size() && std::isfinite(s.err[i]) && s.err[i] > 0)
-        o << "<line x1=\"" << detail::px(X(s.x[i])) << "\" y1=\"" << detail::px(Y(s.y[i] - s.err[i])) << "\" x2=\"" << detail::px(X(s.x[i]))
+        o << "<line x1=\"" << detail::px(X(s.x[i])) << "\" y1=\"" << detail::px(Y(std::max(s.y[i] - s.err[i], c.nonnegative ? 0.0 : s.y[i] - s.err[i]))) << "\" x2=\"" << detail::px(X(s.x[i]))
           << "\" y2=\"" << detail::px(Y(s.y[i] + s.err[i])) << "\" stroke-width=\"1\"/>\n";
       o << "<circle cx=\"" << detail::px(X(s.x[i])) << "\" cy=\"" << detail::px(Y(s.y[i])) << "\" r=\"3\"/>\n";
     }
-    o << "<polyline points=\"" << pts.str() << "\" fill=\"none\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>\n";
+    if (!s.points_only)
+      o << "<polyline points=\"" << pts.str() << "\" fill=\"none\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>\n";
     o << "<line x1=\"" << detail::px(L + pw + 12) << "\" y1=\"" << detail::px(ly) << "\" x2=\"" << detail::px(L + pw + 36) << "\" y2=\""
       << detail::px(ly) << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/><text x=\""
       << detail::px(L + pw + 42) << "\" y=\"" << detail::px(ly + 4) << "\" stroke=\"none\" fill=\"#000\">" << escape(s.name) << "</text>\n</g>\n";
