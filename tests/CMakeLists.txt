@@ -81,7 +81,8 @@ set_tests_properties(consumer_add_subdirectory consumer_find_package PROPERTIES 
 # every ```cpp block that starts with "// file: NAME.cpp" at configure time (the pages are configure
 # dependencies, so an edit re-extracts).
 find_package(CLI11 REQUIRED CONFIG)
-set(wsan_compiled_docs ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/library.md)
+set(wsan_compiled_docs ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/library.md ${PROJECT_SOURCE_DIR}/docs/levels.md
+    ${PROJECT_SOURCE_DIR}/docs/navigation.md ${PROJECT_SOURCE_DIR}/docs/multi.md ${PROJECT_SOURCE_DIR}/docs/holes.md ${PROJECT_SOURCE_DIR}/docs/explorer.md)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${wsan_compiled_docs})
 execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.py ${wsan_compiled_docs} ${CMAKE_CURRENT_BINARY_DIR}/readme
                 OUTPUT_VARIABLE readme_snippets RESULT_VARIABLE readme_rc ERROR_VARIABLE readme_err)
@@ -97,6 +98,11 @@ foreach(snippet IN LISTS readme_snippets)
 endforeach()
 set_tests_properties(readme_readme_quickstart PROPERTIES PASS_REGULAR_EXPRESSION "correct: holds after [0-9]+ states.*buggy: violated")
 set_tests_properties(readme_library_tour PROPERTIES PASS_REGULAR_EXPRESSION "reached=1 ")
+set_tests_properties(readme_guide_levels PROPERTIES PASS_REGULAR_EXPRESSION "rounds_messages=300 ")
+set_tests_properties(readme_guide_navigation PROPERTIES PASS_REGULAR_EXPRESSION "reached=1 ")
+set_tests_properties(readme_guide_multi PROPERTIES PASS_REGULAR_EXPRESSION "greedy: complete=1 .*simple: complete=1 ")
+set_tests_properties(readme_guide_holes PROPERTIES PASS_REGULAR_EXPRESSION "complete=1 .*holes_after=0 ")
+set_tests_properties(readme_guide_explorer PROPERTIES PASS_REGULAR_EXPRESSION "verdict=holds ")
 
 # examples/echo: the echo wave through explore_main, with its buggy twin (tests/echo_test.sh).
 add_test(NAME example_echo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/echo_test.sh $<TARGET_FILE:echo_explore> ${CMAKE_CURRENT_BINARY_DIR}/echo_work)
