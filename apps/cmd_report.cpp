@@ -129,6 +129,10 @@ std::string params_key(const context& ctx) {
 void save_figure(const context& ctx, const done_figure& d) {
   const std::string stem = file_stem(d.fig->id);
   for (const auto& file : d.out.svgs) detail::write_file_atomically((ctx.dir / file.first).string(), [&](std::ostream& o) { o << file.second; });
+  for (const auto& file : d.out.files) {  // (no structured binding: clang 14 cannot capture one in the lambda)
+    fs::create_directories((ctx.dir / file.first).parent_path());
+    detail::write_file_atomically((ctx.dir / file.first).string(), [&](std::ostream& o) { o << file.second; });
+  }
   detail::write_file_atomically((ctx.dir / "data" / (stem + ".csv")).string(), [&](std::ostream& o) { o << experiment::to_csv(d.out.table); });
   detail::write_file_atomically((ctx.dir / "data" / (stem + "_trials.csv")).string(), [&](std::ostream& o) { o << experiment::to_csv(d.out.trials); });
   json j{{"id", d.fig->id}, {"params", params_key(ctx)}, {"seconds", d.seconds}, {"setting", d.out.setting}, {"seed_finding", d.out.seed_finding},
@@ -137,6 +141,8 @@ void save_figure(const context& ctx, const done_figure& d) {
   for (const auto& r : d.out.table) j["table"].push_back(record_to_json(r));
   j["svgs"] = json::array();
   for (const auto& [name, svg] : d.out.svgs) j["svgs"].push_back(name);
+  j["html"] = d.out.html, j["md"] = d.out.md, j["files"] = json::array();
+  for (const auto& [name, text] : d.out.files) j["files"].push_back(name);
   // Written last: its presence means every other file of the figure is complete (what --resume trusts).
   detail::write_file_atomically((ctx.dir / "data" / (stem + ".json")).string(), [&](std::ostream& o) { o << j.dump(1) << "\n"; });
 }
@@ -153,6 +159,9 @@ bool load_figure(const context& ctx, done_figure& d) {
     d.out.verdict = j.at("verdict"), d.out.rule = j.at("rule"), d.out.reproduce = j.at("reproduce");
     d.seconds = j.at("seconds");
     for (const auto& r : j.at("table")) d.out.table.push_back(record_from_json(r));
+    d.out.html = j.at("html"), d.out.md = j.at("md");
+    for (const auto& name : j.at("files"))
+      if (!fs::exists(ctx.dir / name.get<std::string>())) return false;  // an attachment went missing: recompute
     for (const auto& name : j.at("svgs")) {
       std::ifstream s(ctx.dir / name.get<std::string>());
       if (!s) return false;
@@ -220,6 +229,7 @@ void write_documents(const context& ctx, const std::vector<done_figure>& done, c
     const std::string stem = file_stem(d.fig->id);
     const auto cols = table_columns(d.out.table);
     md << "\n## " << d.fig->title << "\n\n**Setting.** " << d.out.setting << "\n\n";
+    if (!d.out.md.empty()) md << d.out.md << "\n";
     for (const auto& [name, svg] : d.out.svgs) md << "![" << name << "](" << name << ")\n\n";
     if (!cols.empty()) {
       md << "|";
@@ -240,6 +250,7 @@ void write_documents(const context& ctx, const std::vector<done_figure>& done, c
     const auto setting_end = d.out.setting.find("\n\n");
     html << "<p><b>Setting.</b> " << plot::escape(d.out.setting.substr(0, setting_end)) << "</p>\n";
     if (setting_end != std::string::npos) html << "<pre>" << plot::escape(d.out.setting.substr(setting_end + 2)) << "</pre>\n";
+    html << d.out.html;
     for (const auto& [name, svg] : d.out.svgs) html << "<figure data-file=\"" << name << "\">" << svg << "</figure>\n";
     if (!cols.empty()) {
       html << "<table><tr>";

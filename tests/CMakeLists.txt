@@ -4,7 +4,7 @@ include(GoogleTest)
 # One executable for all unit tests (one file per header): few heavy translation units on 2 cores.
 add_executable(wsan_unit_tests
   test_topology.cpp test_deployment.cpp test_scenario.cpp test_drivers.cpp test_level_assignment.cpp test_boost_graph.cpp
-  test_explorer.cpp test_explorer_soundness.cpp test_explorer_parallel.cpp test_explorer_threads.cpp test_explorer_random.cpp test_explore_main.cpp test_potential_field.cpp test_ugv_control.cpp test_ugv_protocol.cpp test_leader_election.cpp test_hop_maps.cpp test_touring.cpp test_task_allocation.cpp test_greedy_allocation.cpp
+  test_explorer.cpp test_explorer_soundness.cpp test_explorer_parallel.cpp test_explorer_threads.cpp test_explorer_random.cpp test_explore_main.cpp test_levels_counterexample.cpp test_potential_field.cpp test_ugv_control.cpp test_ugv_protocol.cpp test_leader_election.cpp test_hop_maps.cpp test_touring.cpp test_task_allocation.cpp test_greedy_allocation.cpp
   test_allocation_mission.cpp test_genetic_allocator.cpp test_holes.cpp test_patching.cpp test_holes_gudhi.cpp test_hw_protocols.cpp test_one_beacon.cpp test_obstacles.cpp test_experiment.cpp test_hw_loop.cpp test_input_limits.cpp)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(GLPK REQUIRED)  # exact/glpk_allocation.hpp (the ILP of Eq. 3.5–3.7)
@@ -32,6 +32,9 @@ set_tests_properties(doc_links doc_links_catches_broken PROPERTIES LABELS docs)
 add_test(NAME include_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${PROJECT_SOURCE_DIR}/lib)
 add_test(NAME include_layers_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${PROJECT_SOURCE_DIR}/lib --self-test)
 set_tests_properties(include_layers include_layers_self_test PROPERTIES LABELS docs)
+# docs/test-map.md: which tests exercise each header; fails when stale or when a header has no test.
+add_test(NAME test_map COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_map.py ${PROJECT_SOURCE_DIR} --check)
+set_tests_properties(test_map PROPERTIES LABELS docs)
 if(TARGET wsan_cli)
   add_test(NAME readme_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_cli.py ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:wsan_cli>
            ${CMAKE_CURRENT_BINARY_DIR}/readme_cli_work)

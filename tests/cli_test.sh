@@ -254,6 +254,14 @@ assert not re.search(r'<script|<link|src=\"http|href=\"http', h), 'external reso
 meta = json.load(open('rq/metadata.json'))
 assert meta['seed'] == 1 and meta['quick'] is True and meta['git_revision'] and len(meta['figures']) == 14
 "
+check "report: every relative link of index.html resolves inside the report (the proofs' claim pages are copied)" python3 -c "
+import os, re
+h = open('rq/index.html').read()
+links = re.findall(r'href=\"([^\"#]+)', h)
+assert any(l.startswith('proofs/claims/') for l in links), 'no claim page linked'
+missing = [l for l in links if not os.path.exists(os.path.join('rq', l))]
+assert not missing, missing
+"
 check "report --resume reuses every figure" bash -c "'$wsan' report --quick --resume --out rq >rr.txt 2>/dev/null && grep -qx resumed=14 rr.txt && cmp <(grep ^verdict rq.txt) <(grep ^verdict rr.txt)"
 check "report: the reproduce lines of fig7.3 and fig7.5 regenerate their trial" python3 "$root/tests/report_reproduce.py" "$wsan" rq rrepro
 check "report: the reproduce check fails on a line whose --rc is 2 % off" bash -c "! python3 '$root/tests/report_reproduce.py' '$wsan' rq rrepro_round --perturb-rc >/dev/null"

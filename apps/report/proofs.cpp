@@ -55,18 +55,66 @@ figure_output proofs(const context& ctx) {
   f.rule = "proved when the explorer reports holds on every case of every size run (an exhaustive search: no statistics).";
   f.verdict = code == 0 ? "proved for these sizes" : "violated or bounded";
   f.reproduce = "wsan prove levels --max-nodes " + std::to_string(max_nodes);
-  // The dossier's claim table, as written (proofs/README.md).
-  std::ifstream readme(fs::path(WSAN_SOURCE_DIR) / "proofs" / "README.md");
-  if (readme) {
-    // Headings demoted under the report's section, links made absolute (they are relative to proofs/).
-    const std::string dir = (fs::path(WSAN_SOURCE_DIR) / "proofs").string() + "/";
-    std::string text, md_line;
-    while (std::getline(readme, md_line)) {
-      if (md_line.rfind("#", 0) == 0) md_line = "###" + md_line;
-      for (std::size_t q = md_line.find("](claims/"); q != std::string::npos; q = md_line.find("](claims/", q + dir.size())) md_line.replace(q, 2, "](" + dir);
-      text += md_line + "\n";
+  // The dossier (proofs/README.md) rendered into the section: its table of claims with their status, and each
+  // claim's page copied into DIR/proofs/claims/, so that the links work offline (they used to point at the
+  // build machine's absolute paths inside a <pre>).
+  const fs::path dossier = fs::path(WSAN_SOURCE_DIR) / "proofs";
+  std::ifstream readme(dossier / "README.md");
+  std::string md_line, table_md;
+  std::vector<std::vector<std::string>> rows;
+  while (readme && std::getline(readme, md_line)) {
+    if (md_line.rfind("| ", 0) != 0 || md_line.rfind("|---", 0) == 0) continue;
+    std::vector<std::string> cells;
+    for (std::size_t a = 1, b; (b = md_line.find(" |", a)) != std::string::npos; a = b + 2) cells.push_back(md_line.substr(a + 1, b - a - 1));
+    rows.push_back(cells);
+    table_md += md_line + "\n";
+    if (rows.size() == 1) table_md += "|" + [&] { std::string d; for (std::size_t k = 0; k < cells.size(); ++k) d += "---|"; return d; }() + "\n";
+  }
+  // Inline Markdown of one cell: `code`, **bold**, [text](claims/X.md) -> a link to the copied page.
+  auto inline_html = [&](const std::string& t) {
+    std::string out;
+    for (std::size_t k = 0; k < t.size();) {
+      if (t[k] == '`') {
+        const auto e = t.find('`', k + 1);
+        if (e != std::string::npos) { out += "<code>" + plot::escape(t.substr(k + 1, e - k - 1)) + "</code>"; k = e + 1; continue; }
+      }
+      if (t.compare(k, 2, "**") == 0) {
+        const auto e = t.find("**", k + 2);
+        if (e != std::string::npos) { out += "<b>" + plot::escape(t.substr(k + 2, e - k - 2)) + "</b>"; k = e + 2; continue; }
+      }
+      if (t[k] == '[') {
+        const auto m = t.find("](", k), e = m == std::string::npos ? m : t.find(')', m);
+        if (e != std::string::npos) {
+          const std::string text = t.substr(k + 1, m - k - 1), target = t.substr(m + 2, e - m - 2);
+          out += "<a href=\"proofs/" + plot::escape(target) + "\">" + plot::escape(text) + "</a>";
+          k = e + 1;
+          continue;
+        }
+      }
+      out += plot::escape(std::string(1, t[k]));
+      ++k;
     }
-    f.setting += "\n\nFrom proofs/README.md:\n\n" + text;
+    return out;
+  };
+  if (!rows.empty()) {
+    f.html = "<p><b>The claim dossier</b> (proofs/README.md; each claim's page is copied into <code>proofs/claims/</code> next to this page):</p>\n<table>";
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      f.html += "<tr>";
+      for (const auto& c : rows[r]) f.html += (r ? "<td style=\"text-align:left\">" : "<th>") + inline_html(c) + (r ? "</td>" : "</th>");
+      f.html += "</tr>\n";
+    }
+    f.html += "</table>\n";
+    std::string md_table = table_md;
+    for (std::size_t q = md_table.find("](claims/"); q != std::string::npos; q = md_table.find("](claims/", q + 9)) md_table.replace(q, 2, "](proofs/");
+    f.md = "**The claim dossier** (proofs/README.md; the pages are copied into `proofs/claims/`):\n\n" + md_table;
+    for (const auto& entry : fs::directory_iterator(dossier / "claims")) {
+      if (entry.path().extension() != ".md") continue;
+      std::ifstream page(entry.path());
+      std::ostringstream all;
+      all << page.rdbuf();
+      f.files.emplace_back("proofs/claims/" + entry.path().filename().string(), all.str());
+    }
+    std::sort(f.files.begin(), f.files.end());
   }
   return f;
 }

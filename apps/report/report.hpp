@@ -190,6 +190,8 @@ struct figure_output {
   std::vector<std::pair<std::string, std::string>> svgs;  ///< file name, content
   std::string setting, seed_finding, finding, verdict, reproduce;
   std::string rule;  ///< the acceptance rule the verdict follows, printed next to it
+  std::string html, md;  ///< optional: more of the section, after the setting (index.html / report.md)
+  std::vector<std::pair<std::string, std::string>> files;  ///< optional attachments: path under DIR, content
 };
 
 struct figure {

@@ -14,7 +14,7 @@ cat > "$work/one.sh" <<'SH'
 #!/usr/bin/env bash
 # one.sh INCLUDE_DIR HEADER: compiles a translation unit that includes HEADER and nothing else.
 # (Like Eigen's directory, nauty's include flags come from its pkg-config file: wsan/run/nauty_labeller.hpp.)
-# The explorer's parts (run/explorer_dpor.hpp, _liveness, _random) are included by run/explorer.hpp at its
+# The explorer's parts (run/explorer_search.hpp, _dpor, _liveness, _random) are included by run/explorer.hpp at its
 # end and must refuse, with a message naming it, to be included alone (docs/layout.md).
 compile() { printf '#include <%s>\n' "$2" | "${CXX:-c++}" -std=c++20 -I"$1" -I/usr/include/eigen3 $(pkg-config --cflags nauty 2>/dev/null) -fsyntax-only -x c++ - 2>&1; }
 if grep -q 'WSAN_RUN_EXPLORER_PARTS' "$1/$2" && [[ $2 != wsan/run/explorer.hpp ]]; then
