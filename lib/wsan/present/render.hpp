@@ -41,7 +41,7 @@ inline std::string level_colour(level l, level max_level) {
 
 /// The drawing as a complete SVG document, `width` pixels wide (height from the field's aspect). Every
 /// layer is a <g> with a class (edges, coverage, obstacles, holes, nodes, targets, patch, triplets,
-/// trajectory, minima) and nodes carry data-id/data-level, so tests and viewers can find them.
+/// trajectory, minima, endpoints, level-scale) and nodes carry data-id/data-level, so tests and viewers can find them.
 inline std::string to_svg(const world& w, const layer_options& o, int width = 800) {
   using plot::detail::px;
   const rectangle f = w.field.area() > 0 ? w.field : rectangle{0, 0, 1, 1};
@@ -124,7 +124,32 @@ inline std::string to_svg(const world& w, const layer_options& o, int width = 80
   }
   s << "</g>\n<g class=\"minima\" fill=\"#ff7f0e\" stroke=\"#000\" stroke-width=\"0.5\">\n";
   for (const auto& p : o.minima) s << "<circle cx=\"" << X(p) << "\" cy=\"" << Y(p) << "\" r=\"" << px(std::max(2.0, 0.8 * r)) << "\"/>\n";
-  s << "</g>\n</svg>\n";
+  // Each trajectory's start (a triangle) and end (a square), so a reader sees which way the UGV went.
+  s << "</g>\n<g class=\"endpoints\" stroke=\"#000\" stroke-width=\"1\">\n";
+  const double m = std::max(4.0, 1.6 * r);
+  for (std::size_t u = 0; u < o.trajectories.size(); ++u) {
+    if (o.trajectories[u].empty()) continue;
+    const point a = o.trajectories[u].front(), b = o.trajectories[u].back();
+    const double ax = margin + (a.x() - f.x0) * scale, ay = title_h + margin + (f.y1 - a.y()) * scale;
+    const double bx = margin + (b.x() - f.x0) * scale, by = title_h + margin + (f.y1 - b.y()) * scale;
+    s << "<polygon class=\"start\" fill=\"" << plot::colour(u + 1) << "\" points=\"" << px(ax) << ',' << px(ay - m) << ' ' << px(ax - m) << ','
+      << px(ay + m) << ' ' << px(ax + m) << ',' << px(ay + m) << "\"><title>start</title></polygon>\n";
+    s << "<rect class=\"end\" fill=\"#fff\" x=\"" << px(bx - m) << "\" y=\"" << px(by - m) << "\" width=\"" << px(2 * m) << "\" height=\"" << px(2 * m)
+      << "\"><title>end</title></rect>\n";
+  }
+  s << "</g>\n";
+  // The level colour scale (when nodes are coloured by level): a ramp from 0 to the largest level.
+  if (max_level > 0) {
+    const double bw = std::min(160.0, width / 4.0), bx0 = width - margin - bw, by0 = title_h + 4;
+    s << "<g class=\"level-scale\" font-size=\"10\">\n";
+    constexpr int steps = 16;
+    for (int k = 0; k < steps; ++k)
+      s << "<rect x=\"" << px(bx0 + bw * k / steps) << "\" y=\"" << px(by0) << "\" width=\"" << px(bw / steps + 0.5) << "\" height=\"8\" fill=\""
+        << level_colour(level(std::lround(double(max_level) * k / (steps - 1))), max_level) << "\"/>\n";
+    s << "<text x=\"" << px(bx0 - 4) << "\" y=\"" << px(by0 + 8) << "\" text-anchor=\"end\">level 0</text><text x=\"" << px(bx0 + bw + 2) << "\" y=\""
+      << px(by0 + 8) << "\">" << max_level << "</text>\n</g>\n";
+  }
+  s << "</svg>\n";
   return s.str();
 }
 
