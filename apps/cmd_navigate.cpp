@@ -29,8 +29,8 @@ int run_navigate(const navigate_args& a, const world* given, std::ostream& out) 
     throw usage_error("--control: expected centralized, distributed, one-beacon or one-beacon-early");
   if (a.actuators != 3 && a.actuators != 1) throw usage_error("--actuators: expected 3 (triplets) or 1 (the one-actuator variant)");
   if (a.assist != "common" && a.assist != "any") throw usage_error("--assist: expected common or any");
-  if (!distributed && (a.dead_fraction != 0 || a.loss != 0 || a.backtracking))
-    throw usage_error("--dead-fraction, --loss and --backtracking need --control distributed");
+  if (!distributed && (a.dead_fraction != 0 || a.loss != 0 || a.backtracking || a.base != "lowest" || a.end != "target"))
+    throw usage_error("--dead-fraction, --loss, --backtracking, --base and --end need --control distributed");
   if (!(a.dead_fraction >= 0 && a.dead_fraction <= 1)) throw usage_error("--dead-fraction: expected a probability in [0, 1]");
   if (!(a.loss >= 0 && a.loss < 1)) throw usage_error("--loss: expected a probability in [0, 1)");
   if (a.loss != 0 && a.driver != "async") throw usage_error("--loss needs --driver async (the rounds driver is lossless)");
@@ -82,6 +82,8 @@ int run_navigate(const navigate_args& a, const world* given, std::ostream& out) 
     d.motion = o;
     d.protocol.assist = rule;
     d.protocol.backtracking = a.backtracking;
+    d.protocol.base = a.base == "previous-c" ? protocol_options::base_rule::previous_c : protocol_options::base_rule::lowest_level;
+    d.protocol.end_at_last_minimum = a.end == "minimum";
     d.protocol.max_retries = d.protocol.wake_retries = a.retries;
     d.driver = a.driver == "rounds" ? distributed_mission_options::radio::rounds : distributed_mission_options::radio::async;
     d.async.loss = a.loss;
@@ -125,7 +127,7 @@ int run_navigate(const navigate_args& a, const world* given, std::ostream& out) 
             << "\nstraight=" << r.straight << "\nR1=" << r.r1() << "\nR2=" << r.r2() << "\nmessages=" << r.messages;
   if (distributed)
     out << "\ndriver=" << a.driver << "\ndead_fraction=" << a.dead_fraction << "\nloss=" << a.loss << "\nfailures=" << r.failures
-              << "\nbacktracking=" << (a.backtracking ? "true" : "false") << "\nbacktracks=" << r.backtracks;
+              << "\nbacktracking=" << (a.backtracking ? "true" : "false") << "\nbacktracks=" << r.backtracks << "\nbase=" << a.base << "\nend=" << a.end;
   // The reference path: the straight line without obstacles, else the exact shortest path around them.
   const point end = r.trajectory.empty() ? start : r.trajectory.back();
   const auto best = visibility_shortest_path(w.obstacles, start, end);
@@ -165,6 +167,8 @@ void add_navigate_command(CLI::App& app, command_list& out) {
   navigate->add_option("--amplitude-policy", na->amplitude_policy, "clamp (to the admissible range) | refuse | as_is, for unequal amplitudes")->capture_default_str()->check(CLI::IsMember({"clamp", "refuse", "as_is"}));
   navigate->add_flag("--drop-node", na->drop_node, "The seed's degree-one remedy: a node dropped at the start acts as A in the first phase");
   navigate->add_flag("--backtracking", na->backtracking, "distributed: return to the previous spot and try another B when stuck (not in the seed)");
+  navigate->add_option("--base", na->base, "distributed: how the next base node B is chosen: lowest (the lowest-level node that hears the UGV, Algorithm 5) | previous-c (the last phase's C when it replies, Algorithm 3's chain)")->capture_default_str()->check(CLI::IsMember({"lowest", "previous-c"}));
+  navigate->add_option("--end", na->end, "distributed: where the mission ends: target (a last phase in which the target alone draws the UGV onto it) | minimum (at the minimum of the triplet whose C is the target, as Algorithm 3)")->capture_default_str()->check(CLI::IsMember({"target", "minimum"}));
   navigate->add_option("--actuators", na->actuators, "3 (triplets) | 1 (the one-actuator variant: only base nodes)")->capture_default_str()->check(CLI::IsMember({1u, 3u}));
   navigate->add_option("--assist", na->assist, "common (a neighbour of both B and C, default) | any (as printed in Algorithm 3)")->capture_default_str()->check(CLI::IsMember({"common", "any"}));
   navigate->add_option("--ugv", na->ugv, "Index of the UGV in the scenario")->capture_default_str();

@@ -147,6 +147,8 @@ struct navigate_args {
   double ring_radius = 0, step = 0, exponent = 2, noise = 0, miss = 0, tolerance = 0;
   double dead_fraction = 0, loss = 0;  ///< distributed control only
   bool backtracking = false;           ///< distributed control only
+  std::string base = "lowest";         ///< distributed: lowest (Algorithm 5) | previous-c (Algorithm 3's chain of base nodes)
+  std::string end = "target";          ///< distributed: target (a last phase onto the target) | minimum (Algorithm 3's end)
   std::vector<double> amplitudes{1, 1, 1};  ///< a_A, a_B, a_C
   std::string amplitude_policy = "clamp";
   bool drop_node = false;

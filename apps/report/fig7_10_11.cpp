@@ -15,6 +15,8 @@ figure_output fig7_11(const context& ctx) {
               std::to_string(d.holes) + " holes of radius " + fixed(d.hole_radius, 0) + " carved; holes detected from neighbour lists only (Rips "
               "complex, H₁ over GF(2)); Algorithm 10 with 2 UGVs; the farthest-point placement with coordinates as the reference; " +
               std::to_string(per) + " networks.";
+  f.setting += " wsan's choices where the seed gives no value: the node count, field, r_c, the number and radius of the carved holes, 2 UGVs, the "
+               "number of networks.";
   f.seed_finding = "The hole patching algorithm works well when the coverage holes are of irregular shape (Fig. 7.10–7.11; no statistics given).";
   f.trials = ctx.run(
       "fig7.11", per,
@@ -64,11 +66,15 @@ figure_output fig7_11(const context& ctx) {
   f.svgs.emplace_back("fig7_11.svg", render::to_svg(after, la, 720));
   f.finding = "Patched " + fixed(100 * row.num("patched (share)"), 0) + " % of the networks; mean " + fixed(row.num("nodes added (Alg. 10)"), 1) +
               " nodes added against " + fixed(row.num("nodes added (farthest-point reference)"), 1) + " for the coordinate-based reference and an area "
-              "bound of " + fixed(row.num("area lower bound"), 1) + "; uncovered components after: " + fixed(row.num("uncovered components after"), 2) + ".";
+              "bound of " + fixed(row.num("area lower bound"), 1) + "; uncovered components after: " + fixed(row.num("uncovered components after"), 2) + ". "
+              "Before patching the Rips complex reports " + fixed(row.num("Rips holes before"), 2) + " holes per network against " +
+              fixed(row.num("uncovered components before"), 2) + " uncovered components and " + std::to_string(d.holes) + " carved: coordinate-free "
+              "detection also reports covered chordless 4- and 5-cycles (false alarms: the disks cover their inside, but no triangle of mutual "
+              "neighbours fills them), and the carving leaves extra pockets; a carved hole can hold 2–3 uncovered components. Algorithm 10 patches "
+              "every reported cycle, false alarms included, which is part of its cost against the reference (proofs/coverage_holes.md measures both).";
   f.rule = "reproduced when Algorithm 10 patches every network (β₁ = 0 afterwards, checked by re-detection); node counts against the farthest-point reference are reported, not part of the rule (the seed gives none).";
   f.verdict = row.num("patched (share)") == 1 ? "reproduced (every hole patched; at a cost the seed does not report)" : "not reproduced";
-  f.reproduce = "wsan deploy --nodes 800 --width 600 --height 450 --rc 45 --connected --holes 3 --hole-radius 50 --ugvs 1 --seed 1 --out s.json && "
-                "wsan patch --scenario s.json --ugvs 2 --reference --out patched.json";
+  f.reproduce = "trial 0: " + command_line(dd) + " && wsan patch --scenario s.json --ugvs 2 --reference --out patched.json";
   return f;
 }
 

@@ -10,6 +10,7 @@ figure_output fig7_4(const context& ctx) {
   figure_output f;
   f.setting = "400 nodes in 800×600 (σ = 10), connected; Algorithm 5 (distributed) with k listeners on the ring, ρ = step = r_c/20; the same " +
               std::to_string(per) + " networks for every k. A second sweep (wsan's): k = 8 over the densities, the seed's claim that R₂ does not depend on them.";
+  f.setting += " wsan's choices where the seed gives no value: σ = 10 for the k sweep, k = 8 for the density sweep, the number of networks.";
   f.seed_finding = "Better accuracy (smaller R₂ = d / d*) when the UGV compares more potentials, i.e. with more listeners (Fig. 7.4).";
   f.trials = sweep(ctx, "fig7.4", ks.size(), per, [&](std::size_t p, std::uint64_t s) {
     const world w = navigation_world(10, s);

@@ -10,6 +10,7 @@ figure_output fig7_5(const context& ctx) {
   figure_output f;
   f.setting = "As Fig. 7.3; Algorithm 5 with three actuators and its one-actuator variant (only B), and the one-beacon baselines of the related "
               "work: node to node down the levels (O'Hara et al.) and with an early switch to a lower level as soon as one is heard (Li et al.).";
+  f.setting += " wsan's choices where the seed gives no value: k = 8 listeners, the number of networks.";
   f.seed_finding = "Navigating with three actuators performs better than with one regarding the total travelled distance (Fig. 7.5); the "
                    "seed argues its field-based motion \"between nodes\" improves on Li et al.'s node-to-node motion (§4.1.2.3).";
   f.trials = sweep(ctx, "fig7.5", sigmas.size(), per, [&](std::size_t p, std::uint64_t s) {
@@ -75,6 +76,13 @@ figure_output fig7_5(const context& ctx) {
            "Arrival rates are reported, not part of the rule.";
   f.verdict = below ? "differs" : above == n ? "reproduced" : above ? "partly reproduced (three shorter at " + std::to_string(above) + " of " + std::to_string(n) + " densities)"
                                                                       : "not reproduced";
+  if (beacon_shorter == n && msg_beacon.mean < msg_three.mean)
+    f.headline = "The one-beacon walk the seed argues against (node to node with an early switch, Li et al.) is shorter than the three-actuator "
+                 "field at every density, paired on the same networks, and sends fewer messages (" + fixed(msg_beacon.mean, 0) + " against " +
+                 fixed(msg_three.mean, 0) + " per mission).";
+  if (below && above)
+    f.headline += std::string(f.headline.empty() ? "" : " ") + "Three actuators beat one only at low density (" + std::to_string(above) + " of " +
+                  std::to_string(n) + " densities); at " + std::to_string(below) + " one actuator is shorter.";
   if (beacon_shorter) f.verdict += "; the early one-beacon baseline is shorter than the field at " + std::to_string(beacon_shorter) + " of " + std::to_string(n);
   {
     auto one = navigation("distributed");

@@ -12,6 +12,7 @@ figure_output fig7_6(const context& ctx) {
   f.setting = "As Fig. 7.3, Algorithm 5; each node chosen as an actuator fails with the given probability after being chosen (the seed's "
               "setting); F = failed missions / missions, " + std::to_string(per) + " networks per point. Beyond the seed: three actuators with "
               "backtracking (return to the previous spot and try another B).";
+  f.setting += " wsan's choices where the seed gives no value: k = 8 listeners, the number of networks.";
   f.seed_finding = "Three-actuator navigation performs much better than one-actuator navigation under connection failures, and F gets smaller "
                    "as the density increases (Fig. 7.6).";
   const std::size_t points = dead.size() * sigmas.size();

@@ -12,6 +12,7 @@ figure_output fig7_8(const context& ctx) {
   f.setting = "300 nodes in 800×600, r_c = 80, connected; N UGVs starting together, M destinations; Algorithm 8 (greedy, hop travel, a round "
               "after every served task), the simple allocation, the genetic allocator (population 80, " + std::to_string(generations) +
               " generations; the seed's benchmark) and the exact optimum (subset DP); " + std::to_string(per) + " networks per N/M.";
+  f.setting += " wsan's choices where the seed gives no value: 300 nodes, r_c = 80, the GA's population and generations, the number of networks.";
   f.seed_finding = "The proposed algorithm is far better than the simple one and in general not worse than twice the genetic algorithm; ≈2.5× "
                    "the GA at 3/12, the simple algorithm ≈7× (Fig. 7.8).";
   f.trials = sweep(ctx, "fig7.8", nm.size(), per, [&](std::size_t p, std::uint64_t s) {

@@ -10,6 +10,7 @@ figure_output fig7_9(const context& ctx) {
   figure_output f;
   f.setting = "200 nodes in 800×600, r_c = 80, connected, one UGV, K destinations; Algorithm 9 (WSAN-aided nearest neighbour, hop maps only) "
               "against the plain nearest-neighbour tour and the exact optimum of Eq. 4.1 (P = 0.35, Q = 0.65); " + std::to_string(per) + " networks per K.";
+  f.setting += " wsan's choices where the seed gives no value: 200 nodes, r_c = 80, the number of networks.";
   f.seed_finding = "The proposed algorithm outperforms the simple nearest neighbour regarding the angle change only; it does not show much "
                    "advancement regarding ratio₂ (Fig. 7.9).";
   f.trials = sweep(ctx, "fig7.9", ks.size(), per, [&](std::size_t p, std::uint64_t s) {

@@ -191,6 +191,7 @@ struct figure_output {
   std::string setting, seed_finding, finding, verdict, reproduce;
   std::string rule;  ///< the acceptance rule the verdict follows, printed next to it
   std::string html, md;  ///< optional: more of the section, after the setting (index.html / report.md)
+  std::string headline;  ///< optional: a result a reader should not miss, listed at the top of the page
   std::vector<std::pair<std::string, std::string>> files;  ///< optional attachments: path under DIR, content
 };
 
@@ -414,6 +415,8 @@ inline std::string command_line(const navigate_args& a, const std::string& scena
   num("--noise", a.noise, z.noise), num("--miss", a.miss, z.miss), num("--tolerance", a.tolerance, z.tolerance);
   num("--dead-fraction", a.dead_fraction, z.dead_fraction), num("--loss", a.loss, z.loss);
   if (a.backtracking) c += " --backtracking";
+  if (a.base != z.base) c += " --base " + a.base;
+  if (a.end != z.end) c += " --end " + a.end;
   if (a.amplitudes != z.amplitudes) c += " --amplitudes " + exact(a.amplitudes[0]) + " " + exact(a.amplitudes[1]) + " " + exact(a.amplitudes[2]);
   if (a.amplitude_policy != z.amplitude_policy) c += " --amplitude-policy " + a.amplitude_policy;
   if (a.drop_node) c += " --drop-node";

@@ -117,6 +117,15 @@ struct protocol_options {
                               ///< wake-ups of a partner that has not acknowledged
   bool backtracking = false;
   std::uint32_t max_backtracks = 8;  ///< backtracking: at most this many returns per mission
+  /// Which replier becomes the next B. `lowest_level`: Algorithm 5 (the lowest (level, id) node that hears
+  /// the UGV, which may skip levels). `previous_c`: the previous phase's C when it replies and is eligible,
+  /// else the lowest — Algorithm 3's chain of base nodes (each B is the last phase's C), the ablation that
+  /// isolates B's choice as a cause of Fig. 7.3's gap between the two controls.
+  enum class base_rule { lowest_level, previous_c } base = base_rule::lowest_level;
+  /// Where the mission ends. false (default): a last phase in which the target (B at level 0) actuates
+  /// alone and draws the UGV onto it. true: Algorithm 3's end, at the minimum of the triplet whose C is a
+  /// target (within r_c of it by Lemma 4.1), one phase earlier — the other half of Fig. 7.3's ablation.
+  bool end_at_last_minimum = false;
   std::uint32_t max_phases = 1000;
 
   void validate() const {
@@ -256,6 +265,12 @@ private:
 
   void after_switch_off(state& s, context<message>& ctx) const {
     if (s.b_level == 0) { s.phase = ugv_phase::done; return; }
+    // end_at_last_minimum: the triplet's C (a lower neighbour of B, so at level b_level − 1) was a target,
+    // and every actuator of the triplet was heard
+    if (o_.end_at_last_minimum && s.b_level == 1 && s.c != no_node) {
+      const unsigned expected = (s.a != no_node ? 1u : 0u) | 2u | 4u;
+      if ((s.heard & expected) == expected) { s.phase = ugv_phase::done; return; }
+    }
     if (s.phases >= o_.max_phases) { s.phase = ugv_phase::failed; s.why = failure::too_many_phases; return; }
     s.here.tried.push_back(s.b);
     s.path.push_back(s.here);
@@ -292,12 +307,15 @@ private:
 
   void choose_b(state& s, context<message>& ctx) const {
     const reply* best = nullptr;
+    const reply* chain = nullptr;  // base_rule::previous_c: the last phase's C (still in s.c until the choice)
     for (const reply& r : s.replies) {
       s.heard_any = true;
       const bool eligible = (s.here.bound == unreached || r.l < s.here.bound) &&
                             std::find(s.here.tried.begin(), s.here.tried.end(), r.id) == s.here.tried.end();
       if (eligible && (!best || r.l < best->l || (r.l == best->l && r.id < best->id))) best = &r;
+      if (eligible && o_.base == protocol_options::base_rule::previous_c && r.id == s.c) chain = &r;
     }
+    if (chain) best = chain;
     if (!best) { retry(s, ctx); return; }
     s.b = best->id;
     s.b_level = best->l;
