@@ -42,6 +42,8 @@ figure_output fig7_11(const context& ctx) {
                             {"UGV distance", "ugv_distance"}, {"uncovered components after", "ground_truth_after"},
                             {"uncovered area after", "uncovered_area_after"}}).fields)
     row.set(x.first, x.second);
+  put_interval(row, "nodes added (Alg. 10)", f.trials, [](const record&) { return true; }, "added", "fig7.11/added");
+  put_interval(row, "nodes added (reference)", f.trials, [](const record&) { return true; }, "reference_added", "fig7.11/reference");
   f.table.push_back(row);
   // Fig. 7.10 and 7.11: the first network, before and after, drawn.
   deploy_args dd = d;

@@ -11,6 +11,7 @@ figure_output fig7_2(const context& ctx) {
   f.setting = "400 nodes uniformly at random in 800×600, one target, r_c from σ = nπr_c²/s; Algorithm 2 under synchronous rounds and "
               "under the asynchronous simulator (delays uniform in [0.5, 1.5]); " + std::to_string(per) + " networks per density. Second "
               "table part and plot: n from 100 up at σ = 10 (r_c = 50, the field grows with n), against n and the seed's O(n²) bound.";
+  f.setting += " wsan's choice where the seed gives no value: the number of networks.";
   f.seed_finding = "Even when the density is relatively high, the total number of messages is far less than n² (Fig. 7.2).";
   f.trials = sweep(ctx, "fig7.2", sigmas.size(), per, [&](std::size_t p, std::uint64_t s) {
     deploy_args d;
@@ -41,6 +42,7 @@ figure_output fig7_2(const context& ctx) {
                                                       {"rounds per reached node", "rounds_per_reached_node"}, {"async per reached node", "async_per_reached_node"}}).fields)
       row.set(x.first, x.second);
     row.set("max total / n²", row.num("async max total") / double(n * n));
+    put_interval(row, "async per node", f.trials, at_point(p), "async_per_node", "fig7.2/" + std::to_string(p));
     worst = std::max(worst, row.num("max total / n²"));
     all_match = all_match && row.num("levels correct (share)") == 1;
     f.table.push_back(row);

@@ -30,13 +30,16 @@ figure_output fig7_6(const context& ctx) {
     for (const auto& [name, a] : std::vector<std::pair<std::string, navigate_args>>{{"three", three}, {"one", one}, {"backtracking", back}}) {
       const record x = navigate_on(a, w);
       r.set("failed_" + name, 1 - x.num("reached"));
+      if (x.has("messages")) r.set("messages_" + name, x.num("messages"));
     }
     return r;
   });
   for (std::size_t p = 0; p < points; ++p) {
     record row;
     row.set("sigma", sigmas[p / dead.size()]).set("dead fraction", dead[p % dead.size()]);
-    for (auto& x : aggregate(f.trials, at_point(p), {{"F three", "failed_three"}, {"F one", "failed_one"}, {"F three + backtracking", "failed_backtracking"}}).fields)
+    for (auto& x : aggregate(f.trials, at_point(p), {{"F three", "failed_three"}, {"F one", "failed_one"}, {"F three + backtracking", "failed_backtracking"},
+                                                      {"messages three", "messages_three"}, {"messages one", "messages_one"},
+                                                      {"messages three + backtracking", "messages_backtracking"}}).fields)
       row.set(x.first, x.second);
     f.table.push_back(row);
   }
@@ -69,7 +72,10 @@ figure_output fig7_6(const context& ctx) {
   }
   f.finding = "Paired on the same networks and failures, F(one) − F(three) has a 95 % bootstrap interval above 0 at " + std::to_string(better) + " of " +
               std::to_string(compared) + " (density, failure) points with failures, below 0 at " + std::to_string(worse) + ". Densest minus "
-              "sparsest F(three) (σ = " + fixed(sigmas.back(), 0) + " − σ = " + fixed(sigmas.front(), 0) + ", unpaired): " + trend + ".";
+              "sparsest F(three) (σ = " + fixed(sigmas.back(), 0) + " − σ = " + fixed(sigmas.front(), 0) + ", unpaired): " + trend + ". Cost (messages per "
+              "mission, all points): three actuators " + fixed(experiment::summarize(f.trials, "messages_three").mean, 0) + ", one " +
+              fixed(experiment::summarize(f.trials, "messages_one").mean, 0) + ", three with backtracking " +
+              fixed(experiment::summarize(f.trials, "messages_backtracking").mean, 0) + ".";
   f.rule = "three better than one: the interval of the paired F(one) − F(three) lies above 0 at every point with failures (reproduced), at some "
            "(partly), or below 0 somewhere (differs); F falling with density: the interval of F(densest) − F(sparsest) lies below 0 at every "
            "failure fraction (else \"density trend not shown\").";

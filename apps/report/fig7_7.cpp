@@ -10,6 +10,7 @@ figure_output fig7_7(const context& ctx) {
   figure_output f;
   f.setting = "100 nodes in 800×600, connected, every node in the event cluster (one cluster); Algorithm 6 under the asynchronous simulator "
               "(delays in [0.5, 1.5], T_p + T_t = 1.5, d = the true hop diameter); " + std::to_string(per) + " networks per density.";
+  f.setting += " wsan's choices where the seed gives no value: 100 nodes, the number of networks.";
   f.seed_finding = "The average number of messages transmitted is relatively small and not related to the network density (Fig. 7.7).";
   f.trials = sweep(ctx, "fig7.7", sigmas.size(), per, [&](std::size_t p, std::uint64_t s) {
     deploy_args d;
@@ -30,6 +31,7 @@ figure_output fig7_7(const context& ctx) {
     for (auto& x : aggregate(f.trials, at_point(p), {{"messages per node", "messages_per_node"}, {"sd", "messages_per_node", column::agg::sd},
                                                       {"unique leader (share)", "agreed"}}).fields)
       row.set(x.first, x.second);
+    put_interval(row, "messages per node", f.trials, at_point(p), "messages_per_node", "fig7.7/" + std::to_string(p));
     lo = std::min(lo, row.num("messages per node")), hi = std::max(hi, row.num("messages per node"));
     agreed = agreed && row.num("unique leader (share)") == 1;
     f.table.push_back(row);
@@ -43,6 +45,9 @@ figure_output fig7_7(const context& ctx) {
               "): small, as the seed says, but falling with density, because a denser cluster has a smaller hop diameter and a candidate is "
               "outbid after fewer relays; every cluster " +
               (agreed ? "elected exactly one leader known to all members." : "did NOT always elect a unique leader.");
+  const paired_stats trend = unpaired_difference(values_of(f.trials, at_point(0), "messages_per_node"),
+                                                 values_of(f.trials, at_point(sigmas.size() - 1), "messages_per_node"), "fig7.7/trend");
+  f.finding += " Densest minus sparsest (unpaired): " + with_interval(trend, 2) + " messages per node.";
   f.rule = "every cluster must elect exactly one leader known to all members (in every trial); the seed's \"small and independent of density\" is read as: the largest mean messages per node over the densities is at most 1.25× the smallest (else \"partly reproduced\").";
   f.verdict = !agreed ? "not reproduced (a cluster without a unique leader)" : hi <= 1.25 * lo ? "reproduced" : "partly reproduced: small, but decreasing with density";
   f.reproduce = "wsan deploy --nodes 100 --rc 110 --connected --seed 1 --out s.json && wsan elect --scenario s.json --all";

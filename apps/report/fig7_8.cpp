@@ -41,6 +41,8 @@ figure_output fig7_8(const context& ctx) {
                                                       {"GA / exact", "ga_over_exact"}, {"greedy / exact", "greedy_over_exact"},
                                                       {"greedy / exact (same travel)", "greedy_over_exact_descent"}}).fields)
       row.set(x.first, x.second);
+    put_interval(row, "greedy / GA", f.trials, at_point(p), "greedy_over_ga", "fig7.8/greedy/" + std::to_string(p));
+    put_interval(row, "simple / GA", f.trials, at_point(p), "simple_over_ga", "fig7.8/simple/" + std::to_string(p));
     f.table.push_back(row);
   }
   plot::chart c{"Fig. 7.8: travelled distance over the genetic allocator", "UGVs / destinations (N/M)", "ratio", {}, {{"GA", 1.0}, {"2 × GA", 2.0}}, true};

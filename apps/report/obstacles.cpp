@@ -30,6 +30,7 @@ figure_output obstacles(const context& ctx) {
     for (auto& x : aggregate(f.trials, at_point(0), {{"d / d_opt", methods[i] + "_R_opt"}, {"sd", methods[i] + "_R_opt", column::agg::sd},
                                                       {"missions entering an obstacle (share)", methods[i] + "_collided"}, {"reached", methods[i] + "_reached"}}).fields)
       row.set(x.first, x.second);
+    put_interval(row, "d / d_opt", f.trials, at_point(0), methods[i] + "_R_opt", "obstacles/" + methods[i]);
     f.table.push_back(row);
   }
   const stats og = experiment::summarize(f.trials, "ompl_over_optimal");

@@ -316,6 +316,12 @@ inline void put_paired(record& row, const std::string& name, const paired_stats&
   row.set(name + " mean", s.mean).set(name + " 95% lo", s.lo).set(name + " 95% hi", s.hi).set(name + " median", s.median).set(name + " n", double(s.n));
 }
 
+/// Puts the mean of `key` over the trials `keep` selects, with its 95 % bootstrap interval and median, into a row.
+inline void put_interval(record& row, const std::string& name, const std::vector<record>& trials, const std::function<bool(const record&)>& keep,
+                         const std::string& key, const std::string& label) {
+  put_paired(row, name, bootstrap_mean(values_of(trials, keep, key), label));
+}
+
 inline plot::series line_of(const std::vector<record>& table, const std::string& x, const std::string& y, const std::string& name,
                      const std::string& err = "", bool dashed = false) {
   plot::series s;
