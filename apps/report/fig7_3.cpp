@@ -58,6 +58,8 @@ figure_output fig7_3(const context& ctx) {
                                                       {"d / d_OMPL (centralized)", "R_ompl"}, {"max d_OMPL / straight", "ompl_over_straight", column::agg::max},
                                                       {"reached c", "reached_centralized"}, {"reached d", "reached_distributed"}}).fields)
       row.set(x.first, x.second);
+    put_interval(row, "R1 centralized", f.trials, at_point(p), "R1_centralized", "fig7.3/c/" + std::to_string(p));
+    put_interval(row, "R1 distributed", f.trials, at_point(p), "R1_distributed", "fig7.3/d/" + std::to_string(p));
     const paired_stats d = paired_difference(f.trials, at_point(p), "R1_centralized", "R1_distributed", "fig7.3/" + std::to_string(p));
     put_paired(row, "d − c", d);
     for (const auto& [name, key] : std::vector<std::pair<std::string, std::string>>{{"chain − c", "R1_distributed_chain"}, {"rounds − c", "R1_distributed_rounds"},
@@ -71,14 +73,14 @@ figure_output fig7_3(const context& ctx) {
     worst_ompl = std::max(worst_ompl, row.num("max d_OMPL / straight"));
     f.table.push_back(row);
   }
-  plot::chart c{"Fig. 7.3: R₁ = d / d′, centralized vs distributed", "density σ", "R₁", {}, {{"straight line", 1.0}}, false};
+  plot::chart c{"Fig. 7.3: R₁ = d / d′ (bars: 95 % interval of the mean)", "density σ", "R₁", {}, {{"straight line", 1.0}}, false};
   // In the open field d_OMPL is the straight line, so d / d_OMPL lies on the centralized curve and hid it:
   // drawn only where it differs, else named in the centralized curve's legend.
   double ompl_gap = 0;
   for (const auto& r : f.table) ompl_gap = std::max(ompl_gap, std::abs(r.num("d / d_OMPL (centralized)") - r.num("R1 centralized")));
   const bool coincide = ompl_gap < 0.005;
-  c.lines.push_back(line_of(f.table, "sigma", "R1 centralized", coincide ? "centralized (Alg. 3) = d / d_OMPL" : "centralized (Alg. 3)", "sd c"));
-  c.lines.push_back(line_of(f.table, "sigma", "R1 distributed", "distributed (Alg. 5)", "sd d"));
+  c.lines.push_back(line_of(f.table, "sigma", "R1 centralized", coincide ? "centralized (Alg. 3) = d / d_OMPL" : "centralized (Alg. 3)", "R1 centralized ±95%"));
+  c.lines.push_back(line_of(f.table, "sigma", "R1 distributed", "distributed (Alg. 5)", "R1 distributed ±95%"));
   if (!coincide) c.lines.push_back(line_of(f.table, "sigma", "d / d_OMPL (centralized)", "d / d_OMPL", "", true));
   f.svgs.emplace_back("fig7_3.svg", plot::to_svg(c));
   const std::size_t n = f.table.size();

@@ -26,6 +26,7 @@ figure_output fig7_4(const context& ctx) {
     row.set("listeners", double(ks[p]));
     for (auto& x : aggregate(f.trials, at_point(p), {{"R2", "R2"}, {"sd", "R2", column::agg::sd}, {"R1", "R1"}, {"reached", "reached"}}).fields)
       row.set(x.first, x.second);
+    put_interval(row, "R2", f.trials, at_point(p), "R2", "fig7.4/" + std::to_string(p));
     f.table.push_back(row);
   }
   // The seed also says R₂ does not vary with density (issue #22): a second sweep, k = 8, over densities.
@@ -41,6 +42,7 @@ figure_output fig7_4(const context& ctx) {
     record row;
     row.set("sigma", sigmas[p]);
     for (auto& x : aggregate(by_density, at_point(p), {{"R2", "R2"}, {"sd", "R2", column::agg::sd}, {"reached", "reached"}}).fields) row.set(x.first, x.second);
+    put_interval(row, "R2", by_density, at_point(p), "R2", "fig7.4/density/" + std::to_string(p));
     density_rows.push_back(row);
   }
   for (auto r : by_density) {  // one trials file: the density sweep's trials follow, their points numbered after the k sweep's
@@ -49,16 +51,17 @@ figure_output fig7_4(const context& ctx) {
   }
   for (const auto& r : density_rows) {
     record row;
-    row.set("listeners", 8.0).set("sigma", r.num("sigma")).set("R2", r.num("R2")).set("sd", r.num("sd")).set("reached", r.num("reached"));
+    row = r;
+    row.set("listeners", 8.0);
     f.table.push_back(row);
   }
   const std::size_t nk = ks.size();
   std::vector<record> k_rows(f.table.begin(), f.table.begin() + long(nk));
-  plot::chart c{"Fig. 7.4: R₂ = d / d* vs listeners", "listeners k", "R₂", {}, {{"through the minima", 1.0}}, false};
-  c.lines.push_back(line_of(k_rows, "listeners", "R2", "distributed (Alg. 5), σ = 10", "sd"));
+  plot::chart c{"Fig. 7.4: R₂ = d / d* vs listeners (bars: 95 % interval)", "listeners k", "R₂", {}, {{"through the minima", 1.0}}, false};
+  c.lines.push_back(line_of(k_rows, "listeners", "R2", "distributed (Alg. 5), σ = 10", "R2 ±95%"));
   f.svgs.emplace_back("fig7_4.svg", plot::to_svg(c));
   plot::chart cd{"Fig. 7.4 (density): R₂ vs density, k = 8", "density σ", "R₂", {}, {{"through the minima", 1.0}}, false};
-  cd.lines.push_back(line_of(density_rows, "sigma", "R2", "distributed (Alg. 5), k = 8", "sd"));
+  cd.lines.push_back(line_of(density_rows, "sigma", "R2", "distributed (Alg. 5), k = 8", "R2 ±95%"));
   f.svgs.emplace_back("fig7_4_density.svg", plot::to_svg(cd));
   // k: the same networks for every k, so R₂(k_max) − R₂(k_min) is paired; density: different networks, unpaired.
   const std::size_t last_k = nk - 1;

@@ -40,6 +40,8 @@ figure_output fig7_5(const context& ctx) {
                                                       {"messages three", "messages_three"}, {"messages one", "messages_one"},
                                                       {"messages one-beacon early", "messages_beacon_early"}}).fields)
       row.set(x.first, x.second);
+    put_interval(row, "R1 three", f.trials, at_point(p), "R1_three", "fig7.5/three/" + std::to_string(p));
+    put_interval(row, "R1 one", f.trials, at_point(p), "R1_one", "fig7.5/one-alone/" + std::to_string(p));
     const paired_stats d = paired_difference(f.trials, at_point(p), "R1_three", "R1_one", "fig7.5/one/" + std::to_string(p));
     const paired_stats b = paired_difference(f.trials, at_point(p), "R1_three", "R1_beacon_early", "fig7.5/beacon/" + std::to_string(p));
     put_paired(row, "one − three", d);
@@ -49,9 +51,9 @@ figure_output fig7_5(const context& ctx) {
     beacon_diffs += (beacon_diffs.empty() ? "" : "; ") + ("σ = " + fixed(sigmas[p], 0) + ": " + with_interval(b));
     f.table.push_back(row);
   }
-  plot::chart c{"Fig. 7.5: R₁, one vs three actuators, and the one-beacon baselines", "density σ", "R₁", {}, {{"straight line", 1.0}}, false};
-  c.lines.push_back(line_of(f.table, "sigma", "R1 three", "three actuators (Alg. 5)", "sd three"));
-  c.lines.push_back(line_of(f.table, "sigma", "R1 one", "one actuator (B only)", "sd one"));
+  plot::chart c{"Fig. 7.5: R₁, one vs three actuators, one-beacon baselines (bars: 95 % interval)", "density σ", "R₁", {}, {{"straight line", 1.0}}, false};
+  c.lines.push_back(line_of(f.table, "sigma", "R1 three", "three actuators (Alg. 5)", "R1 three ±95%"));
+  c.lines.push_back(line_of(f.table, "sigma", "R1 one", "one actuator (B only)", "R1 one ±95%"));
   c.lines.push_back(line_of(f.table, "sigma", "R1 one-beacon", "one-beacon (O'Hara)", "", true));
   c.lines.push_back(line_of(f.table, "sigma", "R1 one-beacon early", "one-beacon, early (Li)", "", true));
   f.svgs.emplace_back("fig7_5.svg", plot::to_svg(c));

@@ -36,9 +36,9 @@ figure_output fig7_7(const context& ctx) {
     agreed = agreed && row.num("unique leader (share)") == 1;
     f.table.push_back(row);
   }
-  plot::chart c{"Fig. 7.7: leader election, messages per node", "density σ", "messages per node", {}, {}, true};
+  plot::chart c{"Fig. 7.7: leader election, messages per node (bars: 95 % interval)", "density σ", "messages per node", {}, {}, true};
   c.nonnegative = true;
-  c.lines.push_back(line_of(f.table, "sigma", "messages per node", "Algorithm 6", "sd"));
+  c.lines.push_back(line_of(f.table, "sigma", "messages per node", "Algorithm 6", "messages per node ±95%"));
   f.svgs.emplace_back("fig7_7.svg", plot::to_svg(c));
   f.finding = "Mean messages per node go from " + fixed(f.table.front().num("messages per node"), 2) + " at σ = " + fixed(sigmas.front(), 0) + " to " +
               fixed(f.table.back().num("messages per node"), 2) + " at σ = " + fixed(sigmas.back(), 0) + " (range " + fixed(lo, 2) + "–" + fixed(hi, 2) +

@@ -45,10 +45,10 @@ figure_output fig7_8(const context& ctx) {
     put_interval(row, "simple / GA", f.trials, at_point(p), "simple_over_ga", "fig7.8/simple/" + std::to_string(p));
     f.table.push_back(row);
   }
-  plot::chart c{"Fig. 7.8: travelled distance over the genetic allocator", "UGVs / destinations (N/M)", "ratio", {}, {{"GA", 1.0}, {"2 × GA", 2.0}}, true};
+  plot::chart c{"Fig. 7.8: travelled distance over the genetic allocator (bars: 95 % interval)", "UGVs / destinations (N/M)", "ratio", {}, {{"GA", 1.0}, {"2 × GA", 2.0}}, true};
   for (const auto& [n_ugvs, m_tasks] : nm) c.x_categories.push_back(std::to_string(n_ugvs) + "/" + std::to_string(m_tasks));
-  c.lines.push_back(line_of(f.table, "case", "greedy / GA", "greedy (Alg. 8)", "sd greedy"));
-  c.lines.push_back(line_of(f.table, "case", "simple / GA", "simple", "sd simple"));
+  c.lines.push_back(line_of(f.table, "case", "greedy / GA", "greedy (Alg. 8)", "greedy / GA ±95%"));
+  c.lines.push_back(line_of(f.table, "case", "simple / GA", "simple", "simple / GA ±95%"));
   c.lines.push_back(line_of(f.table, "case", "GA / exact", "GA / exact optimum", "", true));
   c.lines.push_back(line_of(f.table, "case", "greedy / exact (same travel)", "greedy / exact on greedy's travel model", "", true));
   for (auto& l : c.lines) l.points_only = true;  // N/M cases are categories: no line joins them

@@ -37,7 +37,7 @@ figure_output obstacles(const context& ctx) {
   plot::chart c{"Obstacles: d / d_opt and missions that enter an obstacle", "method", "value", {}, {}, true};
   c.nonnegative = true;
   c.x_categories = {"centralized", "distributed", "one-beacon", "early switch"};
-  c.lines.push_back(line_of(f.table, "method", "d / d_opt", "d / d_opt", "sd"));
+  c.lines.push_back(line_of(f.table, "method", "d / d_opt", "d / d_opt", "d / d_opt ±95%"));
   c.lines.push_back(line_of(f.table, "method", "missions entering an obstacle (share)", "share entering an obstacle", "", true));
   for (auto& l : c.lines) l.points_only = true;  // methods are categories: no line joins them
   f.svgs.emplace_back("obstacles.svg", plot::to_svg(c));

@@ -314,6 +314,7 @@ inline std::string with_interval(const paired_stats& s, int digits = 3) {
 /// Puts a paired comparison into a table row: mean, 95 % interval, median and n, under `name`.
 inline void put_paired(record& row, const std::string& name, const paired_stats& s) {
   row.set(name + " mean", s.mean).set(name + " 95% lo", s.lo).set(name + " 95% hi", s.hi).set(name + " median", s.median).set(name + " n", double(s.n));
+  row.set(name + " ±95%", (s.hi - s.lo) / 2);  // the half-width, for a chart's error bars
 }
 
 /// Puts the mean of `key` over the trials `keep` selects, with its 95 % bootstrap interval and median, into a row.
