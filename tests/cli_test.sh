@@ -268,7 +268,7 @@ missing = [l for l in links if not os.path.exists(os.path.join('rq', l))]
 assert not missing, missing
 "
 check "report --resume reuses every figure" bash -c "'$wsan' report --quick --resume --out rq >rr.txt 2>/dev/null && grep -qx resumed=14 rr.txt && cmp <(grep ^verdict rq.txt) <(grep ^verdict rr.txt)"
-check "report: the reproduce lines of fig7.3 and fig7.5 regenerate their trial" python3 "$root/tests/report_reproduce.py" "$wsan" rq rrepro
+check "report: the reproduce lines of fig7.3, 7.4, 7.5 and 7.6 regenerate their trial" python3 "$root/tests/report_reproduce.py" "$wsan" rq rrepro
 check "report: the reproduce check fails on a line whose --rc is 2 % off" bash -c "! python3 '$root/tests/report_reproduce.py' '$wsan' rq rrepro_round --perturb-rc >/dev/null"
 check "report --only reruns one figure and keeps the other thirteen in the documents" bash -c "cp -r rq rk && '$wsan' report --quick --only fig7.6 --out rk >rk.txt 2>/dev/null && grep -qx figures=14 rk.txt && grep -qx kept=13 rk.txt && test \$(grep -c '<h2' rk/index.html) -eq \$(grep -c '<h2' rq/index.html) && cmp <(grep ^verdict rq.txt | sort) <(grep ^verdict rk.txt | sort) && python3 -c 'import json; assert len(json.load(open(\"rk/metadata.json\"))[\"figures\"]) == 14'"
 check "report --only runs one figure" bash -c "'$wsan' report --quick --only fig7.8 --out ro >ro.txt 2>/dev/null && grep -qx figures=1 ro.txt && test -s ro/data/fig7_8.csv && test ! -e ro/data/fig7_2.csv"

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """Checks that a report's "reproduce" lines regenerate the trial they name (issue #22).
 
-Usage: report_reproduce.py WSAN REPORT_DIR WORK_DIR [--perturb-rc]. For the figures whose line names "trial 0" (fig7.3,
-fig7.5), runs the line's commands in WORK_DIR (with WSAN for `wsan`) and compares every mission's R1 with
-the trial-0 row of data/<figure>_trials.csv at the point the line names (the first point). A mission the
-report left out of the means (NaN: it did not arrive) must not arrive here either. --perturb-rc makes the
-line's --rc 2 % larger first (the report once printed r_c = 48.9 for σ = 6, which needs 47.87): the check
-must then fail, which the test suite asserts, so it is shown to catch an inexact line.
+Usage: report_reproduce.py WSAN REPORT_DIR WORK_DIR [--perturb-rc]. For the figures whose line names a
+trial 0 (fig7.3, fig7.4, fig7.5, fig7.6), runs the line's commands in WORK_DIR (with WSAN for `wsan`) and
+compares what each mission prints with that trial's row of data/<figure>_trials.csv (R1 or R2; for
+fig7.6 whether it failed). A mission the report left out of the means (NaN: it did not arrive) must not
+arrive here either. --perturb-rc makes the line's --rc 2 % larger first (the report once printed
+r_c = 48.9 for σ = 6, which needs 47.87): the check must then fail, which the test suite asserts, so it is
+shown to catch an inexact line.
 """
 import csv
 import json
@@ -20,16 +21,29 @@ import sys
 wsan, report, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
 perturb_rc = "--perturb-rc" in sys.argv[4:]
 work.mkdir(parents=True, exist_ok=True)
-# figure -> the trials column of each navigate command in its line, in order
-columns = {"fig7_3": ["R1_distributed", "R1_centralized"], "fig7_5": ["R1_three", "R1_one", "R1_beacon_early"]}
+
+
+def first_seed_row(rows, pick):
+    seed = min(int(r["seed"]) for r in rows if r.get("seed"))
+    return next(r for r in rows if r.get("seed") == str(seed) and pick(r))
+
+
+# figure -> (which trial row the line names, the column each navigate command is compared with, what is compared)
+figures = {
+    "fig7_3": (lambda r: r["point"] == "0", ["R1_distributed", "R1_centralized"], "R1"),
+    "fig7_5": (lambda r: r["point"] == "0", ["R1_three", "R1_one", "R1_beacon_early"], "R1"),
+    "fig7_4": (lambda r: r.get("listeners") == "16", ["R2"], "R2"),
+    "fig7_6": (lambda r: r.get("sigma") and float(r["sigma"]) == min(float(x["sigma"]) for x in rows if x.get("sigma")) and
+               float(r["dead_fraction"]) == max(float(x["dead_fraction"]) for x in rows if x.get("dead_fraction")), ["failed_three", "failed_one"], "failed"),
+}
 bad = 0
-for stem, cols in columns.items():
+for stem, (pick, cols, what) in figures.items():
     line = json.loads((report / "data" / f"{stem}.json").read_text())["reproduce"]
     m = re.match(r"trial 0 at [^:]*: (.*)", line)
     if not m:
         sys.exit(f"{stem}: the reproduce line names no trial: {line}")
     rows = list(csv.DictReader(open(report / "data" / f"{stem}_trials.csv")))
-    row = next(r for r in rows if r["point"] == "0" and r["seed"] == rows[0]["seed"])
+    row = first_seed_row(rows, pick)
     navigations = 0
     for cmd in m.group(1).split(" && "):
         if perturb_rc:
@@ -43,9 +57,14 @@ for stem, cols in columns.items():
                 bad += 1
             continue
         out = dict(l.split("=", 1) for l in r.stdout.splitlines() if "=" in l)
+        arrived = out.get("reached") in ("true", "1")
         want = float(row[cols[navigations]])
-        got = float(out.get("R1", "nan")) if out.get("reached") == "true" or out.get("reached") == "1" else float("nan")
-        ok = (math.isnan(want) and (math.isnan(got) or out.get("start_level") == "0")) or (not math.isnan(want) and abs(got - want) <= 1e-5 * abs(want))
+        if what == "failed":
+            got = 0.0 if arrived else 1.0
+            ok = got == want
+        else:
+            got = float(out.get(what, "nan")) if arrived and out.get("start_level") != "0" else float("nan")
+            ok = (math.isnan(want) and math.isnan(got)) or (not math.isnan(want) and abs(got - want) <= 1e-5 * abs(want))
         print(f"{'ok  ' if ok else 'FAIL'} {stem} {cols[navigations]}: report {want}, command {got} ({cmd})")
         bad += not ok
         navigations += 1
