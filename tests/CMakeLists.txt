@@ -48,6 +48,9 @@ endif()
 if(TARGET wsan_cli)
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wsan_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
   set_tests_properties(cli PROPERTIES LABELS cli)
+  # proofs/run_levels_targets.sh (every target set of a size, sharded per k) at N = 5 against unsharded runs.
+  add_test(NAME campaign_targets COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TARGET_FILE:wsan_cli> ${CMAKE_CURRENT_BINARY_DIR}/campaign_work)
+  set_tests_properties(campaign_targets PROPERTIES LABELS "cli;proofs")
 endif()
 
 if(TARGET wsan_cli)

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# proofs/run_levels_targets.sh [N] — the rest of the n = N row of proofs/levels_all_graphs.md: Algorithm 2 on
+# every connected N-node graph with every target set of size k = 2 … N (up to automorphism; k = 1 is
+# proofs/run_levels_n8.sh's campaign), each k in its own shards, by GNU parallel on every core.
+# Shards per k follow the measured cost (k = 2 is ~70 % of it at n = 8, k ≥ 4 under 1 %): SHARDS_2 (default
+# 100), SHARDS_3 (default 10), and one shard for each larger k. Each finished shard is one file
+# DATA/k<K>-shard-<I>.csv (default DATA = proofs/data/levels_n<N>_targets, tracked by git: commit it as
+# shards finish); restartable (a shard whose file exists is not run again; files are written atomically).
+# When every shard of a k is there, they are merged (settings, completeness and disjointness checked) into
+# DATA/k<K>.csv. WSAN (default build/bin/wsan), JOBS (default: every core) and NICE (default 19) as in
+# run_levels_n8.sh. tests/campaign_test.sh runs this script at N = 5.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+n=${1:-8}
+data=${DATA:-proofs/data/levels_n${n}_targets}
+wsan=${WSAN:-build/bin/wsan}
+command -v parallel >/dev/null || { echo "run_levels_targets.sh: GNU parallel is missing (apt-get install parallel)" >&2; exit 2; }
+[[ -x $wsan ]] || { echo "run_levels_targets.sh: no wsan binary at $wsan (build it, or set WSAN)" >&2; exit 2; }
+[[ $n =~ ^[2-8]$ ]] || { echo "run_levels_targets.sh: N must be 2..8, got $n" >&2; exit 2; }
+mkdir -p "$data"
+jobs=()
+for k in $(seq 2 "$n"); do
+  case $k in 2) s=${SHARDS_2:-100} ;; 3) s=${SHARDS_3:-10} ;; *) s=1 ;; esac
+  for i in $(seq 0 $((s - 1))); do [[ -s $data/k$k-shard-$i.csv ]] || jobs+=("$k $i $s"); done
+done
+echo "run_levels_targets.sh: ${#jobs[@]} shards to run into $data" >&2
+if ((${#jobs[@]})); then
+  printf '%s\n' "${jobs[@]}" | nice -n "${NICE:-19}" parallel -j "${JOBS:-$(nproc)}" --colsep ' ' --halt now,fail=1 \
+    "$wsan" prove levels --min-nodes "$n" --max-nodes "$n" --k {1} --absorb --bags --max-states-per-case 60000000 \
+      --shard {2}/{3} --out "$data/k{1}-shard-{2}.csv" '>' /dev/null
+fi
+for k in $(seq 2 "$n"); do
+  "$wsan" prove merge "$data"/k"$k"-shard-*.csv --out "$data/k$k.csv" > "$data/k$k.txt"
+  grep -E '^(verdict|cases)=' "$data/k$k.txt" | tr '\n' ' ' | sed "s/^/run_levels_targets.sh: k=$k: /" >&2; echo >&2
+done
