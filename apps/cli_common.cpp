@@ -61,9 +61,7 @@ void require_positions_and_ugv(const world& w, std::size_t ugv, const std::strin
   if (w.ugvs.empty()) throw scenario_error(source + ": ugvs: " + command + " needs at least one UGV; the scenario has none");
   if (ugv >= w.ugvs.size()) throw usage_error("--ugv: the scenario has " + std::to_string(w.ugvs.size()) + " UGVs");
 }
-}  // namespace wsan::cli
 
-namespace wsan::cli {
 /// Every floating-point option refuses nan and ±inf (and 1e999, which strtod makes inf): a non-finite
 /// value used to slip past every range check ("--ra nan" became the default, "--seconds nan" exited at
 /// once, "tour --P inf" gave cost=inf; issue #20, item 11). Walks every option of every subcommand.
