@@ -7,7 +7,7 @@
 // function of (graph, program, options, seed). Like simcpp20: step(), run(), run_until(t).
 #pragma once
 
-#include <algorithm>  // std::max
+#include <algorithm>  // std::max, std::min, std::stable_sort
 #include <functional>  // std::function
 #include <optional>    // std::optional
 #include <cmath>      // std::isfinite
@@ -95,7 +95,7 @@ public:
     check_time(t, "crash_at");
     if (t < now_) throw std::invalid_argument("crash_at: time " + std::to_string(t) + " is before the current time " + std::to_string(now_));
     if (v >= this->g_->num_nodes()) throw std::out_of_range("crash_at: no node " + std::to_string(v));
-    queue_.push(t, {event_kind::crash, v, v, 0, 0, {}});
+    control_.push(t, seq_++, {event_kind::crash, v, 0, 0});
   }
 
   /// Delivers m to node v, as from v itself, `after` time units from now (never lost): how the world
@@ -104,58 +104,60 @@ public:
     check_time(after, "inject");
     if (v >= this->g_->num_nodes()) throw std::out_of_range("inject: no node " + std::to_string(v));
     start_once();
-    queue_.push(now_ + after, {event_kind::deliver, v, v, 0, 0, m});
+    deliveries_q_.push(now_ + after, seq_++, {v, v, m});
   }
 
   double now() const { return now_; }
-  bool quiescent() const { return started_ && queue_.empty(); }
+  bool quiescent() const { return started_ && pending() == 0; }
   /// Pending events (message copies in flight, timers, crashes, starts not yet run).
-  std::size_t pending() const { return queue_.size(); }
+  std::size_t pending() const { return deliveries_q_.size() + control_.size() + (start_count_ - next_start_); }
 
   /// Processes one event; false when there is none left.
   bool step() {
     start_once();
-    if (queue_.empty()) return false;
-    double t = 0;
-    const event e = queue_.pop(t);
-    now_ = t;
-    this->obs_->on_time(now_);
+    // The next event is the least (time, seq) of three sources sharing one sequence counter: message
+    // copies, timers and crashes, and the start events (generated in order, not stored as events).
+    const detail::event_key kd = deliveries_q_.top_key(), kc = control_.top_key(), ks = start_key();
+    if (kd == detail::no_event_key && kc == detail::no_event_key && ks == detail::no_event_key) return false;
     ++steps_;
-    switch (e.kind) {
-      case event_kind::start:
-        if (this->alive_[e.to]) {
-          this->outbox_.clear();
-          context<message> ctx(e.to, this->outbox_, this->g_->neighbours(e.to));
-          this->p_->on_start(this->states_[e.to], ctx);
-          flush(e.to);
-          last_ = now_;
-        }
-        break;
-      case event_kind::deliver:
-        if (!this->alive_[e.to]) { this->obs_->on_drop(e.from, e.to, e.msg); break; }
-        ++deliveries_;
-        last_ = now_;
-        this->obs_->on_deliver(e.from, e.to, e.msg);
-        {
-          this->outbox_.clear();
-          context<message> ctx(e.to, this->outbox_, this->g_->neighbours(e.to));
-          this->p_->on_message(this->states_[e.to], e.from, e.msg, ctx);
-          flush(e.to);
-        }
-        break;
-      case event_kind::timer:
-        if (!this->alive_[e.to] || !this->timer_current(e.to, e.timer, e.gen)) break;
-        last_ = now_;
-        this->obs_->on_timer(e.to, e.timer);
-        {
-          this->outbox_.clear();
-          context<message> ctx(e.to, this->outbox_, this->g_->neighbours(e.to));
-          call_on_timer(*this->p_, this->states_[e.to], e.timer, ctx);
-          flush(e.to);
-        }
-        break;
-      case event_kind::crash: this->kill(e.to); break;
+    if (kd < kc && kd < ks) {
+      double t = 0;
+      const delivery e = deliveries_q_.pop(t);
+      advance(t);
+      if (!this->alive_[e.to]) { this->obs_->on_drop(e.from, e.to, e.msg); return true; }
+      ++deliveries_;
+      last_ = now_;
+      this->obs_->on_deliver(e.from, e.to, e.msg);
+      this->outbox_.clear();
+      context<message> ctx(e.to, this->outbox_, this->g_->neighbours(e.to));
+      this->p_->on_message(this->states_[e.to], e.from, e.msg, ctx);
+      flush(e.to);
+      return true;
     }
+    if (ks < kc) {
+      const node_id v = start_order_.empty() ? node_id(next_start_) : start_order_[next_start_];
+      ++next_start_;
+      advance(detail::event_key_time(ks));
+      if (this->alive_[v]) {
+        this->outbox_.clear();
+        context<message> ctx(v, this->outbox_, this->g_->neighbours(v));
+        this->p_->on_start(this->states_[v], ctx);
+        flush(v);
+        last_ = now_;
+      }
+      return true;
+    }
+    double t = 0;
+    const control e = control_.pop(t);
+    advance(t);
+    if (e.kind == event_kind::crash) { this->kill(e.node); return true; }
+    if (!this->alive_[e.node] || !this->timer_current(e.node, e.timer, e.gen)) return true;
+    last_ = now_;
+    this->obs_->on_timer(e.node, e.timer);
+    this->outbox_.clear();
+    context<message> ctx(e.node, this->outbox_, this->g_->neighbours(e.node));
+    call_on_timer(*this->p_, this->states_[e.node], e.timer, ctx);
+    flush(e.node);
     return true;
   }
 
@@ -169,13 +171,17 @@ public:
   /// Runs every event with time <= t.
   run_result run_until(double t) {
     start_once();
-    while (!queue_.empty() && queue_.top_time() <= t) step();
+    while (true) {
+      const detail::event_key k = std::min({deliveries_q_.top_key(), control_.top_key(), start_key()});
+      if (k == detail::no_event_key || detail::event_key_time(k) > t) break;
+      step();
+    }
     return result();
   }
 
   run_result result() const {
     run_result r;
-    r.quiescent = queue_.empty();
+    r.quiescent = pending() == 0;
     r.end_time = last_;
     r.steps = steps_;
     r.deliveries = deliveries_;
@@ -187,19 +193,47 @@ private:
     if (!(t >= 0) || !std::isfinite(t)) throw std::invalid_argument(std::string(what) + ": time must be finite and >= 0, got " + std::to_string(t));
   }
 
-  enum class event_kind : std::uint8_t { start, deliver, timer, crash };
-  struct event {  // the time and the (time, seq) order are kept by the queue
-    event_kind kind;
+  // Events are kept in two queues and a start schedule, so that a message copy (by far the most
+  // events) carries only what a delivery needs: 16 bytes of key plus sender, receiver and message.
+  struct delivery {
     node_id from, to;
-    timer_id timer;
-    std::uint64_t gen;
     message msg;
   };
+  enum class event_kind : std::uint8_t { timer, crash };
+  struct control {
+    event_kind kind;
+    node_id node;
+    timer_id timer;
+    std::uint64_t gen;
+  };
 
+  void advance(double t) {
+    now_ = t;
+    this->obs_->on_time(now_);
+  }
+
+  /// Start events are not stored: node v's start has key (start time, base + v), as if all were pushed
+  /// in node order at the first step, and they are produced in key order from start_order_ (or in node
+  /// order when every start time is the same, which needs no table).
   void start_once() {
     if (started_) return;
     started_ = true;
-    for (node_id v = 0; v < this->g_->num_nodes(); ++v) queue_.push(start_[v], {event_kind::start, v, v, 0, 0, {}});
+    start_base_ = seq_;
+    const std::size_t n = this->g_->num_nodes();
+    seq_ += n;
+    start_count_ = n;
+    bool same = true;
+    for (node_id v = 1; v < n && same; ++v) same = start_[v] == start_[0];
+    if (!same) {
+      start_order_.resize(n);
+      for (node_id v = 0; v < n; ++v) start_order_[v] = v;
+      std::stable_sort(start_order_.begin(), start_order_.end(), [&](node_id a, node_id b) { return start_[a] < start_[b]; });
+    }
+  }
+  detail::event_key start_key() const {
+    if (next_start_ >= start_count_) return detail::no_event_key;
+    const node_id v = start_order_.empty() ? node_id(next_start_) : start_order_[next_start_];
+    return detail::make_event_key(start_[v], start_base_ + v);
   }
 
   /// One copy: lost with probability `loss`, else delayed by a sample of the delay model (RNG draws in
@@ -209,11 +243,11 @@ private:
       const std::optional<double> at = oracle_(from, to, m, now_);
       if (!at) { this->obs_->on_drop(from, to, m); return; }
       if (!(*at >= now_) || !std::isfinite(*at)) throw std::logic_error("delivery oracle: arrival time before now or not finite");
-      queue_.push(*at, {event_kind::deliver, from, to, 0, 0, m});
+      deliveries_q_.push(*at, seq_++, {from, to, m});
       return;
     }
     if (opt_.loss > 0 && rng_.bernoulli(opt_.loss)) { this->obs_->on_drop(from, to, m); return; }
-    queue_.push(now_ + opt_.delay.sample(rng_), {event_kind::deliver, from, to, 0, 0, m});
+    deliveries_q_.push(now_ + opt_.delay.sample(rng_), seq_++, {from, to, m});
   }
   void flush(node_id v) {
     for (const auto& e : this->outbox_) {
@@ -228,7 +262,7 @@ private:
           break;
         case effect_kind::set_timer: {
           const auto gen = this->arm_timer(v, e.timer);
-          queue_.push(now_ + std::max(0.0, e.value), {event_kind::timer, v, v, e.timer, gen, {}});
+          control_.push(now_ + std::max(0.0, e.value), seq_++, {event_kind::timer, v, e.timer, gen});
           break;
         }
         case effect_kind::cancel_timer: this->disarm_timer(v, e.timer); break;
@@ -240,7 +274,11 @@ private:
   async_options opt_;
   rng rng_;
   std::vector<double> start_;
-  detail::event_queue<event> queue_;
+  detail::event_queue<delivery> deliveries_q_;
+  detail::event_queue<control> control_;
+  std::vector<node_id> start_order_;  ///< nodes by (start time, id) when start times differ
+  std::size_t next_start_ = 0, start_count_ = 0;
+  std::uint64_t seq_ = 0, start_base_ = 0;  ///< one sequence counter for every event
   delivery_oracle oracle_;
   std::uint64_t steps_ = 0, deliveries_ = 0;
   double now_ = 0, last_ = 0;
