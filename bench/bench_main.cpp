@@ -1,33 +1,39 @@
 // wsan_bench — speed of the foundation, as ratios against baselines measured in the same run.
-//   graph/N            unit-disk graph construction (spatial hashing), uniform nodes, mean degree ~10
-//   alg1/N             Algorithm 1 (multi-source BFS over wsan::graph, spatially numbered)
+// Every ratio in the summary is taken in CPU time over interleaved repetitions (by default 5, in random
+// order: --benchmark_enable_random_interleaving), printed as the ratio of the medians and of the minima.
+//   graph_build/N      what a user does: points in generation order -> spatially numbered unit-disk graph
+//                      (spatial_unit_disk_graph; the renumbering is included), mean degree ~10 ...
+//   graph_renumber_then_build/N ... against the two-step path: spatial_order + permute + unit_disk_graph
+//   graph_build_presorted/N  unit_disk_graph on points deploy_uniform already numbered (no renumbering)
+//   alg1/N             Algorithm 1 (multi-source BFS over wsan::graph), on the spatially numbered graph
 //   alg1_scalar/N      the same with the portable kernel (alg1 uses AVX-512 where the CPU has it)
-//   alg1_random_ids/N  the same graph with ids in generation order: what spatial numbering buys
-//   bgl_adjlist/N      boost::breadth_first_search on boost::adjacency_list (same graph, same targets)
-//   bgl_csr/N          boost::breadth_first_search on boost::compressed_sparse_row_graph
-//   bgl_csr_deploy_order/N  the same on the graph with ids in generation order (no spatial numbering)
-//   queue_calendar/N   the simulator's pending-event set (hold model, N pending) ...
-//   queue_std_heap/N   ... against std::priority_queue over (time, seq, payload)
+//   alg1_deploy_order/N  Algorithm 1 on the same points with ids in generation order
+//   bgl_csr/N          boost::breadth_first_search on boost::compressed_sparse_row_graph, the identical
+//                      (spatially numbered) graph alg1/N runs on
+//   bgl_csr_deploy_order/N  the same on the generation-order graph alg1_deploy_order/N runs on
+//   bgl_adjlist/N      boost::breadth_first_search on boost::adjacency_list (spatially numbered)
+//   queue_calendar/N   the simulator's pending-event set (hold model, N pending, the simulator's 12-byte
+//                      delivery payload) against queue_std_heap/N, std::priority_queue over (time, seq, payload)
 //   alg2_rounds/N      Algorithm 2 under the synchronous rounds driver (items = deliveries)
 //   alg2_async/N       Algorithm 2 under the event simulator, uniform(0.5,1.5) delays (items = deliveries)
 //   nav_levels/N       the level assignment a mission needs (Algorithm 1) on the navigation network
 //   nav_centralized/N  one Algorithm 3 mission (plan + listener-ring descent), items = UGV steps
 //   nav_distributed/N  one Algorithm 5 mission (the protocol under the event simulator), items = steps
+//     on the alg1 network (mean degree ~10), against nav_levels/N as the baseline;
+//     N = 400: §7's network (800×600, r_c = 48, σ ≈ 6.0), from the highest-level node;
+//     N = 10^6: the unit-density network above (σ ≈ 10), from a node 100 levels from the targets.
 //   holes_betti/N      coverage holes: the Rips complex and β₁ with the fundamental-cycle basis (holes.hpp)
 //   holes_tight/N      the same plus tight boundary cycles (items = holes)
 //   scenario_load/N    wsan::parse_scenario of the text `wsan deploy` writes for N nodes (strict JSON:
 //                      duplicate keys refused, every field checked, the unit-disk graph built) ...
-//   json_parse/N       ... against nlohmann::json::parse of the same text alone (the summary's ratio is in
-//                      CPU time; it was quadratic before issue #20: 200 000 nodes took 29 s)
-//     on the alg1 network (mean degree ~10), against alg1/N as the baseline;
-//     N = 400: §7's network (800×600, r_c = 48, σ ≈ 6.0), from the highest-level node;
-//     N = 10^6: the unit-density network above (σ ≈ 10), from a node 100 levels from the targets.
-// After the benchmarks, explore_bfs_speedup: the explorer's breadth-first search on 1 and on 2 threads
-// (oneTBB), alternated 5 times on one workload (Algorithm 2 on the 4x4 grid, one target, absorbed, up
-// to 400 000 states); the summary prints the median and the smallest wall-time ratio (a speed-up is a
-// wall-time quantity) and the CPU-time ratio (what the second thread costs).
-// Before the benchmarks, a child process forked at start-up deploys 10^6 nodes, builds the graph and runs
-// Algorithm 1; its peak resident set (getrusage of the child) is printed as peak_memory_mib.
+//   json_parse/N       ... against nlohmann::json::parse of the same text alone
+// Before the benchmarks: the peak resident set of two child processes at 10^6 nodes — positions, graph
+// and levels; the same plus an event-simulator run of Algorithm 2 to quiescence — and a growth table
+// (10^4 … WSAN_BENCH_GROWTH_MAX, default 10^7; 0 skips it): one child per size times build, Algorithm 1,
+// rounds and simulator in CPU seconds, with the peak resident set after each stage.
+// After them, explore_bfs_speedup: the explorer's breadth-first search on 1 and on 2 threads (oneTBB),
+// alternated 5 times (Algorithm 2 on the 4x4 grid, one target, absorbed, up to 400 000 states): a
+// speed-up is a wall-time quantity, so this one ratio is in wall time (with the CPU-time ratio beside it).
 #include <benchmark/benchmark.h>
 
 #include <boost/graph/breadth_first_search.hpp>
@@ -90,11 +96,37 @@ const instance& cached(std::size_t n, bool spatial = true) {
   return *slot;
 }
 
+/// Points in generation order -> spatially numbered graph, renumbering included (what a user does).
 void graph_build(benchmark::State& st) {
   const std::size_t n = std::size_t(st.range(0));
+  const auto& in = cached(n, false);
+  double degree = 0;
+  for (auto _ : st) {
+    const spatial_graph sg = spatial_unit_disk_graph(in.pts, in.rc);
+    degree = sg.g.mean_degree();
+    benchmark::DoNotOptimize(sg.g.adjacency().data());
+  }
+  st.counters["mean_degree"] = degree;
+  st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
+}
+/// The two-step path it replaces: spatial_order, permute the points, unit_disk_graph.
+void graph_renumber_then_build(benchmark::State& st) {
+  const std::size_t n = std::size_t(st.range(0));
+  const auto& in = cached(n, false);
+  const double side = std::sqrt(double(n));
+  for (auto _ : st) {
+    const auto perm = spatial_order(in.pts, std::sqrt(side * side / double(n)) * 2);
+    std::vector<point> pts(n);
+    for (std::size_t i = 0; i < n; ++i) pts[i] = in.pts[perm[i]];
+    benchmark::DoNotOptimize(unit_disk_graph(pts, in.rc).adjacency().data());
+  }
+  st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
+}
+/// unit_disk_graph on points deploy_uniform already numbered spatially (no renumbering charged).
+void graph_build_presorted(benchmark::State& st) {
+  const std::size_t n = std::size_t(st.range(0));
   const auto& in = cached(n);
-  for (auto _ : st) benchmark::DoNotOptimize(unit_disk_graph(in.pts, in.rc));
-  st.counters["mean_degree"] = in.g.mean_degree();
+  for (auto _ : st) benchmark::DoNotOptimize(unit_disk_graph(in.pts, in.rc).adjacency().data());
   st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
 }
 
@@ -168,8 +200,9 @@ void alg2_async(benchmark::State& st) {
 }
 
 /// Hold model for the pending-event set: N events pending, each op pops the least and pushes it again at
-/// +uniform(0.5, 1.5), a 40-byte payload (the simulator's event size). items = pop+push pairs.
-struct bench_payload { char bytes[40]; };
+/// +uniform(0.5, 1.5), a 12-byte payload (the simulator's delivery of a level message: sender, receiver,
+/// level). items = pop+push pairs.
+struct bench_payload { std::uint32_t from, to, level; };
 void queue_calendar(benchmark::State& st) {
   const std::size_t n = std::size_t(st.range(0));
   detail::event_queue<bench_payload> q;
@@ -311,44 +344,100 @@ void json_parse(benchmark::State& st) {
   st.SetBytesProcessed(std::int64_t(st.iterations() * text.size()));
 }
 
-/// Records each run's time per iteration and items/s so that ratios can be printed at the end; with
-/// --benchmark_repetitions=R the summary uses the median of the R repetitions.
+/// Records every repetition's CPU time per iteration and items/s, so that the summary can print ratios of
+/// medians and of minima over the interleaved repetitions.
 class ratio_reporter : public benchmark::ConsoleReporter {
 public:
-  std::map<std::string, std::vector<double>> seconds_runs, rate_runs, cpu_runs;
-  std::map<std::string, double> seconds, rate, cpu_seconds;
+  std::map<std::string, std::vector<double>> cpu_runs, rate_runs;
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& r : runs) {
-      if (r.run_type != Run::RT_Iteration) continue;
+      if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
       const std::string name = r.run_name.str();  // without the repetition suffix
-      seconds[name] = median(seconds_runs[name], r.real_accumulated_time / double(r.iterations));
-      cpu_seconds[name] = median(cpu_runs[name], r.cpu_accumulated_time / double(r.iterations));
-      if (auto it = r.counters.find("items_per_second"); it != r.counters.end()) rate[name] = median(rate_runs[name], it->second);
+      cpu_runs[name].push_back(r.cpu_accumulated_time / double(r.iterations));
+      if (auto it = r.counters.find("items_per_second"); it != r.counters.end()) rate_runs[name].push_back(it->second);
     }
   }
+  bool has(const std::string& name) const { return cpu_runs.count(name) != 0; }
+  double cpu_median(const std::string& name) const { return median(cpu_runs.at(name)); }
+  double cpu_min(const std::string& name) const { return *std::min_element(cpu_runs.at(name).begin(), cpu_runs.at(name).end()); }
+  double rate_median(const std::string& name) const { return median(rate_runs.at(name)); }
+  double rate_max(const std::string& name) const { return *std::max_element(rate_runs.at(name).begin(), rate_runs.at(name).end()); }
+  std::size_t repetitions(const std::string& name) const { return cpu_runs.at(name).size(); }
 
-private:
-  static double median(std::vector<double>& xs, double x) {
-    xs.push_back(x);
-    std::vector<double> s = xs;
+  static double median(std::vector<double> s) {
     std::sort(s.begin(), s.end());
     return s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
   }
 };
 
-/// Peak RSS of a fresh child that holds 10^6 positions, the graph and the levels.
-double peak_memory_mib(std::size_t n) {
+/// Peak RSS (MiB) of a fresh child that runs `work` (getrusage of the child); -1 if it failed.
+template <class F>
+double child_peak_mib(F&& work) {
   const pid_t pid = fork();
-  if (pid == 0) {
-    const auto in = make_instance(n, true);
-    const auto lv = centralized_levels(in.g, in.targets);
-    _exit(lv.size() == n ? 0 : 1);
-  }
+  if (pid == 0) _exit(work() ? 0 : 1);
   int status = 0;
   rusage ru{};
   if (pid < 0 || wait4(pid, &status, 0, &ru) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
   return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+/// One row of the growth table, measured in a child: CPU seconds of each stage and the peak RSS after it.
+struct growth_row {
+  double build_s = -1, alg1_s = -1, rounds_s = -1, sim_s = -1;
+  double build_mib = -1, alg1_mib = -1, rounds_mib = -1, sim_mib = -1;
+  double sim_deliveries = 0, mean_degree = 0;
+};
+double peak_now_mib() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_maxrss) / 1024.0;
+}
+double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
+
+growth_row growth_child(std::size_t n) {
+  growth_row row;
+  int fd[2];
+  if (pipe(fd) != 0) return row;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    const double side = std::sqrt(double(n)), rc = std::sqrt(mean_degree / 3.14159265358979323846);
+    growth_row r;
+    const auto pts = deploy_uniform(n, side, side, 2024, false);  // generation order: the build renumbers
+    double t = cpu_now();
+    const spatial_graph sg = spatial_unit_disk_graph(pts, rc);
+    r.build_s = cpu_now() - t, r.build_mib = peak_now_mib(), r.mean_degree = sg.g.mean_degree();
+    const auto targets = choose_nodes(n, 4, 7);
+    t = cpu_now();
+    const auto lv = centralized_levels(sg.g, targets);
+    r.alg1_s = cpu_now() - t, r.alg1_mib = peak_now_mib();
+    const level_assignment_program prog(n, targets);
+    {
+      null_observer obs;
+      t = cpu_now();
+      round_driver<level_assignment_program> d(sg.g, prog, obs);
+      d.run(~std::uint64_t{0});
+      r.rounds_s = cpu_now() - t, r.rounds_mib = peak_now_mib();
+    }
+    {
+      null_observer obs;
+      t = cpu_now();
+      event_simulator<level_assignment_program> d(sg.g, prog, {delay_model::uniform(0.5, 1.5), 0, 1}, obs);
+      r.sim_deliveries = double(d.run().deliveries);
+      r.sim_s = cpu_now() - t, r.sim_mib = peak_now_mib();
+      if (levels_of(d.states()) != lv) _exit(1);  // the simulator must reach Algorithm 1's levels
+    }
+    const bool ok = write(fd[1], &r, sizeof r) == ssize_t(sizeof r);
+    _exit(ok ? 0 : 1);
+  }
+  close(fd[1]);
+  growth_row got;
+  const bool read_ok = pid > 0 && read(fd[0], &got, sizeof got) == ssize_t(sizeof got);
+  close(fd[0]);
+  int status = 0;
+  if (pid > 0) waitpid(pid, &status, 0);
+  return read_ok && WIFEXITED(status) && WEXITSTATUS(status) == 0 ? got : row;
 }
 
 /// x.run({}), with its wall and CPU seconds.
@@ -445,10 +534,12 @@ std::uint64_t explore_dfs_run(unsigned t, double& wall, double& cpu) {
 BENCHMARK_CAPTURE(holes_bench, betti, false)->Name("holes_betti")->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(holes_bench, tight, true)->Name("holes_tight")->Arg(10'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(graph_build)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(graph_renumber_then_build)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(graph_build_presorted)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(alg1, spatial_ids, true)->Name("alg1")->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(alg1, scalar_kernel, true, detail::bfs_kernel::scalar)->Name("alg1_scalar")->Arg(1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(alg1, random_ids, false)->Name("alg1_random_ids")->Arg(1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK(bgl_adjlist)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(alg1, deploy_order, false)->Name("alg1_deploy_order")->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(bgl_adjlist)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(bgl_csr)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(bgl_csr_deploy_order)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(queue_calendar)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
@@ -466,42 +557,84 @@ int main(int argc, char** argv) {
     double wall = 0, cpu = 0;
     return explore_bfs_run(1, wall, cpu) > 0 ? 0 : 1;
   }
-  const double peak = peak_memory_mib(1'000'000);  // first, while this process is still small
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  // Children first, while this process is still small.
+  const double peak = child_peak_mib([] {
+    const auto in = make_instance(1'000'000, true);
+    return centralized_levels(in.g, in.targets).size() == 1'000'000;
+  });
+  const double peak_sim = child_peak_mib([] {
+    const auto in = make_instance(1'000'000, true);
+    const auto lv = centralized_levels(in.g, in.targets);
+    const level_assignment_program prog(in.g.num_nodes(), in.targets);
+    null_observer obs;
+    event_simulator<level_assignment_program> d(in.g, prog, {delay_model::uniform(0.5, 1.5), 0, 1}, obs);
+    d.run();
+    return levels_of(d.states()) == lv;
+  });
+  std::size_t growth_max = 10'000'000;
+  if (const char* e = std::getenv("WSAN_BENCH_GROWTH_MAX"); e && *e) growth_max = std::size_t(std::strtoull(e, nullptr, 10));
+  std::vector<std::pair<std::size_t, growth_row>> growth;
+  for (std::size_t n = 10'000; n <= growth_max && growth_max > 0; n *= 10) growth.emplace_back(n, growth_child(n));
+
+  // Interleaved repetitions by default (flags given on the command line win).
+  std::vector<char*> args(argv, argv + argc);
+  bool reps = false, interleave = false;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    reps = reps || a.rfind("--benchmark_repetitions", 0) == 0;
+    interleave = interleave || a.rfind("--benchmark_enable_random_interleaving", 0) == 0;
+  }
+  char rep_flag[] = "--benchmark_repetitions=5", inter_flag[] = "--benchmark_enable_random_interleaving=true";
+  if (!reps) args.push_back(rep_flag);
+  if (!interleave) args.push_back(inter_flag);
+  int nargs = int(args.size());
+  benchmark::Initialize(&nargs, args.data());
+  if (benchmark::ReportUnrecognizedArguments(nargs, args.data())) return 1;
   ratio_reporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
-  auto ratio = [&](const std::string& a, const std::string& b) {
-    if (!rep.seconds.count(a) || !rep.seconds.count(b)) return;
-    std::printf("ratio %-28s / %-26s = %.3f\n", a.c_str(), b.c_str(), rep.seconds[a] / rep.seconds[b]);
+
+  std::printf("\n--- summary (one run, one machine; CPU time; median and min over interleaved repetitions) ---\n");
+  auto ratio = [&](const std::string& a, const std::string& b, const char* what) {
+    if (!rep.has(a) || !rep.has(b)) return;
+    std::printf("ratio %-30s / %-28s = %.3f median, %.3f min  (%zu reps; %s)\n", a.c_str(), b.c_str(), rep.cpu_median(a) / rep.cpu_median(b),
+                rep.cpu_min(a) / rep.cpu_min(b), rep.repetitions(a), what);
   };
-  std::printf("\n--- summary (same run, same machine) ---\n");
-  std::printf("peak_memory_mib=%.1f  (child process: 10^6 nodes, positions + graph + levels)\n", peak);
-  for (const char* n : {"10000", "100000", "1000000"}) {
-    ratio(std::string("alg1/") + n, std::string("bgl_csr/") + n);
-    ratio(std::string("alg1/") + n, std::string("bgl_adjlist/") + n);
-  }
-  ratio("alg1_random_ids/1000000", "alg1/1000000");
-  ratio("alg1_scalar/1000000", "alg1/1000000");
-  for (const char* n : {"10000", "100000", "1000000"}) ratio(std::string("queue_calendar/") + n, std::string("queue_std_heap/") + n);
-  ratio("alg1/1000000", "bgl_csr_deploy_order/1000000");
-  for (const auto& [name, r] : rep.rate)
-    if (name.rfind("alg2", 0) == 0) std::printf("deliveries_per_second %-22s = %.3g\n", name.c_str(), r);
+  auto seconds = [&](const std::string& a, const char* key, const char* what) {
+    if (!rep.has(a)) return;
+    std::printf("%s = %.3f s median, %.3f s min  (%s)\n", key, rep.cpu_median(a), rep.cpu_min(a), what);
+  };
+  std::printf("peak_memory_mib = %.1f  (child: 10^6 nodes, positions + graph + levels)\n", peak);
+  std::printf("peak_memory_with_simulator_mib = %.1f  (child: the same plus the event simulator running Algorithm 2 to quiescence)\n", peak_sim);
+  seconds("graph_build/1000000", "graph_build_1e6", "points in generation order -> spatially numbered graph, renumbering included");
+  seconds("graph_build_presorted/1000000", "graph_build_presorted_1e6", "points already spatially numbered, no renumbering");
+  ratio("graph_build/1000000", "graph_renumber_then_build/1000000", "one-pass spatial build vs spatial_order + permute + build");
+  for (const char* n : {"10000", "100000", "1000000"}) ratio(std::string("alg1/") + n, std::string("bgl_csr/") + n, "identical spatial numbering");
+  ratio("alg1_deploy_order/1000000", "bgl_csr_deploy_order/1000000", "identical generation-order numbering");
+  ratio("alg1/1000000", "bgl_adjlist/1000000", "identical spatial numbering, BGL adjacency_list");
+  ratio("alg1_scalar/1000000", "alg1/1000000", "portable kernel vs AVX-512 where present");
+  for (const char* n : {"10000", "100000", "1000000"})
+    ratio(std::string("queue_calendar/") + n, std::string("queue_std_heap/") + n, "hold model");
+  for (const char* b : {"alg2_rounds/", "alg2_async/"})
+    for (const char* n : {"10000", "100000", "1000000"})
+      if (const std::string name = std::string(b) + n; rep.rate_runs.count(name))
+        std::printf("deliveries_per_second %-20s = %.3g median, %.3g max\n", name.c_str(), rep.rate_median(name), rep.rate_max(name));
   for (const char* n : {"400", "1000000"}) {
-    ratio(std::string("nav_centralized/") + n, std::string("nav_levels/") + n);
-    ratio(std::string("nav_distributed/") + n, std::string("nav_levels/") + n);
-    for (const char* c : {"nav_centralized/", "nav_distributed/"})
-      if (rep.rate.count(std::string(c) + n)) std::printf("steps_per_second %-26s = %.3g\n", (std::string(c) + n).c_str(), rep.rate[std::string(c) + n]);
+    ratio(std::string("nav_centralized/") + n, std::string("nav_levels/") + n, "one Algorithm 3 mission vs its Algorithm 1");
+    ratio(std::string("nav_distributed/") + n, std::string("nav_levels/") + n, "one Algorithm 5 mission vs its Algorithm 1");
   }
-  for (const char* n : {"10000", "100000"}) ratio(std::string("holes_betti/") + n, std::string("alg1/") + n);
-  ratio("holes_tight/10000", "holes_betti/10000");
-  for (const char* n : {"100000", "1000000"}) {
-    const std::string a = std::string("scenario_load/") + n, b = std::string("json_parse/") + n;
-    if (rep.cpu_seconds.count(a) && rep.cpu_seconds.count(b))
-      std::printf("ratio %-28s / %-26s = %.3f  (CPU time; scenario_load_seconds=%.3f)\n", a.c_str(), b.c_str(), rep.cpu_seconds[a] / rep.cpu_seconds[b], rep.cpu_seconds[a]);
+  for (const char* n : {"10000", "100000"}) ratio(std::string("holes_betti/") + n, std::string("alg1/") + n, "holes vs Algorithm 1");
+  ratio("holes_tight/10000", "holes_betti/10000", "tight cycles on top");
+  for (const char* n : {"100000", "1000000"})
+    ratio(std::string("scenario_load/") + n, std::string("json_parse/") + n, "strict scenario parse vs nlohmann::json::parse");
+  if (!growth.empty()) {
+    std::printf("growth (one child per size; CPU seconds; peak resident MiB after each stage; deliveries/s of the simulator):\n");
+    std::printf("growth %9s %9s %9s %9s %9s %12s %10s %10s %10s %10s\n", "nodes", "build_s", "alg1_s", "rounds_s", "sim_s", "sim_deliv/s",
+                "build_MiB", "alg1_MiB", "rounds_MiB", "sim_MiB");
+    for (const auto& [n, r] : growth)
+      std::printf("growth %9zu %9.4f %9.4f %9.4f %9.3f %12.3g %10.1f %10.1f %10.1f %10.1f\n", n, r.build_s, r.alg1_s, r.rounds_s, r.sim_s,
+                  r.sim_s > 0 ? r.sim_deliveries / r.sim_s : 0.0, r.build_mib, r.alg1_mib, r.rounds_mib, r.sim_mib);
   }
-  if (rep.seconds.count("graph_build/1000000")) std::printf("graph_build_1e6_seconds=%.3f\n", rep.seconds["graph_build/1000000"]);
   if (const char* e = std::getenv("WSAN_BENCH_SKIP_SPEEDUP"); !e || !*e) {
     const auto sp = explore_bfs_speedup(2, 5);
     std::printf("explore_bfs_speedup 2 threads / 1 = %.2f median, %.2f least of 5 alternated runs (wall); CPU ratio %.2f; %llu states (4x4 grid, absorbed)\n",

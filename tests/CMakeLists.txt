@@ -33,6 +33,13 @@ add_test(NAME include_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURC
 add_test(NAME include_layers_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${PROJECT_SOURCE_DIR}/lib --self-test)
 set_tests_properties(include_layers include_layers_self_test PROPERTIES LABELS docs)
 # docs/test-map.md: which tests exercise each header; fails when stale or when a header has no test.
+# the benchmark tables in README.md and docs/performance.md are the saved summary's, generated (issue #24)
+add_test(NAME bench_summary_table COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/summary_table.py ${PROJECT_SOURCE_DIR}/bench/last_summary.txt
+         --check ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/performance.md)
+add_test(NAME bench_summary_table_catches_stale COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/summary_table.py ${PROJECT_SOURCE_DIR}/bench/last_summary.txt
+         --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bench_summary_stale.md)
+set_tests_properties(bench_summary_table_catches_stale PROPERTIES PASS_REGULAR_EXPRESSION "1 file\\(s\\) quote numbers the summary does not print")
+set_tests_properties(bench_summary_table bench_summary_table_catches_stale PROPERTIES LABELS docs)
 add_test(NAME test_map COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_map.py ${PROJECT_SOURCE_DIR} --check)
 set_tests_properties(test_map PROPERTIES LABELS docs)
 if(TARGET wsan_cli)

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "wsan/core/deployment.hpp"
@@ -188,4 +190,77 @@ TEST(Topology, MemberComponentsAreTheInducedSubgraphsComponents) {
   const std::vector<char> all(5, 1);
   EXPECT_EQ(member_components(g, all).size(), 1u);
   EXPECT_TRUE(member_components(g, std::vector<char>(5, 0)).empty());
+}
+
+namespace {
+/// Whether h is g renamed: h's node k is g's node old_id[k] (old_id a permutation), same edges.
+bool is_renaming(const graph& g, const graph& h, const std::vector<node_id>& old_id) {
+  if (g.num_nodes() != h.num_nodes() || g.num_edges() != h.num_edges() || old_id.size() != g.num_nodes()) return false;
+  std::vector<char> seen(old_id.size(), 0);
+  for (node_id o : old_id) {
+    if (o >= seen.size() || seen[o]) return false;
+    seen[o] = 1;
+  }
+  for (node_id u = 0; u < h.num_nodes(); ++u) {
+    const auto nb = h.neighbours(u);
+    if (!std::is_sorted(nb.begin(), nb.end())) return false;
+    for (node_id v : nb)
+      if (!g.adjacent(old_id[u], old_id[v])) return false;
+  }
+  return true;
+}
+}  // namespace
+
+TEST(SpatialUnitDiskGraph, IsTheUnitDiskGraphRenamedAlongTheHilbertCurve) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    rng r(seed);
+    const std::size_t n = 1 + r.below(400);
+    const double rc = r.uniform(1, 120);
+    SCOPED_TRACE("seed=" + std::to_string(seed) + " n=" + std::to_string(n) + " rc=" + std::to_string(rc));
+    auto pts = deploy_uniform(n, 400, 300, seed, false);
+    if (seed % 5 == 0) pts.insert(pts.end(), pts.begin(), pts.begin() + std::ptrdiff_t(n / 3));  // coincident points
+    const spatial_graph sg = spatial_unit_disk_graph(pts, rc);
+    const graph g = unit_disk_graph(pts, rc);
+    ASSERT_TRUE(is_renaming(g, sg.g, sg.old_id));
+    for (node_id k = 0; k < sg.positions.size(); ++k) ASSERT_EQ(sg.positions[k], pts[sg.old_id[k]]);
+    // the numbering: cells of side r_c (over the points' bounding box) in Hilbert order, ties by input index
+    double x0 = pts[0].x(), y0 = pts[0].y(), x1 = x0, y1 = y0;
+    for (const auto& p : pts) x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+    double side = rc;
+    while ((std::floor((x1 - x0) / side) + 1) * (std::floor((y1 - y0) / side) + 1) > 2.0 * double(pts.size()) + 16.0) side *= 1.5;
+    const auto nx = std::int64_t(std::floor((x1 - x0) / side)) + 1, ny = std::int64_t(std::floor((y1 - y0) / side)) + 1;
+    unsigned bits = 0;
+    while ((std::int64_t{1} << bits) < std::max(nx, ny)) ++bits;
+    auto key = [&](node_id k) {
+      const point& p = sg.positions[k];
+      const auto cx = std::min<std::int64_t>(nx - 1, std::int64_t((p.x() - x0) / side)), cy = std::min<std::int64_t>(ny - 1, std::int64_t((p.y() - y0) / side));
+      return std::pair(detail::hilbert_index(std::uint32_t(cx), std::uint32_t(cy), bits), sg.old_id[k]);
+    };
+    for (node_id k = 1; k < sg.positions.size(); ++k) ASSERT_LT(key(k - 1), key(k)) << "ids " << k - 1 << ", " << k;
+  }
+}
+
+TEST(SpatialUnitDiskGraph, TheRenamingCheckCatchesAMissingEdgeAndABadPermutation) {
+  const auto pts = deploy_uniform(200, 100, 100, 3, false);
+  const graph g = unit_disk_graph(pts, 15);
+  spatial_graph sg = spatial_unit_disk_graph(pts, 15);
+  ASSERT_TRUE(is_renaming(g, sg.g, sg.old_id));
+  auto edges = sg.g.edge_list();
+  edges.pop_back();
+  EXPECT_FALSE(is_renaming(g, graph::from_edges(sg.g.num_nodes(), edges), sg.old_id));
+  std::swap(sg.old_id[0], sg.old_id[1]);
+  EXPECT_FALSE(is_renaming(g, sg.g, sg.old_id));
+}
+
+TEST(SpatialUnitDiskGraph, EmptyInputAndBadInput) {
+  EXPECT_EQ(spatial_unit_disk_graph({}, 1).g.num_nodes(), 0u);
+  const std::vector<point> pts{{0, 0}, {1, std::nan("")}};
+  try {
+    spatial_unit_disk_graph(pts, 1);
+    FAIL() << "a NaN coordinate was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("spatial_unit_disk_graph: node 1"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(spatial_unit_disk_graph(pts, 0), std::invalid_argument);
+  EXPECT_THROW(spatial_unit_disk_graph(pts, std::numeric_limits<double>::infinity()), std::invalid_argument);
 }

@@ -5,8 +5,7 @@
 
 #include <algorithm>  // std::sort, std::unique, std::max
 #include <cmath>      // std::floor, std::ceil, std::sqrt
-#include <cstdint>    // std::uint32_t
-#include <cstdlib>    // std::aligned_alloc, std::free
+#include <cstdint>    // std::uint32_t, std::uintptr_t
 #include <new>        // std::bad_alloc
 #include <limits>     // std::numeric_limits
 #include <memory>     // std::allocator
@@ -34,26 +33,37 @@ struct default_init_allocator : std::allocator<T> {
   template <class U>
   struct rebind { using other = default_init_allocator<U>; };
   using std::allocator<T>::allocator;
-  /// Arrays of at least this size are 2 MiB-aligned and marked for transparent huge pages (fewer page
-  /// faults when a 10^6-node graph is built); smaller ones use std::allocator.
+  /// Arrays of at least this size get a mapping of their own, 2 MiB-aligned and marked for transparent huge
+  /// pages (fewer page faults and TLB misses when a 10^6-node graph is built); smaller ones use
+  /// std::allocator. Decision: mmap rather than aligned_alloc + madvise, because a heap block glibc reuses
+  /// keeps the 4 KiB pages it was first touched with, and the benchmark measured the build 1.4× slower
+  /// then (issue #24: 0.28 s instead of 0.18 s at 10^6 nodes in a process that had allocated before).
   static constexpr std::size_t huge_page = std::size_t{2} << 20, huge_threshold = 2 * huge_page;
   T* allocate(std::size_t k) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::size_t huge = huge_page;
+    if (k > std::size_t(-1) / sizeof(T)) throw std::bad_alloc();
     const std::size_t bytes = k * sizeof(T);
     if (bytes >= huge_threshold) {
-      const std::size_t rounded = (bytes + huge - 1) / huge * huge;
-      void* p = std::aligned_alloc(huge, rounded);
-      if (!p) throw std::bad_alloc();
-      ::madvise(p, rounded, MADV_HUGEPAGE);
-      return static_cast<T*>(p);
+      const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
+      void* raw = ::mmap(nullptr, rounded + huge_page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (raw == MAP_FAILED) throw std::bad_alloc();
+      // keep exactly [p, p + rounded): p is the first 2 MiB boundary in the mapping
+      const auto base = reinterpret_cast<std::uintptr_t>(raw);
+      const std::uintptr_t p = (base + huge_page - 1) / huge_page * huge_page;
+      if (p > base) ::munmap(raw, p - base);
+      if (const std::uintptr_t end = base + rounded + huge_page, mine = p + rounded; end > mine) ::munmap(reinterpret_cast<void*>(mine), end - mine);
+      ::madvise(reinterpret_cast<void*>(p), rounded, MADV_HUGEPAGE);
+      return reinterpret_cast<T*>(p);
     }
 #endif
     return std::allocator<T>::allocate(k);
   }
   void deallocate(T* p, std::size_t k) noexcept {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (k * sizeof(T) >= huge_threshold) { std::free(p); return; }
+    if (k * sizeof(T) >= huge_threshold) {
+      ::munmap(p, (k * sizeof(T) + huge_page - 1) / huge_page * huge_page);
+      return;
+    }
 #endif
     std::allocator<T>::deallocate(p, k);
   }
@@ -92,6 +102,8 @@ inline void degrees_to_offsets(std::vector<std::uint32_t>& off, const char* who)
                                     4.0 * double(sum));
 }
 }  // namespace detail
+
+namespace detail { struct graph_builder; }
 
 /// Undirected graph as a compressed adjacency array: neighbours of v are
 /// `adjacency[offsets[v] .. offsets[v+1])`, sorted ascending, without self-loops or duplicates.
@@ -164,7 +176,7 @@ public:
   friend bool operator==(const graph&, const graph&) = default;
 
 private:
-  friend graph unit_disk_graph(std::span<const point>, double);
+  friend struct detail::graph_builder;
 
   void sort_and_dedupe() {
     std::vector<std::uint32_t> out_offsets(offsets_.size(), 0);
@@ -193,9 +205,11 @@ struct cell_grid {
   double x0 = 0, y0 = 0, side = 1;
   std::int64_t nx = 1, ny = 1;
   std::vector<std::uint32_t> start;  // size nx*ny+1
-  std::vector<node_id> order;        // nodes sorted by cell
+  std::vector<node_id, default_init_allocator<node_id>> order;  // nodes sorted by cell (stable)
 
-  cell_grid(std::span<const point> pts, double cell) {
+  /// With xs and ys (n entries each), also writes the coordinates in slot order (xs[k] is the x of
+  /// order[k]) in the same scatter pass, which saves a random gather of the points afterwards.
+  cell_grid(std::span<const point> pts, double cell, double* xs = nullptr, double* ys = nullptr) {
     const std::size_t n = pts.size();
     if (n == 0) { start.assign(2, 0); return; }
     double x1 = pts[0].x(), y1 = pts[0].y();
@@ -211,7 +225,7 @@ struct cell_grid {
     nx = static_cast<std::int64_t>(std::floor((x1 - x0) / side)) + 1;
     ny = static_cast<std::int64_t>(std::floor((y1 - y0) / side)) + 1;
     start.assign(static_cast<std::size_t>(nx * ny) + 1, 0);
-    std::vector<std::uint32_t> cell_of(n);
+    std::vector<std::uint32_t, default_init_allocator<std::uint32_t>> cell_of(n);
     for (std::size_t i = 0; i < n; ++i) {
       cell_of[i] = static_cast<std::uint32_t>(cell_index(pts[i]));
       ++start[cell_of[i] + 1];
@@ -219,7 +233,15 @@ struct cell_grid {
     for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
     order.resize(n);
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<node_id>(i);
+    if (xs && ys) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t k = fill[cell_of[i]]++;
+        order[k] = static_cast<node_id>(i);
+        xs[k] = pts[i].x(), ys[k] = pts[i].y();
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<node_id>(i);
+    }
   }
 
   std::int64_t cx(double x) const { return std::min<std::int64_t>(nx - 1, static_cast<std::int64_t>((x - x0) / side)); }
@@ -246,29 +268,34 @@ struct cell_grid {
 /// coordinates would otherwise drop about half of the edges; 1e-9 is far below any physical precision.
 inline constexpr double unit_disk_slack = 1e-9;
 
-/// Unit-disk graph of `pts` with radius rc (> 0, finite): edge iff distance <= rc (see unit_disk_slack).
-/// Expected O(n) time for a bounded density (spatial hashing with cell rc; never all pairs): points are
-/// bucketed by cell with a counting sort and copied in cell order (structure of arrays), so every candidate
-/// scan of the 3×3 block is three contiguous runs. Neighbour lists come out sorted.
-/// Throws std::invalid_argument on a bad radius or coordinate.
-inline graph unit_disk_graph(std::span<const point> pts, double rc) {
-  if (!(rc > 0) || !std::isfinite(rc)) throw std::invalid_argument("unit_disk_graph: rc must be finite and > 0");
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    if (!is_finite(pts[i])) throw std::invalid_argument("unit_disk_graph: node " + std::to_string(i) + " has a non-finite coordinate");
-  const std::size_t n = pts.size();
-  detail::check_graph_size(n, "unit_disk_graph");
-  graph g;
-  g.offsets_.assign(n + 1, 0);
-  if (n == 0) return g;
-  const detail::cell_grid grid(pts, rc);
-  const double r2 = rc * rc * (1 + unit_disk_slack);
-  std::vector<double> xs(n), ys(n);
-  for (std::size_t k = 0; k < n; ++k) { xs[k] = pts[grid.order[k]].x(); ys[k] = pts[grid.order[k]].y(); }
-  // Calls f(k, b, e) for every point slot k (cell order) and each of the <= 3 contiguous candidate runs.
-  const auto sweep = [&](auto&& per_point) {
-    for (std::int64_t cy = 0; cy < grid.ny; ++cy) {
-      const std::int64_t y0 = std::max<std::int64_t>(0, cy - 1), y1 = std::min(grid.ny - 1, cy + 1);
-      for (std::int64_t cx = 0; cx < grid.nx; ++cx) {
+namespace detail {
+/// Builds unit-disk graphs for unit_disk_graph and spatial_unit_disk_graph (the graph's friend).
+struct graph_builder {
+  /// Checks the radius and every coordinate; returns r_c² with the slack.
+  static double checked_radius(std::span<const point> pts, double rc, const char* who) {
+    if (!(rc > 0) || !std::isfinite(rc)) throw std::invalid_argument(std::string(who) + ": rc must be finite and > 0");
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (!is_finite(pts[i])) throw std::invalid_argument(std::string(who) + ": node " + std::to_string(i) + " has a non-finite coordinate");
+    check_graph_size(pts.size(), who);
+    return rc * rc * (1 + unit_disk_slack);
+  }
+
+  /// The graph over `grid`'s points (xs, ys in the grid's slot order), visiting the non-empty cells
+  /// in the order `cells` lists them (row-major indices) and naming the point in slot k `id[k]`.
+  /// Expected O(n) for a bounded density: every candidate scan of a 3×3 block is three contiguous runs
+  /// of slots. Pass 1 counts degrees branch-free; pass 2 appends branch-free into a scratch run (every
+  /// candidate is written, the cursor advances only on a hit), then insertion-sorts it into place.
+  using coordinates = std::vector<double, default_init_allocator<double>>;
+  static graph build(const cell_grid& grid, const coordinates& xs, const coordinates& ys, double r2,
+                     std::span<const std::uint32_t> cells, std::span<const node_id> id) {
+    const std::size_t n = xs.size();
+    graph g;
+    g.offsets_.assign(n + 1, 0);
+    if (n == 0) return g;
+    const auto sweep = [&](auto&& per_point) {
+      for (const std::uint32_t c : cells) {
+        const std::int64_t cy = std::int64_t(c) / grid.nx, cx = std::int64_t(c) % grid.nx;
+        const std::int64_t y0 = std::max<std::int64_t>(0, cy - 1), y1 = std::min(grid.ny - 1, cy + 1);
         const std::int64_t x0 = std::max<std::int64_t>(0, cx - 1), x1 = std::min(grid.nx - 1, cx + 1);
         std::uint32_t runs[6];
         int nr = 0;
@@ -276,49 +303,123 @@ inline graph unit_disk_graph(std::span<const point> pts, double rc) {
           runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x0)];
           runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x1) + 1];
         }
-        const std::size_t c = static_cast<std::size_t>(cy * grid.nx + cx);
         for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) per_point(k, runs, nr);
       }
-    }
-  };
-  // Pass 1: degrees (branch-free count). Pass 2: neighbours written straight into place, then sorted.
-  sweep([&](std::uint32_t k, const std::uint32_t* runs, int nr) {
-    const double px = xs[k], py = ys[k];
-    std::uint32_t d = 0;
-    for (int r = 0; r < nr; r += 2)
-      for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
-        const double dx = xs[j] - px, dy = ys[j] - py;
-        d += (dx * dx + dy * dy <= r2);
+    };
+    sweep([&](std::uint32_t k, const std::uint32_t* runs, int nr) {
+      const double px = xs[k], py = ys[k];
+      std::uint32_t d = 0;
+      for (int r = 0; r < nr; r += 2)
+        for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
+          const double dx = xs[j] - px, dy = ys[j] - py;
+          d += (dx * dx + dy * dy <= r2);
+        }
+      g.offsets_[id[k] + 1] = d - 1;  // the point itself is always counted
+    });
+    degrees_to_offsets(g.offsets_, "unit_disk_graph");
+    g.adjacency_.resize(g.offsets_[n]);
+    std::vector<node_id> scratch;
+    sweep([&](std::uint32_t k, const std::uint32_t* runs, int nr) {
+      const double px = xs[k], py = ys[k];
+      std::size_t cand = 0;
+      for (int r = 0; r < nr; r += 2) cand += runs[r + 1] - runs[r];
+      if (scratch.size() < cand) scratch.resize(2 * cand);
+      node_id* out = scratch.data();
+      for (int r = 0; r < nr; r += 2)
+        for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
+          const double dx = xs[j] - px, dy = ys[j] - py;
+          *out = id[j];
+          out += (dx * dx + dy * dy <= r2) & (j != k);
+        }
+      node_id* const first = g.adjacency_.data() + g.offsets_[id[k]];
+      const std::size_t d = static_cast<std::size_t>(out - scratch.data());
+      for (std::size_t i = 0; i < d; ++i) {  // insertion sort: lists are ~10 long
+        const node_id v = scratch[i];
+        std::size_t p = i;
+        for (; p > 0 && first[p - 1] > v; --p) first[p] = first[p - 1];
+        first[p] = v;
       }
-    g.offsets_[grid.order[k] + 1] = d - 1;  // the point itself is always counted
-  });
-  detail::degrees_to_offsets(g.offsets_, "unit_disk_graph");
-  g.adjacency_.resize(g.offsets_[n]);
-  // Pass 2 appends branch-free (every candidate is written, the cursor advances only on a hit) into a
-  // scratch run, then insertion-sorts it into place: lists are ~10 long and nearly sorted in cell order.
-  std::vector<node_id> scratch;
-  sweep([&](std::uint32_t k, const std::uint32_t* runs, int nr) {
-    const double px = xs[k], py = ys[k];
-    std::size_t cand = 0;
-    for (int r = 0; r < nr; r += 2) cand += runs[r + 1] - runs[r];
-    if (scratch.size() < cand) scratch.resize(2 * cand);
-    node_id* out = scratch.data();
-    for (int r = 0; r < nr; r += 2)
-      for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
-        const double dx = xs[j] - px, dy = ys[j] - py;
-        *out = grid.order[j];
-        out += (dx * dx + dy * dy <= r2) & (j != k);
+    });
+    return g;
+  }
+
+  /// The same graph in one pass, when visiting `cells` in order meets the ids 0, 1, 2, … in order (the
+  /// spatial numbering): each list is appended where the previous one ended, so distances are computed
+  /// once, not twice. The adjacency array is sized to an upper bound (each point's candidates), whose
+  /// pages are not touched beyond what is written.
+  static graph build_in_id_order(const cell_grid& grid, const coordinates& xs, const coordinates& ys, double r2,
+                                 std::span<const std::uint32_t> cells, std::span<const node_id> id, std::uint64_t candidate_bound) {
+    const std::size_t n = xs.size();
+    graph g;
+    g.offsets_.assign(n + 1, 0);
+    if (n == 0) return g;
+    require_memory<std::length_error>("unit_disk_graph: up to " + std::to_string(candidate_bound) + " neighbour-list entries (" + std::to_string(n) + " nodes)",
+                                      4.0 * double(candidate_bound));
+    g.adjacency_.resize(static_cast<std::size_t>(candidate_bound));
+    std::uint64_t used = 0;
+    std::vector<node_id> scratch;
+    node_id expect = 0;
+    for (const std::uint32_t c : cells) {
+      const std::int64_t cy = std::int64_t(c) / grid.nx, cx = std::int64_t(c) % grid.nx;
+      const std::int64_t y0 = std::max<std::int64_t>(0, cy - 1), y1 = std::min(grid.ny - 1, cy + 1);
+      const std::int64_t x0 = std::max<std::int64_t>(0, cx - 1), x1 = std::min(grid.nx - 1, cx + 1);
+      std::uint32_t runs[6];
+      int nr = 0;
+      std::size_t cand = 0;
+      for (std::int64_t y = y0; y <= y1; ++y) {
+        runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x0)];
+        runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x1) + 1];
+        cand += runs[nr - 1] - runs[nr - 2];
       }
-    node_id* const first = g.adjacency_.data() + g.offsets_[grid.order[k]];
-    const std::size_t d = static_cast<std::size_t>(out - scratch.data());
-    for (std::size_t i = 0; i < d; ++i) {  // insertion sort
-      const node_id v = scratch[i];
-      std::size_t p = i;
-      for (; p > 0 && first[p - 1] > v; --p) first[p] = first[p - 1];
-      first[p] = v;
+      if (scratch.size() < cand) scratch.resize(2 * cand);
+      for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
+        if (id[k] != expect++) throw std::logic_error("unit_disk_graph: ids not met in order");
+        const double px = xs[k], py = ys[k];
+        node_id* out = scratch.data();
+        for (int r = 0; r < nr; r += 2)
+          for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
+            const double dx = xs[j] - px, dy = ys[j] - py;
+            *out = id[j];
+            out += (dx * dx + dy * dy <= r2) & (j != k);
+          }
+        const std::size_t d = static_cast<std::size_t>(out - scratch.data());
+        if (used + d > std::numeric_limits<std::uint32_t>::max())
+          throw std::length_error("unit_disk_graph: more than 4 294 967 295 neighbour-list entries (" + std::to_string(n) +
+                                  " nodes); wsan's graphs index them with 32 bits — use a smaller radius or fewer nodes");
+        node_id* const first = g.adjacency_.data() + used;
+        for (std::size_t i = 0; i < d; ++i) {  // insertion sort: lists are ~10 long
+          const node_id v = scratch[i];
+          std::size_t p = i;
+          for (; p > 0 && first[p - 1] > v; --p) first[p] = first[p - 1];
+          first[p] = v;
+        }
+        used += d;
+        g.offsets_[id[k] + 1] = static_cast<std::uint32_t>(used);
+      }
     }
-  });
-  return g;
+    g.adjacency_.resize(static_cast<std::size_t>(used));
+    return g;
+  }
+};
+}  // namespace detail
+
+/// Unit-disk graph of `pts` with radius rc (> 0, finite): edge iff distance <= rc (see unit_disk_slack);
+/// node i is pts[i]. Expected O(n) time for a bounded density (spatial hashing with cell rc; never all
+/// pairs): points are bucketed by cell with a counting sort and copied in cell order (structure of
+/// arrays). Neighbour lists come out sorted. Fastest on points already in spatial order (see
+/// spatial_unit_disk_graph for points in any order). Throws std::invalid_argument on a bad radius or
+/// coordinate.
+inline graph unit_disk_graph(std::span<const point> pts, double rc) {
+  const double r2 = detail::graph_builder::checked_radius(pts, rc, "unit_disk_graph");
+  const std::size_t n = pts.size();
+  if (n == 0) return graph{};
+  detail::graph_builder::coordinates xs(n), ys(n);
+  const detail::cell_grid grid(pts, rc, xs.data(), ys.data());
+  std::vector<std::uint32_t> cells;
+  cells.reserve(grid.start.size() - 1);
+  for (std::uint32_t c = 0; c + 1 < grid.start.size(); ++c)
+    if (grid.start[c + 1] > grid.start[c]) cells.push_back(c);
+  return detail::graph_builder::build(grid, xs, ys, r2, cells, grid.order);
 }
 
 /// Reference O(n²) unit-disk graph, for tests only.
@@ -363,6 +464,59 @@ inline std::vector<node_id> spatial_order(std::span<const point> pts, double cel
   std::vector<node_id> perm(pts.size());
   for (std::size_t i = 0; i < key.size(); ++i) perm[i] = key[i].second;
   return perm;
+}
+
+/// A unit-disk graph whose nodes are numbered in spatial order (see spatial_unit_disk_graph).
+struct spatial_graph {
+  graph g;                       ///< node k is the input point old_id[k]
+  std::vector<node_id> old_id;   ///< new id -> index of the point in the input
+  std::vector<point> positions;  ///< positions[k] = the input's point old_id[k]
+};
+
+/// The unit-disk graph of points in any order, with nodes renumbered along a Hilbert curve over cells
+/// of side r_c (ties by input index), in one pass of the builder: the cell bucketing the builder does
+/// anyway is the renumbering, so spatial numbering costs a sort of the cells, not of the points. Edges
+/// are exactly those of unit_disk_graph(pts, rc) renamed by old_id. Decision: cells of side r_c rather
+/// than deploy_uniform's 2·sqrt(area/n) (that numbering is kept for every existing scenario; the two
+/// differ). Throws std::invalid_argument on a bad radius or coordinate.
+inline spatial_graph spatial_unit_disk_graph(std::span<const point> pts, double rc) {
+  const double r2 = detail::graph_builder::checked_radius(pts, rc, "spatial_unit_disk_graph");
+  const std::size_t n = pts.size();
+  spatial_graph out;
+  if (n == 0) return out;
+  detail::graph_builder::coordinates xs(n), ys(n);
+  const detail::cell_grid grid(pts, rc, xs.data(), ys.data());
+  unsigned bits = 0;
+  while ((std::int64_t{1} << bits) < std::max(grid.nx, grid.ny)) ++bits;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> key;  // (Hilbert index, cell) of non-empty cells
+  key.reserve(grid.start.size() - 1);
+  for (std::uint32_t c = 0; c + 1 < grid.start.size(); ++c)
+    if (grid.start[c + 1] > grid.start[c])
+      key.emplace_back(detail::hilbert_index(static_cast<std::uint32_t>(std::int64_t(c) % grid.nx), static_cast<std::uint32_t>(std::int64_t(c) / grid.nx), bits), c);
+  std::sort(key.begin(), key.end());
+  std::vector<std::uint32_t> cells(key.size());
+  std::vector<node_id, detail::default_init_allocator<node_id>> id(n);  // grid slot -> new id
+  out.old_id.reserve(n);
+  out.positions.reserve(n);
+  node_id next = 0;
+  std::uint64_t bound = 0;  // candidates over all points: an upper bound on the adjacency entries
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    const std::uint32_t c = key[i].second;
+    cells[i] = c;
+    const std::int64_t cy = std::int64_t(c) / grid.nx, cx = std::int64_t(c) % grid.nx;
+    std::uint64_t cand = 0;
+    for (std::int64_t y = std::max<std::int64_t>(0, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y)
+      cand += grid.start[static_cast<std::size_t>(y * grid.nx + std::min(grid.nx - 1, cx + 1)) + 1] -
+              grid.start[static_cast<std::size_t>(y * grid.nx + std::max<std::int64_t>(0, cx - 1))];
+    bound += (grid.start[c + 1] - grid.start[c]) * (cand - 1);
+    for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
+      id[k] = next++;
+      out.old_id.push_back(grid.order[k]);
+      out.positions.emplace_back(xs[k], ys[k]);
+    }
+  }
+  out.g = detail::graph_builder::build_in_id_order(grid, xs, ys, r2, cells, id, bound);
+  return out;
 }
 
 /// The path 0–1–…–(n−1).
