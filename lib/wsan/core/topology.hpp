@@ -286,6 +286,30 @@ struct graph_builder {
   /// of slots. Pass 1 counts degrees branch-free; pass 2 appends branch-free into a scratch run (every
   /// candidate is written, the cursor advances only on a hit), then insertion-sorts it into place.
   using coordinates = std::vector<double, default_init_allocator<double>>;
+
+  /// The candidates of cell c's points: for each of the <= 3 rows of its 3×3 block of cells, the slots
+  /// [runs[i], runs[i + 1]) (contiguous: cells are in row-major slot order). Returns the number of
+  /// entries written (two per row).
+  [[gnu::always_inline]] static int block_runs(const cell_grid& grid, std::uint32_t c, std::uint32_t (&runs)[6]) {
+    const std::int64_t cy = std::int64_t(c) / grid.nx, cx = std::int64_t(c) % grid.nx;
+    const std::int64_t x0 = std::max<std::int64_t>(0, cx - 1), x1 = std::min(grid.nx - 1, cx + 1);
+    int nr = 0;
+    for (std::int64_t y = std::max<std::int64_t>(0, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y) {
+      runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x0)];
+      runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x1) + 1];
+    }
+    return nr;
+  }
+  /// Writes the d ids of `scratch` to first[0, d) in ascending order (insertion sort: lists are ~10 long
+  /// and nearly sorted).
+  [[gnu::always_inline]] static void sorted_into(const node_id* scratch, std::size_t d, node_id* first) {
+    for (std::size_t i = 0; i < d; ++i) {
+      const node_id v = scratch[i];
+      std::size_t p = i;
+      for (; p > 0 && first[p - 1] > v; --p) first[p] = first[p - 1];
+      first[p] = v;
+    }
+  }
   static graph build(const cell_grid& grid, const coordinates& xs, const coordinates& ys, double r2,
                      std::span<const std::uint32_t> cells, std::span<const node_id> id) {
     const std::size_t n = xs.size();
@@ -294,15 +318,8 @@ struct graph_builder {
     if (n == 0) return g;
     const auto sweep = [&](auto&& per_point) {
       for (const std::uint32_t c : cells) {
-        const std::int64_t cy = std::int64_t(c) / grid.nx, cx = std::int64_t(c) % grid.nx;
-        const std::int64_t y0 = std::max<std::int64_t>(0, cy - 1), y1 = std::min(grid.ny - 1, cy + 1);
-        const std::int64_t x0 = std::max<std::int64_t>(0, cx - 1), x1 = std::min(grid.nx - 1, cx + 1);
         std::uint32_t runs[6];
-        int nr = 0;
-        for (std::int64_t y = y0; y <= y1; ++y) {
-          runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x0)];
-          runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x1) + 1];
-        }
+        const int nr = block_runs(grid, c, runs);
         for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) per_point(k, runs, nr);
       }
     };
@@ -310,7 +327,7 @@ struct graph_builder {
       const double px = xs[k], py = ys[k];
       std::uint32_t d = 0;
       for (int r = 0; r < nr; r += 2)
-        for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
+        for (std::uint32_t j = runs[r], end = runs[r + 1]; j < end; ++j) {
           const double dx = xs[j] - px, dy = ys[j] - py;
           d += (dx * dx + dy * dy <= r2);
         }
@@ -326,19 +343,12 @@ struct graph_builder {
       if (scratch.size() < cand) scratch.resize(2 * cand);
       node_id* out = scratch.data();
       for (int r = 0; r < nr; r += 2)
-        for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
+        for (std::uint32_t j = runs[r], end = runs[r + 1]; j < end; ++j) {
           const double dx = xs[j] - px, dy = ys[j] - py;
           *out = id[j];
           out += (dx * dx + dy * dy <= r2) & (j != k);
         }
-      node_id* const first = g.adjacency_.data() + g.offsets_[id[k]];
-      const std::size_t d = static_cast<std::size_t>(out - scratch.data());
-      for (std::size_t i = 0; i < d; ++i) {  // insertion sort: lists are ~10 long
-        const node_id v = scratch[i];
-        std::size_t p = i;
-        for (; p > 0 && first[p - 1] > v; --p) first[p] = first[p - 1];
-        first[p] = v;
-      }
+      sorted_into(scratch.data(), static_cast<std::size_t>(out - scratch.data()), g.adjacency_.data() + g.offsets_[id[k]]);
     });
     return g;
   }
@@ -360,24 +370,17 @@ struct graph_builder {
     std::vector<node_id> scratch;
     node_id expect = 0;
     for (const std::uint32_t c : cells) {
-      const std::int64_t cy = std::int64_t(c) / grid.nx, cx = std::int64_t(c) % grid.nx;
-      const std::int64_t y0 = std::max<std::int64_t>(0, cy - 1), y1 = std::min(grid.ny - 1, cy + 1);
-      const std::int64_t x0 = std::max<std::int64_t>(0, cx - 1), x1 = std::min(grid.nx - 1, cx + 1);
       std::uint32_t runs[6];
-      int nr = 0;
+      const int nr = block_runs(grid, c, runs);
       std::size_t cand = 0;
-      for (std::int64_t y = y0; y <= y1; ++y) {
-        runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x0)];
-        runs[nr++] = grid.start[static_cast<std::size_t>(y * grid.nx + x1) + 1];
-        cand += runs[nr - 1] - runs[nr - 2];
-      }
+      for (int r = 0; r < nr; r += 2) cand += runs[r + 1] - runs[r];
       if (scratch.size() < cand) scratch.resize(2 * cand);
       for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
         if (id[k] != expect++) throw std::logic_error("unit_disk_graph: ids not met in order");
         const double px = xs[k], py = ys[k];
         node_id* out = scratch.data();
         for (int r = 0; r < nr; r += 2)
-          for (std::uint32_t j = runs[r]; j < runs[r + 1]; ++j) {
+          for (std::uint32_t j = runs[r], end = runs[r + 1]; j < end; ++j) {
             const double dx = xs[j] - px, dy = ys[j] - py;
             *out = id[j];
             out += (dx * dx + dy * dy <= r2) & (j != k);
@@ -386,13 +389,7 @@ struct graph_builder {
         if (used + d > std::numeric_limits<std::uint32_t>::max())
           throw std::length_error("unit_disk_graph: more than 4 294 967 295 neighbour-list entries (" + std::to_string(n) +
                                   " nodes); wsan's graphs index them with 32 bits — use a smaller radius or fewer nodes");
-        node_id* const first = g.adjacency_.data() + used;
-        for (std::size_t i = 0; i < d; ++i) {  // insertion sort: lists are ~10 long
-          const node_id v = scratch[i];
-          std::size_t p = i;
-          for (; p > 0 && first[p - 1] > v; --p) first[p] = first[p - 1];
-          first[p] = v;
-        }
+        sorted_into(scratch.data(), d, g.adjacency_.data() + used);
         used += d;
         g.offsets_[id[k] + 1] = static_cast<std::uint32_t>(used);
       }
@@ -503,11 +500,10 @@ inline spatial_graph spatial_unit_disk_graph(std::span<const point> pts, double 
   for (std::size_t i = 0; i < key.size(); ++i) {
     const std::uint32_t c = key[i].second;
     cells[i] = c;
-    const std::int64_t cy = std::int64_t(c) / grid.nx, cx = std::int64_t(c) % grid.nx;
+    std::uint32_t runs[6];
+    const int nr = detail::graph_builder::block_runs(grid, c, runs);
     std::uint64_t cand = 0;
-    for (std::int64_t y = std::max<std::int64_t>(0, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y)
-      cand += grid.start[static_cast<std::size_t>(y * grid.nx + std::min(grid.nx - 1, cx + 1)) + 1] -
-              grid.start[static_cast<std::size_t>(y * grid.nx + std::max<std::int64_t>(0, cx - 1))];
+    for (int r = 0; r < nr; r += 2) cand += runs[r + 1] - runs[r];
     bound += (grid.start[c + 1] - grid.start[c]) * (cand - 1);
     for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
       id[k] = next++;
