@@ -3,7 +3,9 @@
 // component is missed when r_s >= r_c/√3 (Jung), with the false alarms counted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <iostream>
 
 #include "wsan/holes/coverage.hpp"
@@ -125,4 +127,80 @@ TEST(Holes, RandomNetworksMissNoUncoveredComponent) {
   std::cout << "[ holes ] 8 networks: " << truth << " ground-truth holes, " << cycles << " detected, " << with_one
             << " enclose exactly one component, " << false_alarms << " false alarms\n";
   EXPECT_GE(truth, 24u);
+}
+
+namespace {
+/// Winding number of the closed polygon `poly` around p (non-zero: p is enclosed).
+int winding(const std::vector<point>& poly, const point& p) {
+  int w = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const point& a = poly[i];
+    const point& b = poly[(i + 1) % poly.size()];
+    const double cross = (b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y());
+    if (a.y() <= p.y()) {
+      if (b.y() > p.y() && cross > 0) ++w;
+    } else if (b.y() <= p.y() && cross < 0) {
+      --w;
+    }
+  }
+  return w;
+}
+/// The largest distance, over sampled points p the polygon encloses, from p to its nearest vertex.
+double enclosed_cover_radius(const std::vector<point>& poly, rng& r, int samples) {
+  double x0 = poly[0].x(), x1 = x0, y0 = poly[0].y(), y1 = y0;
+  for (const auto& v : poly) x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x()), y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
+  double worst = 0;
+  for (int s = 0; s < samples; ++s) {
+    const point p = uniform_point(r, x0, x1, y0, y1);
+    if (winding(poly, p) == 0) continue;
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& v : poly) d = std::min(d, distance(p, v));
+    worst = std::max(worst, d);
+  }
+  return worst;
+}
+/// The bound for a k-cycle with sides <= 1: every enclosed point is within 1 / (2 sin(π/k)) of a vertex.
+double cycle_cover_bound(std::size_t k) { return 1.0 / (2.0 * std::sin(3.14159265358979323846 / double(k))); }
+}  // namespace
+
+// The coordinate-free certificate behind false alarms (issue #23 §3; proofs/coverage_holes.md,
+// "Which chordless cycles a length alone certifies"): the k sides of a closed polygon subtend signed
+// angles at an enclosed point p summing to 2π·(winding number), so one side ab subtends at least 2π/k, and
+// |ab|² >= |pa|² + |pb|² − 2|pa||pb|cos(2π/k) gives min(|pa|, |pb|) <= |ab| / (2 sin(π/k)). A chordless
+// k-cycle with sides <= r_c therefore encloses no uncovered point once r_s >= r_c / (2 sin(π/k)) — and the
+// regular k-gon of side r_c shows the bound is tight. At the report's r_s = r_c/√3 no k >= 4 qualifies.
+TEST(HoleCertificate, AChordlessCycleOfSidesAtMostRcIsCoveredFromRcOverTwoSinPiOverK) {
+  rng r(2023);
+  for (std::size_t k : {3u, 4u, 5u, 6u, 8u}) {
+    double seen = 0;
+    for (int t = 0; t < 300; ++t) {  // random polygons (star-shaped, some with crossings), scaled to longest side 1
+      std::vector<point> poly;
+      std::vector<double> ang;
+      for (std::size_t i = 0; i < k; ++i) ang.push_back(r.uniform(0, 2 * 3.14159265358979323846));
+      if (t % 3) std::sort(ang.begin(), ang.end());  // sorted angles: a simple star-shaped polygon
+      for (double a : ang) {
+        const double rad = r.uniform(0.3, 1.0);
+        poly.emplace_back(rad * std::cos(a), rad * std::sin(a));
+      }
+      double longest = 0;
+      for (std::size_t i = 0; i < k; ++i) longest = std::max(longest, distance(poly[i], poly[(i + 1) % k]));
+      for (auto& v : poly) v /= longest;
+      seen = std::max(seen, enclosed_cover_radius(poly, r, 400));
+    }
+    SCOPED_TRACE("k=" + std::to_string(k));
+    EXPECT_LE(seen, cycle_cover_bound(k) + 1e-12);
+    // tight: the centre of the regular k-gon of side 1 is exactly the bound away from every vertex
+    std::vector<point> regular;
+    for (std::size_t i = 0; i < k; ++i) {
+      const double a = 2 * 3.14159265358979323846 * double(i) / double(k);
+      regular.emplace_back(cycle_cover_bound(k) * std::cos(a), cycle_cover_bound(k) * std::sin(a));
+    }
+    EXPECT_NEAR(distance(regular[0], regular[1]), 1.0, 1e-12);
+    double centre = std::numeric_limits<double>::infinity();
+    for (const auto& v : regular) centre = std::min(centre, distance(point(0, 0), v));
+    EXPECT_NEAR(centre, cycle_cover_bound(k), 1e-12);
+    // a certificate 2 % weaker than the bound (the broken variant) is refuted by the regular polygon
+    EXPECT_GT(centre, 0.98 * cycle_cover_bound(k));
+  }
+  EXPECT_LT(1.0 / std::sqrt(3.0), cycle_cover_bound(4));  // r_s = r_c/√3 certifies no chordless 4-cycle
 }

@@ -287,3 +287,27 @@ TEST(TraceFiles, AHolesFileMustHoldCyclesOfNodeIds) {
   const std::string long_bad = "{\"cycles\":[[\"" + std::string(100000, 'z') + "\"]]}";
   EXPECT_LT(message(long_bad).size(), 300u);
 }
+
+TEST(InputLimitsSlow, SpatialBuildRefusesTooManyEntriesBeforeAllocatingThem) {
+  // The same 65 537 coincident nodes through spatial_unit_disk_graph: its one-pass builder sizes the
+  // adjacency by an upper bound, so it must count exactly and refuse before writing (it once would have
+  // filled 17 GB first).
+  const std::vector<point> pts(65'537, point(0.5, 0.5));
+  try {
+    (void)spatial_unit_disk_graph(pts, 10.0);
+    FAIL() << "accepted";
+  } catch (const std::length_error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 4 294 967 295 neighbour-list entries"), std::string::npos) << e.what();
+  }
+  // just below the limit in entries, but refused by a memory limit, by name
+  const std::vector<point> fewer(40'000, point(0.5, 0.5));
+  ::setenv("WSAN_MEMORY_LIMIT_MIB", "1000", 1);
+  try {
+    (void)spatial_unit_disk_graph(fewer, 10.0);
+    ::unsetenv("WSAN_MEMORY_LIMIT_MIB");
+    FAIL() << "accepted";
+  } catch (const std::length_error& e) {
+    ::unsetenv("WSAN_MEMORY_LIMIT_MIB");
+    EXPECT_NE(std::string(e.what()).find("neighbour-list entries (40000 nodes) needs about"), std::string::npos) << e.what();
+  }
+}

@@ -363,9 +363,31 @@ struct graph_builder {
     graph g;
     g.offsets_.assign(n + 1, 0);
     if (n == 0) return g;
-    require_memory<std::length_error>("unit_disk_graph: up to " + std::to_string(candidate_bound) + " neighbour-list entries (" + std::to_string(n) + " nodes)",
-                                      4.0 * double(candidate_bound));
-    g.adjacency_.resize(static_cast<std::size_t>(candidate_bound));
+    // The bound can be ~3× the entries; when it alone breaks a limit, count exactly first (a pass without
+    // writes), so that a graph is refused before anything is allocated, never after filling memory.
+    std::uint64_t cap = candidate_bound;
+    if (cap > std::numeric_limits<std::uint32_t>::max() || !(4.0 * double(cap) <= memory_limit_bytes())) {
+      cap = 0;
+      for (const std::uint32_t c : cells) {
+        std::uint32_t runs[6];
+        const int nr = block_runs(grid, c, runs);
+        for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
+          const double px = xs[k], py = ys[k];
+          std::uint64_t d = 0;
+          for (int r = 0; r < nr; r += 2)
+            for (std::uint32_t j = runs[r], end = runs[r + 1]; j < end; ++j) {
+              const double dx = xs[j] - px, dy = ys[j] - py;
+              d += (dx * dx + dy * dy <= r2);
+            }
+          cap += d - 1;
+        }
+      }
+    }
+    if (cap > std::numeric_limits<std::uint32_t>::max())
+      throw std::length_error("unit_disk_graph: more than 4 294 967 295 neighbour-list entries (" + std::to_string(n) +
+                              " nodes); wsan's graphs index them with 32 bits — use a smaller radius or fewer nodes");
+    require_memory<std::length_error>("unit_disk_graph: " + std::to_string(cap) + " neighbour-list entries (" + std::to_string(n) + " nodes)", 4.0 * double(cap));
+    g.adjacency_.resize(static_cast<std::size_t>(cap));
     std::uint64_t used = 0;
     std::vector<node_id> scratch;
     node_id expect = 0;
