@@ -280,11 +280,6 @@ struct graph_builder {
     return rc * rc * (1 + unit_disk_slack);
   }
 
-  /// The graph over `grid`'s points (xs, ys in the grid's slot order), visiting the non-empty cells
-  /// in the order `cells` lists them (row-major indices) and naming the point in slot k `id[k]`.
-  /// Expected O(n) for a bounded density: every candidate scan of a 3×3 block is three contiguous runs
-  /// of slots. Pass 1 counts degrees branch-free; pass 2 appends branch-free into a scratch run (every
-  /// candidate is written, the cursor advances only on a hit), then insertion-sorts it into place.
   using coordinates = std::vector<double, default_init_allocator<double>>;
 
   /// The candidates of cell c's points: for each of the <= 3 rows of its 3×3 block of cells, the slots
@@ -310,6 +305,11 @@ struct graph_builder {
       first[p] = v;
     }
   }
+  /// The graph over `grid`'s points (xs, ys in the grid's slot order), visiting the non-empty cells
+  /// in the order `cells` lists them (row-major indices) and naming the point in slot k `id[k]`.
+  /// Expected O(n) for a bounded density: every candidate scan of a 3×3 block is three contiguous runs
+  /// of slots. Pass 1 counts degrees branch-free; pass 2 appends branch-free into a scratch run (every
+  /// candidate is written, the cursor advances only on a hit), then insertion-sorts it into place.
   static graph build(const cell_grid& grid, const coordinates& xs, const coordinates& ys, double r2,
                      std::span<const std::uint32_t> cells, std::span<const node_id> id) {
     const std::size_t n = xs.size();
