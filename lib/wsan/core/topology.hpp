@@ -295,6 +295,18 @@ struct graph_builder {
     }
     return nr;
   }
+  /// How many points of the candidate runs lie within r_c of slot k (k itself included): branch-free.
+  [[gnu::always_inline]] static std::uint32_t within(const coordinates& xs, const coordinates& ys, double r2, std::uint32_t k,
+                                                     const std::uint32_t* runs, int nr) {
+    const double px = xs[k], py = ys[k];
+    std::uint32_t d = 0;
+    for (int r = 0; r < nr; r += 2)
+      for (std::uint32_t j = runs[r], end = runs[r + 1]; j < end; ++j) {
+        const double dx = xs[j] - px, dy = ys[j] - py;
+        d += (dx * dx + dy * dy <= r2);
+      }
+    return d;
+  }
   /// Writes the d ids of `scratch` to first[0, d) in ascending order (insertion sort: lists are ~10 long
   /// and nearly sorted).
   [[gnu::always_inline]] static void sorted_into(const node_id* scratch, std::size_t d, node_id* first) {
@@ -324,14 +336,7 @@ struct graph_builder {
       }
     };
     sweep([&](std::uint32_t k, const std::uint32_t* runs, int nr) {
-      const double px = xs[k], py = ys[k];
-      std::uint32_t d = 0;
-      for (int r = 0; r < nr; r += 2)
-        for (std::uint32_t j = runs[r], end = runs[r + 1]; j < end; ++j) {
-          const double dx = xs[j] - px, dy = ys[j] - py;
-          d += (dx * dx + dy * dy <= r2);
-        }
-      g.offsets_[id[k] + 1] = d - 1;  // the point itself is always counted
+      g.offsets_[id[k] + 1] = within(xs, ys, r2, k, runs, nr) - 1;  // the point itself is always counted
     });
     degrees_to_offsets(g.offsets_, "unit_disk_graph");
     g.adjacency_.resize(g.offsets_[n]);
@@ -371,16 +376,7 @@ struct graph_builder {
       for (const std::uint32_t c : cells) {
         std::uint32_t runs[6];
         const int nr = block_runs(grid, c, runs);
-        for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
-          const double px = xs[k], py = ys[k];
-          std::uint64_t d = 0;
-          for (int r = 0; r < nr; r += 2)
-            for (std::uint32_t j = runs[r], end = runs[r + 1]; j < end; ++j) {
-              const double dx = xs[j] - px, dy = ys[j] - py;
-              d += (dx * dx + dy * dy <= r2);
-            }
-          cap += d - 1;
-        }
+        for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) cap += within(xs, ys, r2, k, runs, nr) - 1;
       }
     }
     if (cap > std::numeric_limits<std::uint32_t>::max())
@@ -408,9 +404,7 @@ struct graph_builder {
             out += (dx * dx + dy * dy <= r2) & (j != k);
           }
         const std::size_t d = static_cast<std::size_t>(out - scratch.data());
-        if (used + d > std::numeric_limits<std::uint32_t>::max())
-          throw std::length_error("unit_disk_graph: more than 4 294 967 295 neighbour-list entries (" + std::to_string(n) +
-                                  " nodes); wsan's graphs index them with 32 bits — use a smaller radius or fewer nodes");
+        if (used + d > cap) throw std::logic_error("unit_disk_graph: the adjacency bound was exceeded");  // cap bounds every list
         sorted_into(scratch.data(), d, g.adjacency_.data() + used);
         used += d;
         g.offsets_[id[k] + 1] = static_cast<std::uint32_t>(used);
