@@ -26,6 +26,15 @@ check "navigate over TCP reaches the destination" bash -c "[[ $nav == 0 ]] && gr
 check "the robot is stopped and closed, with no protocol violation" bash -c "[[ $emu_code == 0 ]] && grep -qx 'last_commands=STOP,ENABLE 0,CLOSE' emu1.txt && grep -qx closed=true emu1.txt && grep -qx total_violations=0 emu1.txt && grep -qx motors_enabled_at_end=false emu1.txt"
 # The lab is the realistic one (a P3-DX's speeds and ramps, listeners streaming all the time): the mission
 # must end within 0.6 m of the target beacon (issue #19's bar; the seed's testbed stops within r_c).
+# The start node is the lowest level heard within r_c, so a beacon whose horizontal distance from the start is
+# within ranging noise of r_c makes the plan a coin flip (CI once ran the other plan, whose last minimum is
+# 0.60 m from the target: 0.716 m measured). The lab must keep every beacon clear of that edge.
+check "the lab's start is clear of the r_c edge (>= 5 cm from r_c for every beacon), so the plan is fixed" python3 -c "
+import json, math
+lab = json.load(open('$lab')); s = lab['start']
+m = min(abs(math.hypot(b['x'] - s['x'], b['y'] - s['y']) - lab['rc']) for b in lab['beacons'])
+print('  closest beacon to the r_c edge:', round(m, 3), 'm'); assert m >= 0.05, m"
+check "the mission started at beacon 6 (level 2, lowest id) and ran its two phases" bash -c "grep -qx start_node=6 nav1.txt && grep -qx phases=2 nav1.txt"
 check "the emulated robot ends within 0.6 m of the target beacon" python3 -c "
 import json, math
 lab = json.load(open('$lab')); t = lab['beacons'][lab['target']]
