@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -10,8 +11,11 @@
 #include "commands.hpp"
 #include "wsan/holes/coverage.hpp"
 #include "wsan/detail/atomic_file.hpp"
+#include "wsan/holes/decentralized.hpp"
 #include "wsan/holes/holes.hpp"
 #include "wsan/holes/patching.hpp"
+#include "wsan/run/event_sim.hpp"
+#include "wsan/run/rounds.hpp"
 #include "wsan/core/scenario.hpp"
 
 namespace wsan::cli {
@@ -55,12 +59,65 @@ int run_holes(const holes_args& a, const world* given, std::ostream& out) {
   const world& w = given ? *given : sc.w;
   hole_options ho;
   ho.tighten = !a.loose;
+  if (a.detector != "centralized" && a.detector != "decentralized")
+    throw usage_error("--detector: expected centralized or decentralized, got \"" + a.detector + "\"");
+  if (a.driver != "rounds" && a.driver != "async") throw usage_error("--driver: expected rounds or async, got \"" + a.driver + "\"");
   const auto t0 = std::chrono::steady_clock::now();
-  const auto rep = detect_holes(w.comm, w.dead, ho);
+  hole_report rep;
+  std::ostringstream extra;
+  if (a.detector == "centralized") {
+    rep = detect_holes(w.comm, w.dead, ho);
+  } else {
+    // The node program under a driver; the summary is what the nodes' states say together.
+    decentralized_hole_options o;
+    o.collapse_pairs = a.collapse_pairs;
+    o.edge_collapse = !a.no_edge_collapse;
+    o.tighten = !a.loose;
+    const hole_detection_program p(w.comm, w.dead, o);
+    message_counter mc(w.num_nodes());
+    std::vector<hole_detection_state> states;
+    run_result rr;
+    if (a.driver == "rounds") {
+      round_driver<hole_detection_program, message_counter> d(w.comm, p, mc);
+      d.set_dead(w.dead);
+      rr = d.run(~std::uint64_t{0});
+      states = d.states();
+    } else {
+      event_simulator<hole_detection_program, message_counter> d(w.comm, p, {.delay = delay_model::exponential(1), .loss = 0, .seed = a.seed}, mc);
+      d.set_dead(w.dead);
+      rr = d.run();
+      states = d.states();
+    }
+    const auto s = summarize(states, w.dead);
+    if (!s.complete || !s.agreed) throw std::logic_error("holes --detector decentralized: the nodes did not finish or disagree (a bug; please report it)");
+    const auto alive_v = [&](node_id v) { return !(v < w.dead.size() && w.dead[v]); };
+    for (node_id v = 0; v < w.num_nodes(); ++v) {
+      if (!alive_v(v)) continue;
+      ++rep.nodes;
+      const auto nv = w.comm.neighbours(v);
+      for (node_id u : nv) {
+        if (u <= v || !alive_v(u)) continue;
+        ++rep.edges;
+        const auto nu = w.comm.neighbours(u);  // triangles v < u < x: sorted intersection above u
+        for (auto i = std::upper_bound(nv.begin(), nv.end(), u), j = std::upper_bound(nu.begin(), nu.end(), u); i != nv.end() && j != nu.end();)
+          if (*i < *j) ++i;
+          else if (*j < *i) ++j;
+          else rep.triangles += alive_v(*i), ++i, ++j;
+      }
+    }
+    rep.components = s.components, rep.beta1 = s.beta1;
+    rep.cycles = s.cycles, rep.boundary_nodes = s.boundary_nodes;
+    const std::size_t alive = rep.nodes;
+    extra << "driver=" << a.driver << "\nrounds=" << p.rounds() << "\nend_time=" << rr.end_time << "\nbroadcasts=" << mc.broadcasts
+          << "\nbroadcasts_per_node=" << double(mc.broadcasts) / double(std::max<std::size_t>(alive, 1)) << "\ndeliveries=" << rr.deliveries
+          << "\ncore_nodes=" << s.core_nodes << "\ncore_components=" << s.components << "\nlargest_core_component=" << s.largest_component << "\n";
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  out << "holes=" << rep.beta1 << "\nboundary_nodes=" << rep.boundary_nodes.size() << "\nnodes=" << rep.nodes << "\nedges=" << rep.edges
+  std::size_t cycle_nodes = 0;
+  for (const auto& c : rep.cycles) cycle_nodes += c.size();
+  out << "detector=" << a.detector << "\n" << extra.str() << "cycle_nodes=" << cycle_nodes << "\nholes=" << rep.beta1 << "\nboundary_nodes=" << rep.boundary_nodes.size() << "\nnodes=" << rep.nodes << "\nedges=" << rep.edges
             << "\ntriangles=" << rep.triangles << "\ncomponents=" << rep.components << "\ndetection_seconds=" << seconds << "\n";
-  nlohmann::json j{{"holes", rep.beta1}, {"cycles", rep.cycles}, {"boundary_nodes", rep.boundary_nodes}};
+  nlohmann::json j{{"detector", a.detector}, {"holes", rep.beta1}, {"cycles", rep.cycles}, {"boundary_nodes", rep.boundary_nodes}};
   if (w.has_positions() && w.num_nodes() > 0) {
     check_rs(w, a.allow_small_rs, scenario_source(given, a.scenario));
     const auto t = coverage_ground_truth(w, a.step);
@@ -129,6 +186,14 @@ void add_holes_command(CLI::App& app, command_list& out) {
   holes->add_option("--step", ha->step, "Ground-truth grid step (default r_s/20)")->check(nonnegative);
   holes->add_flag("--loose", ha->loose, "Fundamental cycles instead of tight hole boundaries (faster)");
   holes->add_flag("--allow-small-rs", ha->allow_small_rs, "Go on when r_s < r_c/sqrt(3) (detection can then miss holes)");
+  holes->add_option("--detector", ha->detector, "centralized (the Rips complex at once) or decentralized (the node program of holes/decentralized.hpp)")
+      ->capture_default_str()->check(CLI::IsMember({"centralized", "decentralized"}));
+  holes->add_option("--driver", ha->driver, "Decentralized: rounds (synchronous) or async (the event simulator, exponential delays)")
+      ->capture_default_str()->check(CLI::IsMember({"rounds", "async"}));
+  holes->add_option("--collapse-pairs", ha->collapse_pairs, "Decentralized: reduction step pairs (3 rounds each; 0: gather the whole network)")
+      ->capture_default_str();
+  holes->add_flag("--no-edge-collapse", ha->no_edge_collapse, "Decentralized: vertex collapses only (tight cycles, larger core)");
+  holes->add_option("--seed", ha->seed, "Decentralized, async: the seed of the delays")->capture_default_str();
   out.push_back({holes, [ha] {
     refuse_overwriting_inputs({{"--out", ha->out}}, {{"--scenario", ha->scenario}});
     return run_holes(*ha);

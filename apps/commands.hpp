@@ -128,6 +128,11 @@ struct holes_args {
   std::string scenario, out;
   double step = 0;  ///< ground-truth grid step (0: r_s/20)
   bool loose = false, allow_small_rs = false;
+  std::string detector = "centralized";  ///< centralized | decentralized (holes/decentralized.hpp)
+  std::string driver = "rounds";         ///< decentralized: rounds | async (the event simulator)
+  std::uint32_t collapse_pairs = 12;     ///< decentralized: reduction step pairs
+  bool no_edge_collapse = false;         ///< decentralized: vertex collapses only
+  std::uint64_t seed = 1;                ///< decentralized, async: the delays' seed
 };
 int run_holes(const holes_args& a, const world* given = nullptr, std::ostream& out = std::cout);
 

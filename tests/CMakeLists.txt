@@ -5,7 +5,7 @@ include(GoogleTest)
 add_executable(wsan_unit_tests
   test_topology.cpp test_deployment.cpp test_scenario.cpp test_drivers.cpp test_event_sim_reference.cpp test_level_assignment.cpp test_boost_graph.cpp
   test_explorer.cpp test_explorer_soundness.cpp test_explorer_parallel.cpp test_explorer_threads.cpp test_explorer_random.cpp test_explore_main.cpp test_levels_counterexample.cpp test_potential_field.cpp test_ugv_control.cpp test_ugv_protocol.cpp test_leader_election.cpp test_hop_maps.cpp test_touring.cpp test_task_allocation.cpp test_greedy_allocation.cpp
-  test_allocation_mission.cpp test_genetic_allocator.cpp test_holes.cpp test_patching.cpp test_holes_gudhi.cpp test_hw_protocols.cpp test_one_beacon.cpp test_obstacles.cpp test_experiment.cpp test_hw_loop.cpp test_input_limits.cpp)
+  test_allocation_mission.cpp test_genetic_allocator.cpp test_holes.cpp test_decentralized_holes.cpp test_patching.cpp test_holes_gudhi.cpp test_hw_protocols.cpp test_one_beacon.cpp test_obstacles.cpp test_experiment.cpp test_hw_loop.cpp test_input_limits.cpp)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(GLPK REQUIRED)  # exact/glpk_allocation.hpp (the ILP of Eq. 3.5–3.7)
 find_package(GUDHI REQUIRED)  # test_holes_gudhi.cpp: the cross-check of the Rips homology

@@ -8,8 +8,10 @@
 #include <gudhi/Simplex_tree.h>
 
 #include "wsan/core/deployment.hpp"
+#include "wsan/holes/decentralized.hpp"
 #include "wsan/holes/holes.hpp"
 #include "wsan/core/world.hpp"
+#include "wsan/run/rounds.hpp"
 
 using namespace wsan;
 
@@ -49,6 +51,33 @@ TEST(HolesGudhi, BettiNumbersAgreeOnRandomNetworks) {
     with_holes += b1 > 0;
   }
   std::cout << "[ holes ] " << cases << " networks agree with GUDHI (" << with_holes << " with holes)\n";
+  EXPECT_GE(with_holes, 10u);
+}
+
+// The decentralized detector (node program, synchronous rounds) on the same 30 networks: GUDHI's β₀ and β₁,
+// its cycles a basis of H₁, and the nodes in agreement.
+TEST(HolesGudhi, DecentralizedDetectorAgreesOnRandomNetworks) {
+  std::size_t with_holes = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    rng r(seed);
+    const std::size_t n = 20 + r.below(200);
+    const double rc = 10 + double(r.below(25));
+    world w = make_world(deploy_uniform(n, 100, 100, seed), {0, 0, 100, 100}, rc);
+    if (seed % 3 == 0)
+      for (node_id v = 0; v < w.num_nodes(); ++v) w.dead[v] = r.below(10) == 0;
+    const hole_detection_program p(w.comm, w.dead);
+    null_observer obs;
+    round_driver<hole_detection_program, null_observer> d(w.comm, p, obs);
+    d.set_dead(w.dead);
+    ASSERT_TRUE(d.run(1'000'000).quiescent);
+    const auto s = summarize(d.states(), w.dead);
+    const auto [b0, b1] = gudhi_betti(w.comm, w.dead);
+    EXPECT_TRUE(s.complete && s.agreed) << "seed " << seed;
+    EXPECT_EQ(int(s.components), b0) << "seed " << seed;
+    EXPECT_EQ(int(s.beta1), b1) << "seed " << seed << " n=" << n << " rc=" << rc;
+    EXPECT_TRUE(is_homology_basis(w.comm, w.dead, s.cycles)) << "seed " << seed;
+    with_holes += b1 > 0;
+  }
   EXPECT_GE(with_holes, 10u);
 }
 

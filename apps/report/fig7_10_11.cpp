@@ -32,6 +32,16 @@ figure_output fig7_11(const context& ctx) {
         for (const char* k : {"complete", "holes_before", "ground_truth_before", "uncovered_area_before", "added", "reference_added", "lower_bound",
                               "ugv_distance", "holes_after", "ground_truth_after", "uncovered_area_after"})
           r.set(k, x.num(k));
+        // Both detectors on the unpatched network against the ground truth (misses, false alarms), and the
+        // decentralized one's cost (holes/decentralized.hpp under synchronous rounds).
+        for (const char* det : {"centralized", "decentralized"}) {
+          holes_args h;
+          h.detector = det;
+          const record y = summary_of([&](std::ostream& o) { return run_holes(h, &w, o); });
+          const std::string p = std::string(det) + "_";
+          for (const char* k : {"holes", "missed", "false_alarms", "cycle_nodes"}) r.set(p + k, y.num(k));
+          if (std::string(det) == "decentralized") r.set("broadcasts_per_node", y.num("broadcasts_per_node")), r.set("core_nodes", y.num("core_nodes"));
+        }
         return r;
       });
   record row;
@@ -40,7 +50,11 @@ figure_output fig7_11(const context& ctx) {
                             {"uncovered components before", "ground_truth_before"}, {"nodes added (Alg. 10)", "added"},
                             {"nodes added (farthest-point reference)", "reference_added"}, {"area lower bound", "lower_bound"},
                             {"UGV distance", "ugv_distance"}, {"uncovered components after", "ground_truth_after"},
-                            {"uncovered area after", "uncovered_area_after"}}).fields)
+                            {"uncovered area after", "uncovered_area_after"}, {"false alarms (centralized)", "centralized_false_alarms"},
+                            {"misses (centralized)", "centralized_missed"}, {"holes (decentralized)", "decentralized_holes"},
+                            {"false alarms (decentralized)", "decentralized_false_alarms"}, {"misses (decentralized)", "decentralized_missed"},
+                            {"cycle nodes (centralized)", "centralized_cycle_nodes"}, {"cycle nodes (decentralized)", "decentralized_cycle_nodes"},
+                            {"broadcasts per node (decentralized)", "broadcasts_per_node"}, {"core nodes (decentralized)", "core_nodes"}}).fields)
     row.set(x.first, x.second);
   put_interval(row, "nodes added (Alg. 10)", f.trials, [](const record&) { return true; }, "added", "fig7.11/added");
   put_interval(row, "nodes added (reference)", f.trials, [](const record&) { return true; }, "reference_added", "fig7.11/reference");
@@ -73,7 +87,13 @@ figure_output fig7_11(const context& ctx) {
               fixed(row.num("uncovered components before"), 2) + " uncovered components and " + std::to_string(d.holes) + " carved: coordinate-free "
               "detection also reports covered chordless 4- and 5-cycles (false alarms: the disks cover their inside, but no triangle of mutual "
               "neighbours fills them), and the carving leaves extra pockets; a carved hole can hold 2–3 uncovered components. Algorithm 10 patches "
-              "every reported cycle, false alarms included, which is part of its cost against the reference (proofs/coverage_holes.md measures both).";
+              "every reported cycle, false alarms included, which is part of its cost against the reference (proofs/coverage_holes.md measures both). "
+              "The decentralized detector (node programs: collapses, then the core gathered; proofs/decentralized_holes.md) reports the same "
+              "β₁ (" + fixed(row.num("holes (decentralized)"), 2) + " per network), with " + fixed(row.num("misses (decentralized)"), 2) + " misses and " +
+              fixed(row.num("false alarms (decentralized)"), 2) + " false alarms against " + fixed(row.num("misses (centralized)"), 2) + " and " +
+              fixed(row.num("false alarms (centralized)"), 2) + " centralized, at " + fixed(row.num("broadcasts per node (decentralized)"), 1) +
+              " broadcasts per node; its cycles total " + fixed(row.num("cycle nodes (decentralized)"), 0) + " nodes against " +
+              fixed(row.num("cycle nodes (centralized)"), 0) + " (they form a basis but the core lost short cuts).";
   f.rule = "reproduced when Algorithm 10 patches every network (β₁ = 0 afterwards, checked by re-detection); node counts against the farthest-point reference are reported, not part of the rule (the seed gives none).";
   f.verdict = row.num("patched (share)") == 1 ? "reproduced (every hole patched; at a cost the seed does not report)" : "not reproduced";
   f.reproduce = "trial 0: " + command_line(dd) + " && wsan patch --scenario s.json --ugvs 2 --reference --out patched.json";
