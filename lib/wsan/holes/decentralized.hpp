@@ -467,7 +467,7 @@ inline decentralized_hole_summary summarize(std::span<const hole_detection_state
     comps.push_back({s.result.component_min, {s.result.component_size, s.result.component_beta1}});
     for (const auto& c : s.result.cycles) {
       out.cycles.push_back(c);
-      if (!std::binary_search(c.begin(), c.end(), v) && std::find(c.begin(), c.end(), v) == c.end()) out.agreed = false;
+      if (std::find(c.begin(), c.end(), v) == c.end()) out.agreed = false;  // a node lists only cycles through itself
       for (node_id x : c) {
         if (x >= states.size() || is_dead(x)) { out.agreed = false; continue; }
         const auto& cx = states[x].result.cycles;
@@ -488,8 +488,7 @@ inline decentralized_hole_summary summarize(std::span<const hole_detection_state
   std::sort(out.cycles.begin(), out.cycles.end());
   out.cycles.erase(std::unique(out.cycles.begin(), out.cycles.end()), out.cycles.end());
   // Each component's β₁ is the number of its cycles (a basis): a node that computed another basis shows here.
-  std::size_t listed = out.cycles.size();
-  if (out.complete && listed != out.beta1) out.agreed = false;
+  if (out.complete && out.cycles.size() != out.beta1) out.agreed = false;
   for (const auto& c : out.cycles) out.boundary_nodes.insert(out.boundary_nodes.end(), c.begin(), c.end());
   std::sort(out.boundary_nodes.begin(), out.boundary_nodes.end());
   out.boundary_nodes.erase(std::unique(out.boundary_nodes.begin(), out.boundary_nodes.end()), out.boundary_nodes.end());
