@@ -174,3 +174,19 @@ TEST(DecentralizedHolesExplorer, EveryInterleavingOnEveryConnectedGraphUpToFourN
   EXPECT_EQ(x.verdict, explore_verdict::violated);
   EXPECT_FALSE(x.counterexample.empty());
 }
+
+// Every connected graph on 5 nodes (21): minutes per graph at the largest, so not in the suite. Run with
+// build/tests/wsan_unit_tests --gtest_also_run_disabled_tests --gtest_filter='*EveryConnectedGraphOnFiveNodes'
+// (results in proofs/decentralized_holes.md). A graph whose search hits the bound is reported, not failed.
+TEST(DecentralizedHolesExplorer, DISABLED_EveryConnectedGraphOnFiveNodes) {
+  using X = explorer<hole_detection_program>;
+  for (const graph& g : wsan::testing::connected_graphs(5)) {
+    const hole_detection_program p(g, {}, {.collapse_pairs = 1});
+    const auto prop = X::property::at_quiescence("agrees with the centralized detector", [&](const global_state<hole_detection_program>& s) {
+      return disagreement(g, {}, summarize(s.nodes)) == "";
+    });
+    const auto x = X(g, p, {.search = search_order::dfs, .max_states = 40'000'000, .absorb = true}).run({prop});
+    std::printf("[ explorer ] 5 nodes, %zu edges: %s, %llu states\n", g.num_edges(), to_string(x.verdict), (unsigned long long)x.states);
+    EXPECT_NE(x.verdict, explore_verdict::violated) << g.num_edges() << " edges";
+  }
+}
