@@ -88,8 +88,8 @@ figure_output fig7_11(const context& ctx) {
               "detection also reports covered chordless 4- and 5-cycles (false alarms: the disks cover their inside, but no triangle of mutual "
               "neighbours fills them), and the carving leaves extra pockets; a carved hole can hold 2–3 uncovered components. Algorithm 10 patches "
               "every reported cycle, false alarms included, which is part of its cost against the reference (proofs/coverage_holes.md measures both). "
-              "The decentralized detector (node programs: collapses, then the core gathered; proofs/decentralized_holes.md) reports the same "
-              "β₁ (" + fixed(row.num("holes (decentralized)"), 2) + " per network), with " + fixed(row.num("misses (decentralized)"), 2) + " misses and " +
+              "The decentralized detector (node programs: collapses, then the core gathered; proofs/decentralized_holes.md) reports "
+              "β₁ = " + fixed(row.num("holes (decentralized)"), 2) + " per network (centralized " + fixed(row.num("Rips holes before"), 2) + "), with " + fixed(row.num("misses (decentralized)"), 2) + " misses and " +
               fixed(row.num("false alarms (decentralized)"), 2) + " false alarms against " + fixed(row.num("misses (centralized)"), 2) + " and " +
               fixed(row.num("false alarms (centralized)"), 2) + " centralized, at " + fixed(row.num("broadcasts per node (decentralized)"), 1) +
               " broadcasts per node; its cycles total " + fixed(row.num("cycle nodes (decentralized)"), 0) + " nodes against " +
