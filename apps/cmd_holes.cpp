@@ -1,5 +1,6 @@
 // wsan holes / wsan patch — coordinate-free coverage-hole detection (holes.hpp) against the ground truth
 // (coverage.hpp), and Algorithm 10's patching with UGVs (patching.hpp).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -90,21 +91,8 @@ int run_holes(const holes_args& a, const world* given, std::ostream& out) {
     }
     const auto s = summarize(states, w.dead);
     if (!s.complete || !s.agreed) throw std::logic_error("holes --detector decentralized: the nodes did not finish or disagree (a bug; please report it)");
-    const auto alive_v = [&](node_id v) { return !(v < w.dead.size() && w.dead[v]); };
-    for (node_id v = 0; v < w.num_nodes(); ++v) {
-      if (!alive_v(v)) continue;
-      ++rep.nodes;
-      const auto nv = w.comm.neighbours(v);
-      for (node_id u : nv) {
-        if (u <= v || !alive_v(u)) continue;
-        ++rep.edges;
-        const auto nu = w.comm.neighbours(u);  // triangles v < u < x: sorted intersection above u
-        for (auto i = std::upper_bound(nv.begin(), nv.end(), u), j = std::upper_bound(nu.begin(), nu.end(), u); i != nv.end() && j != nu.end();)
-          if (*i < *j) ++i;
-          else if (*j < *i) ++j;
-          else rep.triangles += alive_v(*i), ++i, ++j;
-      }
-    }
+    const auto size = count_flag_complex(w.comm, w.dead);
+    rep.nodes = size.nodes, rep.edges = size.edges, rep.triangles = size.triangles;
     rep.components = s.components, rep.beta1 = s.beta1;
     rep.cycles = s.cycles, rep.boundary_nodes = s.boundary_nodes;
     const std::size_t alive = rep.nodes;
@@ -151,7 +139,14 @@ int run_patch(const patch_args& a, const world* given, std::ostream& out) {
     starts.push_back(k % 4 == 0 ? point(w.field.x0, w.field.y0) : k % 4 == 1 ? point(w.field.x1, w.field.y1)
                      : k % 4 == 2 ? point(w.field.x1, w.field.y0) : point(w.field.x0, w.field.y1));
   starts.resize(a.ugvs);
+  if (a.placement != "seed" && a.placement != "survey") throw usage_error("--placement: expected seed or survey, got \"" + a.placement + "\"");
+  if (a.detector != "centralized" && a.detector != "decentralized")
+    throw usage_error("--detector: expected centralized or decentralized, got \"" + a.detector + "\"");
   patch_options o;
+  o.placement = a.placement == "survey" ? patch_options::placement_rule::survey : patch_options::placement_rule::seed;
+  o.detector = a.detector == "decentralized" ? patch_options::detector_rule::decentralized : patch_options::detector_rule::centralized;
+  o.window_hops = a.window_hops;
+  o.decentralized.collapse_pairs = a.collapse_pairs;
   o.reach = a.reach;
   o.allow_small_rs = a.allow_small_rs;
   o.max_added = a.max_added;
@@ -163,7 +158,15 @@ int run_patch(const patch_args& a, const world* given, std::ostream& out) {
             << "\nground_truth_after=" << r.truth_holes_after << "\nuncovered_area_before=" << r.uncovered_before
             << "\nuncovered_area_after=" << r.uncovered_after << "\nugv_distance=" << r.ugv_distance << "\nugvs=" << starts.size()
             << "\nlower_bound=" << std::ceil(r.uncovered_before / (3.14159265358979323846 * w.rs * w.rs)) << "\nstuck=" << r.stuck
-            << "\nrips_splits=" << r.splits << "\n";
+            << "\nrips_splits=" << r.splits << "\nplacement=" << a.placement << "\ndetector=" << a.detector << "\nmeasured_covered=" << r.measured_covered
+            << "\nsurvey_distance=" << r.survey_distance << "\n";
+  if (a.detector == "decentralized") {
+    const std::size_t alive = w.num_nodes() - std::size_t(std::count(w.dead.begin(), w.dead.end(), char(1)));
+    out << "window_hops=" << a.window_hops << "\ndetection_runs=" << r.detection_runs << "\ndetection_broadcasts=" << r.detection_broadcasts
+        << "\ndetection_broadcasts_per_node=" << double(r.detection_broadcasts) / double(std::max<std::size_t>(alive, 1))
+        << "\nnetwork_runs=" << r.network_runs << "\nwindow_runs=" << r.detection_runs - r.network_runs << "\nmean_window_nodes="
+        << double(r.window_nodes) / double(std::max<std::uint64_t>(r.detection_runs - r.network_runs, 1)) << "\n";
+  }
   if (a.audit) out << "new_holes=" << r.new_holes << "\nuncovered_splits=" << r.truth_splits << "\n";
   if (a.reference) out << "reference_added=" << reference << "\n";
   nlohmann::json meta{{"generator", "wsan patch"}, {"meta", {{"patched_from", a.scenario}, {"added", r.added}, {"holes_before", r.holes_before}}}};
@@ -211,6 +214,16 @@ void add_patch_command(CLI::App& app, command_list& out) {
   patch->add_flag("--audit", pa2->audit, "Ground truth after every placement (new_holes, uncovered_splits)");
   patch->add_flag("--reference", pa2->reference, "Also count the farthest-point reference placement (needs coordinates)");
   patch->add_flag("--allow-small-rs", pa2->allow_small_rs, "Go on when r_s < r_c/sqrt(3)");
+  patch->add_option("--placement", pa2->placement,
+                    "seed (Algorithm 10: a node per boundary edge per round) or survey (measure the hole, place where it covers most)")
+      ->capture_default_str()->check(CLI::IsMember({"seed", "survey"}));
+  patch->add_option("--detector", pa2->detector,
+                    "centralized (the Rips complex after every placement) or decentralized (the node program, in a window around the hole)")
+      ->capture_default_str()->check(CLI::IsMember({"centralized", "decentralized"}));
+  patch->add_option("--collapse-pairs", pa2->collapse_pairs, "Decentralized: reduction step pairs of every detector run (0: gather all)")
+      ->capture_default_str();
+  patch->add_option("--window-hops", pa2->window_hops, "Decentralized: re-detect within this many hops of the hole's nodes")
+      ->capture_default_str()->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
   out.push_back({patch, [pa2] {
     refuse_overwriting_inputs({{"--out", pa2->out}}, {{"--scenario", pa2->scenario}});
     return run_patch(*pa2);

@@ -141,6 +141,10 @@ struct patch_args {
   std::size_t ugvs = 1, max_added = 5000;
   double reach = 0.95;
   bool allow_small_rs = false, audit = false, reference = false;
+  std::string placement = "seed";       ///< seed (Algorithm 10 as written) | survey (patching.hpp)
+  std::string detector = "centralized";  ///< centralized | decentralized (windowed re-detection)
+  std::size_t window_hops = 2;          ///< decentralized: the re-detection window around a hole
+  std::uint32_t collapse_pairs = 12;    ///< decentralized: reduction step pairs of every run
 };
 /// Exit code 0 when every hole was patched, 4 otherwise (reason printed).
 int run_patch(const patch_args& a, const world* given = nullptr, std::ostream& out = std::cout);

@@ -33,6 +33,7 @@
 #include <memory>     // std::shared_ptr, std::make_shared
 #include <mutex>      // std::mutex, std::lock_guard
 #include <span>       // std::span
+#include <stdexcept>  // std::logic_error
 #include <unordered_map>  // std::unordered_map
 #include <utility>    // std::pair
 #include <vector>     // std::vector
@@ -41,6 +42,8 @@
 #include "wsan/core/topology.hpp"
 #include "wsan/core/value_hash.hpp"
 #include "wsan/holes/holes.hpp"
+#include "wsan/run/observer.hpp"
+#include "wsan/run/rounds.hpp"
 
 namespace wsan {
 
@@ -492,6 +495,32 @@ inline decentralized_hole_summary summarize(std::span<const hole_detection_state
   for (const auto& c : out.cycles) out.boundary_nodes.insert(out.boundary_nodes.end(), c.begin(), c.end());
   std::sort(out.boundary_nodes.begin(), out.boundary_nodes.end());
   out.boundary_nodes.erase(std::unique(out.boundary_nodes.begin(), out.boundary_nodes.end()), out.boundary_nodes.end());
+  return out;
+}
+
+/// One run of the detector under synchronous rounds, as a network would run it, in the centralized
+/// detector's terms (a hole_report: β₁, the cycles, the boundary nodes, the complex's size) with its cost.
+/// Nodes marked in `dead` take no part — which is also how a run is confined to a window of the network.
+struct decentralized_hole_run {
+  hole_report report;
+  decentralized_hole_summary summary;
+  std::uint64_t broadcasts = 0, deliveries = 0, rounds = 0;
+};
+inline decentralized_hole_run detect_holes_decentralized(const graph& g, std::span<const char> dead = {}, const decentralized_hole_options& o = {}) {
+  const hole_detection_program p(g, dead, o);
+  message_counter mc(g.num_nodes());
+  round_driver<hole_detection_program, message_counter> d(g, p, mc);
+  d.set_dead(dead);
+  const run_result rr = d.run(~std::uint64_t{0});
+  decentralized_hole_run out;
+  out.summary = summarize(d.states(), dead);
+  if (!out.summary.complete || !out.summary.agreed)
+    throw std::logic_error("decentralized hole detection: the nodes did not finish or disagree (a bug; please report it)");
+  const auto size = count_flag_complex(g, dead);
+  out.report.nodes = size.nodes, out.report.edges = size.edges, out.report.triangles = size.triangles;
+  out.report.components = out.summary.components, out.report.beta1 = out.summary.beta1;
+  out.report.cycles = out.summary.cycles, out.report.boundary_nodes = out.summary.boundary_nodes;
+  out.broadcasts = mc.broadcasts, out.deliveries = rr.deliveries, out.rounds = p.rounds();
   return out;
 }
 

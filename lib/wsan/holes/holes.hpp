@@ -46,6 +46,30 @@ struct hole_report {
   std::size_t fill_in = 0;      ///< total length of the reduced columns (the reduction's cost)
 };
 
+/// The flag complex's size over the alive nodes: nodes, edges, triangles (each counted once).
+struct flag_complex_size {
+  std::size_t nodes = 0, edges = 0, triangles = 0;
+};
+inline flag_complex_size count_flag_complex(const graph& g, std::span<const char> dead = {}) {
+  const auto alive = [&](node_id v) { return !(v < dead.size() && dead[v]); };
+  flag_complex_size c;
+  for (node_id v = 0; v < g.num_nodes(); ++v) {
+    if (!alive(v)) continue;
+    ++c.nodes;
+    const auto nv = g.neighbours(v);
+    for (node_id u : nv) {
+      if (u <= v || !alive(u)) continue;
+      ++c.edges;
+      const auto nu = g.neighbours(u);  // triangles v < u < x: the sorted intersection above u
+      for (auto i = std::upper_bound(nv.begin(), nv.end(), u), j = std::upper_bound(nu.begin(), nu.end(), u); i != nv.end() && j != nu.end();)
+        if (*i < *j) ++i;
+        else if (*j < *i) ++j;
+        else c.triangles += alive(*i), ++i, ++j;
+    }
+  }
+  return c;
+}
+
 namespace detail {
 
 /// Sorted GF(2) vectors: symmetric difference.
