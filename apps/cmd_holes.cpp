@@ -97,7 +97,8 @@ int run_holes(const holes_args& a, const world* given, std::ostream& out) {
     rep.cycles = s.cycles, rep.boundary_nodes = s.boundary_nodes;
     const std::size_t alive = rep.nodes;
     extra << "driver=" << a.driver << "\nrounds=" << p.rounds() << "\nend_time=" << rr.end_time << "\nbroadcasts=" << mc.broadcasts
-          << "\nbroadcasts_per_node=" << double(mc.broadcasts) / double(std::max<std::size_t>(alive, 1)) << "\ndeliveries=" << rr.deliveries
+          << "\nunicasts=" << mc.unicasts << "\nbroadcasts_per_node=" << double(mc.broadcasts) / double(std::max<std::size_t>(alive, 1))
+          << "\nmessages_per_node=" << double(mc.messages()) / double(std::max<std::size_t>(alive, 1)) << "\ndeliveries=" << rr.deliveries
           << "\ncore_nodes=" << s.core_nodes << "\ncore_components=" << s.components << "\nlargest_core_component=" << s.largest_component << "\n";
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -162,8 +163,8 @@ int run_patch(const patch_args& a, const world* given, std::ostream& out) {
             << "\nsurvey_distance=" << r.survey_distance << "\n";
   if (a.detector == "decentralized") {
     const std::size_t alive = w.num_nodes() - std::size_t(std::count(w.dead.begin(), w.dead.end(), char(1)));
-    out << "window_hops=" << a.window_hops << "\ndetection_runs=" << r.detection_runs << "\ndetection_broadcasts=" << r.detection_broadcasts
-        << "\ndetection_broadcasts_per_node=" << double(r.detection_broadcasts) / double(std::max<std::size_t>(alive, 1))
+    out << "window_hops=" << a.window_hops << "\ndetection_runs=" << r.detection_runs << "\ndetection_messages=" << r.detection_messages
+        << "\ndetection_messages_per_node=" << double(r.detection_messages) / double(std::max<std::size_t>(alive, 1))
         << "\nnetwork_runs=" << r.network_runs << "\nwindow_runs=" << r.detection_runs - r.network_runs << "\nmean_window_nodes="
         << double(r.window_nodes) / double(std::max<std::uint64_t>(r.detection_runs - r.network_runs, 1)) << "\n";
   }

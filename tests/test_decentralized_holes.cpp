@@ -70,7 +70,15 @@ TEST(DecentralizedHoles, AgreesWithTheCentralizedDetectorUnderRoundsAndTheSimula
     const auto sa = summarize(a.states(), dead);
     EXPECT_EQ(disagreement(w.comm, dead, sa), "") << "simulator, seed " << seed;
     EXPECT_EQ(sa.cycles, s.cycles) << "seed " << seed;
-    EXPECT_EQ(ma.broadcasts, mc.broadcasts) << "seed " << seed;  // one per round and one per record relay, whatever the order
+    // Unicasts: at least one echo up and exactly one result down per core node but the leaders; how many
+    // waves (broadcasts beyond one per round) and echoes of waves later extinguished depends on the order.
+    EXPECT_GE(mc.unicasts, 2 * (s.core_nodes - s.components)) << "seed " << seed;
+    EXPECT_GE(ma.unicasts, 2 * (s.core_nodes - s.components)) << "seed " << seed;
+    std::size_t alive = 0;
+    for (node_id v = 0; v < w.num_nodes(); ++v) alive += !dead[v];
+    const hole_detection_program pr(w.comm, dead);
+    EXPECT_GE(mc.broadcasts, alive * pr.rounds() + s.components) << "seed " << seed;
+    EXPECT_GE(ma.broadcasts, alive * pr.rounds() + s.components) << "seed " << seed;
     if (seed == 1)
       std::printf("[ holes ] decentralized, seed 1: %zu nodes, β₁ = %zu, core %zu nodes, %.1f broadcasts per node\n", w.num_nodes(), s.beta1,
                   s.core_nodes, double(mc.broadcasts) / double(w.num_nodes()));
@@ -132,6 +140,15 @@ TEST(DecentralizedHoles, BrokenVariantsAreCaught) {
     }
     EXPECT_GE(caught, 5u) << "mutation " << int(m);
   }
+  // The gathering's echo sent one core neighbour short: a subtree is left out of the leader's component.
+  {
+    std::size_t caught = 0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      const graph g = unit_disk_graph(deploy_uniform(40, 100, 100, seed), 25);
+      caught += disagreement(g, {}, under_rounds(g, {}, {.collapse_pairs = 2, .mutation = mutation::early_echo})) != "";
+    }
+    EXPECT_GE(caught, 15u);
+  }
 }
 
 TEST(DecentralizedHolesExplorer, EveryInterleavingOnEveryConnectedGraphUpToFourNodes) {
@@ -173,6 +190,13 @@ TEST(DecentralizedHolesExplorer, EveryInterleavingOnEveryConnectedGraphUpToFourN
   const auto x = X(k2, bad, {.search = search_order::dfs, .absorb = true}).run({prop});
   EXPECT_EQ(x.verdict, explore_verdict::violated);
   EXPECT_FALSE(x.counterexample.empty());
+  // So is the gathering's broken echo, on the path of 3 nodes (the middle node echoes before hearing the end).
+  const graph p3 = path_graph(3);
+  const hole_detection_program early(p3, {}, {.collapse_pairs = 0, .mutation = mutation::early_echo});
+  const auto prop3 = X::property::at_quiescence("agrees", [&](const global_state<hole_detection_program>& s) { return disagreement(p3, {}, summarize(s.nodes)) == ""; });
+  const auto y = X(p3, early, {.search = search_order::dfs, .absorb = true}).run({prop3});
+  EXPECT_EQ(y.verdict, explore_verdict::violated);
+  EXPECT_FALSE(y.counterexample.empty());
 }
 
 // Every connected graph on 5 nodes (21): minutes per graph at the largest, so not in the suite. Run with

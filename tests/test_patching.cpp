@@ -203,8 +203,8 @@ TEST(PatchingDecentralized, PatchesLikeTheCentralizedLoopWithLocalRedetection) {
       const double mean_window = double(d.window_nodes) / double(d.detection_runs - d.network_runs);
       EXPECT_LT(mean_window, 0.5 * double(w.num_nodes())) << what;
       std::cout << "[ patch ] decentralized, " << what << ": added " << d.added << " (centralized " << c.added << "), " << d.detection_runs
-                << " detector runs, mean window " << mean_window << " nodes, " << double(d.detection_broadcasts) / double(w.num_nodes())
-                << " broadcasts per node\n";
+                << " detector runs, mean window " << mean_window << " nodes, " << double(d.detection_messages) / double(w.num_nodes())
+                << " messages per node\n";
     }
   }
 }

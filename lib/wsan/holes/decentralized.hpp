@@ -54,6 +54,7 @@ enum class hole_detection_mutation : std::uint8_t {
   twins_both_leave,    ///< a vertex leaves for any dominating neighbour, keys ignored (twins remove each other)
   no_common_blocking,  ///< an edge is blocked only by uw and vw, not by the edges wx of D(e)
   no_blocking,         ///< every dominated edge leaves at once
+  early_echo,          ///< gathering: a node echoes (or the leader computes) one core neighbour short
 };
 }  // namespace detail
 
@@ -75,11 +76,15 @@ struct hole_record {
 };
 
 struct hole_detection_message {
-  enum class kind : std::uint8_t { round, record } what = kind::round;
+  enum class kind : std::uint8_t { round, wave, echo, result } what = kind::round;
   std::uint32_t round = 0;
   bool removed = false;        ///< round: the sender has left the complex (a dominated vertex)
   std::vector<node_id> list;   ///< round 3p, 3p+1: complex neighbours; 3p+2: far ends of dominated edges
-  hole_record record{};        ///< record (relayed: `from` is the relay, record.origin the source)
+  node_id label = no_node;     ///< wave, echo, result: the wave (its initiator's id)
+  node_id parent = no_node;    ///< wave: the sender's parent in that wave (no_node: the sender started it)
+  std::vector<hole_record> records;  ///< echo: the records of the sender's subtree, by origin
+  std::uint32_t size = 0, beta1 = 0;  ///< result: the component's size and β₁
+  std::vector<std::vector<node_id>> cycles;  ///< result: the component's cycles through the receiver's subtree
   friend bool operator==(const hole_detection_message&, const hole_detection_message&) = default;
   friend std::uint64_t hash_value(const hole_detection_message& m) { return hash_fields(m); }
 };
@@ -115,9 +120,15 @@ struct hole_detection_state {
   std::vector<node_id> nbrs;  ///< complex neighbours (sorted)
   std::vector<node_id> dom;   ///< far ends of this node's dominated edges (rounds 3p+1 → 3p+2)
   inbox_t in;
-  std::vector<hole_record> records;                    ///< gathering: known records, sorted by origin
-  std::vector<node_id> referenced;                     ///< gathering: the origins and core neighbours they name, sorted
-  std::vector<std::pair<node_id, hole_record>> early;  ///< records heard before the reduction ended
+  // Gathering (an echo wave with extinction over the core component, proof file §4).
+  hole_record own{};                  ///< this node's record
+  node_id label = no_node;            ///< the wave this node is in (no_node: none yet; lower ids win)
+  node_id parent = no_node;           ///< its parent in that wave (no_node: it started the wave)
+  std::vector<node_id> heard;         ///< core neighbours heard from in that wave (sorted)
+  std::vector<hole_record> bundle;    ///< this node's and its children's subtree records (sorted by origin)
+  std::vector<std::pair<node_id, std::vector<node_id>>> children;  ///< child -> its subtree's nodes (sorted)
+  bool echoed = false;                ///< this wave is complete here (echo sent, or the leader computed)
+  std::vector<std::pair<node_id, hole_detection_message>> early;  ///< gathering messages heard before the reduction ended
   result_t result;
   friend bool operator==(const hole_detection_state&, const hole_detection_state&) = default;
   friend std::uint64_t hash_value(const hole_detection_state& s) { return hash_fields(s); }
@@ -188,7 +199,7 @@ public:
     const auto it = std::lower_bound(mine.begin(), mine.end(), from);
     if (it == mine.end() || *it != from) return;  // not a neighbour this node discovered
     const std::size_t i = std::size_t(it - mine.begin());
-    if (m.what == message::kind::record) return on_record(s, from, m.record, ctx);
+    if (m.what != message::kind::round) return on_gather(s, from, m, ctx);
     if (s.gathering) return;
     // The synchroniser: a neighbour is at most one round ahead (it waits for this node's message of the
     // round it is in), so a message is for this round or the next; a duplicate is ignored.
@@ -304,10 +315,10 @@ private:
 
   void start_gathering(state& s, context<message>& ctx) const {
     s.gathering = true;
-    hole_record mine{ctx.self(), s.nbrs, {}};
+    s.own = hole_record{ctx.self(), s.nbrs, {}};
     const auto& orig = alive(ctx.self());
     for (std::size_t i = 0; i < orig.size(); ++i)
-      if (!s.in.gone[i]) mine.original.push_back(orig[i]);
+      if (!s.in.gone[i]) s.own.original.push_back(orig[i]);
     s.in = {};
     s.dom.clear();
     if (s.removed) {
@@ -315,60 +326,96 @@ private:
       s.result.done = true;  // not in the core: on no hole cycle
       return;
     }
-    insert_record(s, mine);
-    ctx.broadcast(message{message::kind::record, 0, false, {}, mine});
+    // A node below all its core neighbours starts a wave (every component has one: its least id).
+    if (s.nbrs.empty() || ctx.self() < s.nbrs.front()) adopt(s, ctx.self(), no_node, ctx);
     auto early = std::move(s.early);
     s.early.clear();
-    for (auto& [from, r] : early) accept(s, from, r, ctx);
-    try_finish(s, ctx.self());
+    for (auto& [from, m] : early) gather(s, from, m, ctx);
+    complete(s, ctx);
   }
-  void on_record(state& s, node_id from, const hole_record& r, context<message>& ctx) const {
+  void on_gather(state& s, node_id from, const message& m, context<message>& ctx) const {
     if (!s.gathering) {
-      if (std::find(s.early.begin(), s.early.end(), std::pair(from, r)) == s.early.end()) s.early.emplace_back(from, r);
+      if (std::find(s.early.begin(), s.early.end(), std::pair(from, m)) == s.early.end()) s.early.emplace_back(from, m);
       return;
     }
     if (s.removed) return;
-    accept(s, from, r, ctx);
-    try_finish(s, ctx.self());
+    gather(s, from, m, ctx);
+    complete(s, ctx);
   }
-  /// A record counts only when a core neighbour relayed it (the flood stays inside the core component).
-  void accept(state& s, node_id from, const hole_record& r, context<message>& ctx) const {
-    if (!detail::sorted_has(s.nbrs, from) || r.origin == ctx.self()) return;
-    if (!insert_record(s, r)) return;
-    ctx.broadcast(message{message::kind::record, 0, false, {}, r});
+  /// Joins wave `label` under `parent`: what was gathered for a larger wave is dropped, and the wave goes on.
+  void adopt(state& s, node_id label, node_id parent, context<message>& ctx) const {
+    s.label = label, s.parent = parent, s.echoed = false;
+    s.heard.clear(), s.children.clear();
+    s.bundle = {s.own};
+    if (s.nbrs.empty()) return;
+    message w;
+    w.what = message::kind::wave, w.label = label, w.parent = parent;
+    ctx.broadcast(w);
   }
-  static bool insert_record(state& s, const hole_record& r) {
-    auto it = std::lower_bound(s.records.begin(), s.records.end(), r.origin, [](const hole_record& a, node_id o) { return a.origin < o; });
-    if (it != s.records.end() && it->origin == r.origin) return false;
-    s.records.insert(it, r);
-    const auto refer = [&](node_id x) {
-      auto j = std::lower_bound(s.referenced.begin(), s.referenced.end(), x);
-      if (j == s.referenced.end() || *j != x) s.referenced.insert(j, x);
-    };
-    refer(r.origin);
-    for (node_id y : r.core) refer(y);
-    return true;
+  /// Echo with extinction (each core edge carries one message each way per wave: a wave, or the echo of
+  /// a child): a wave of a lower id replaces the current one, a higher one is ignored. Only core neighbours
+  /// count; the core is final here and both ends of an edge agree on it.
+  void gather(state& s, node_id from, const message& m, context<message>& ctx) const {
+    if (!detail::sorted_has(s.nbrs, from) || s.result.done) return;
+    if (m.what == message::kind::result) {
+      if (m.label == s.label && from == s.parent && s.echoed) finish(s, m.label, m.size, m.beta1, m.cycles, ctx);
+      return;
+    }
+    if (m.label > s.label) return;  // an extinguished wave (no_node, "none yet", is above every id)
+    if (m.label < s.label) {
+      if (m.what != message::kind::wave) return;  // an echo can only answer a wave this node sent
+      adopt(s, m.label, from, ctx);
+    }
+    if (detail::sorted_has(s.heard, from)) return;
+    if (m.what == message::kind::wave && m.parent == ctx.self()) return;  // a child: its echo will count
+    s.heard.insert(std::lower_bound(s.heard.begin(), s.heard.end(), from), from);
+    if (m.what == message::kind::echo) {
+      std::vector<node_id> sub;
+      for (const auto& r : m.records) sub.push_back(r.origin);
+      s.children.emplace_back(from, std::move(sub));
+      std::vector<hole_record> merged;
+      std::merge(s.bundle.begin(), s.bundle.end(), m.records.begin(), m.records.end(), std::back_inserter(merged),
+                 [](const hole_record& x, const hole_record& y) { return x.origin < y.origin; });
+      s.bundle.swap(merged);
+    }
   }
-  const hole_record* find(const state& s, node_id o) const {
-    auto it = std::lower_bound(s.records.begin(), s.records.end(), o, [](const hole_record& a, node_id x) { return a.origin < x; });
-    return it != s.records.end() && it->origin == o ? &*it : nullptr;
-  }
-  /// Once the records are closed (every node they name has its record), the component is known: records
-  /// arrive only over core edges, so every record held is of this node's component, and closed records
-  /// name all of it (it is connected). Records name only what they hold, so closed ⟺ as many records as names.
-  void try_finish(state& s, node_id self) const {
-    if (s.result.done || s.records.size() != s.referenced.size()) return;
+  /// Every core neighbour heard: echo the subtree's records to the parent; at the wave's initiator (the
+  /// component's least id, the only wave that completes) compute the component's holes and send them down.
+  void complete(state& s, context<message>& ctx) const {
+    const bool broken = o_.mutation == detail::hole_detection_mutation::early_echo && !s.nbrs.empty();
+    if (s.echoed || s.label == no_node || s.heard.size() + (broken ? 1 : 0) < s.nbrs.size()) return;
+    s.echoed = true;
+    if (s.parent != no_node) {
+      message e;
+      e.what = message::kind::echo, e.label = s.label, e.records = s.bundle;
+      ctx.send(s.parent, e);
+      return;
+    }
     std::vector<node_id> comp;
-    for (const auto& r : s.records) comp.push_back(r.origin);
-    std::vector<hole_record> key;
-    for (node_id v : comp) key.push_back(*find(s, v));
-    const auto holes = cache_->get(key, [&] { return component_holes(comp, key); });
+    for (const auto& r : s.bundle) comp.push_back(r.origin);
+    const auto holes = cache_->get(s.bundle, [&] { return component_holes(comp, s.bundle); });
+    finish(s, s.label, std::uint32_t(comp.size()), std::uint32_t(holes->beta1), holes->cycles, ctx);
+  }
+  /// The component is known: keep the cycles through this node, and pass each child those through its subtree.
+  void finish(state& s, node_id label, std::uint32_t size, std::uint32_t beta1, const std::vector<std::vector<node_id>>& cycles,
+              context<message>& ctx) const {
     s.result.done = true;
-    s.result.component_min = comp.front();
-    s.result.component_size = std::uint32_t(comp.size());
-    s.result.component_beta1 = std::uint32_t(holes->beta1);
-    for (const auto& c : holes->cycles)
-      if (std::find(c.begin(), c.end(), self) != c.end()) s.result.cycles.push_back(c);
+    s.result.component_min = label;
+    s.result.component_size = size;
+    s.result.component_beta1 = beta1;
+    for (const auto& c : cycles)
+      if (std::find(c.begin(), c.end(), ctx.self()) != c.end()) s.result.cycles.push_back(c);
+    for (const auto& [child, sub] : s.children) {
+      message r;
+      r.what = message::kind::result, r.label = label, r.size = size, r.beta1 = beta1;
+      for (const auto& c : cycles) {
+        bool touches = false;
+        for (node_id x : c) touches = touches || detail::sorted_has(sub, x);
+        if (touches) r.cycles.push_back(c);
+      }
+      ctx.send(child, r);
+    }
+    s.bundle.clear(), s.children.clear(), s.heard.clear();
   }
 
   struct component_result {
@@ -381,8 +428,8 @@ private:
     std::vector<std::pair<node_id, node_id>> ek, eg;
     for (const hole_record& r : recs) {
       const node_id v = r.origin;
-      for (node_id y : r.core)
-        if (v < y) ek.emplace_back(local(v), local(y));
+      for (node_id y : r.core)  // (every core neighbour is in the component; only a broken gathering misses one)
+        if (v < y && std::binary_search(comp.begin(), comp.end(), y)) ek.emplace_back(local(v), local(y));
       for (node_id y : r.original)
         if (v < y && std::binary_search(comp.begin(), comp.end(), y)) eg.emplace_back(local(v), local(y));
     }
@@ -504,7 +551,8 @@ inline decentralized_hole_summary summarize(std::span<const hole_detection_state
 struct decentralized_hole_run {
   hole_report report;
   decentralized_hole_summary summary;
-  std::uint64_t broadcasts = 0, deliveries = 0, rounds = 0;
+  std::uint64_t broadcasts = 0, unicasts = 0, deliveries = 0, rounds = 0;
+  std::uint64_t messages() const { return broadcasts + unicasts; }
 };
 inline decentralized_hole_run detect_holes_decentralized(const graph& g, std::span<const char> dead = {}, const decentralized_hole_options& o = {}) {
   const hole_detection_program p(g, dead, o);
@@ -520,7 +568,7 @@ inline decentralized_hole_run detect_holes_decentralized(const graph& g, std::sp
   out.report.nodes = size.nodes, out.report.edges = size.edges, out.report.triangles = size.triangles;
   out.report.components = out.summary.components, out.report.beta1 = out.summary.beta1;
   out.report.cycles = out.summary.cycles, out.report.boundary_nodes = out.summary.boundary_nodes;
-  out.broadcasts = mc.broadcasts, out.deliveries = rr.deliveries, out.rounds = p.rounds();
+  out.broadcasts = mc.broadcasts, out.unicasts = mc.unicasts, out.deliveries = rr.deliveries, out.rounds = p.rounds();
   return out;
 }
 

@@ -101,9 +101,9 @@ struct patch_result {
   double ugv_distance = 0;
   double survey_distance = 0;        ///< survey: the part of ugv_distance spent going round boundaries
   std::uint64_t allocation_messages = 0;  ///< Algorithm 8 over the holes' leaders (assignment = greedy)
-  /// decentralized: broadcasts of every detector run (over the network and in windows), the runs, and the
+  /// decentralized: messages (broadcasts and unicasts) of every detector run (over the network and in windows), the runs, and the
   /// nodes that took part in the windowed runs (summed over them)
-  std::uint64_t detection_broadcasts = 0, detection_runs = 0, window_nodes = 0;
+  std::uint64_t detection_messages = 0, detection_runs = 0, window_nodes = 0;
   std::uint64_t network_runs = 0;  ///< decentralized: the runs over the whole network (one per pass, and the final check)
   std::vector<std::vector<point>> paths;  ///< per UGV
   std::vector<patch_step> steps;
@@ -217,7 +217,7 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
   auto detect_all = [&]() -> hole_report {
     if (!decentralized) return detect_holes(w.comm, w.dead, o.detection);
     auto r = detect_holes_decentralized(w.comm, w.dead, o.decentralized);
-    res.detection_broadcasts += r.broadcasts, ++res.detection_runs, ++res.network_runs;
+    res.detection_messages += r.messages(), ++res.detection_runs, ++res.network_runs;
     return std::move(r.report);
   };
   auto detect_near = [&](const std::vector<node_id>& known) -> hole_report {
@@ -235,7 +235,7 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
     }
     for (node_id v = 0; v < w.num_nodes(); ++v) outside[v] = outside[v] || w.is_dead(v);
     auto r = detect_holes_decentralized(w.comm, outside, o.decentralized);
-    res.detection_broadcasts += r.broadcasts, ++res.detection_runs, res.window_nodes += r.report.nodes;
+    res.detection_messages += r.messages(), ++res.detection_runs, res.window_nodes += r.report.nodes;
     return std::move(r.report);
   };
   // Cycles through the hole's known nodes (the decentralized windows count splits by them).
