@@ -170,7 +170,9 @@ int run_patch(const patch_args& a, const world* given, std::ostream& out) {
   }
   if (a.audit) out << "new_holes=" << r.new_holes << "\nuncovered_splits=" << r.truth_splits << "\n";
   if (a.reference) out << "reference_added=" << reference << "\n";
-  nlohmann::json meta{{"generator", "wsan patch"}, {"meta", {{"patched_from", a.scenario}, {"added", r.added}, {"holes_before", r.holes_before}}}};
+  nlohmann::json meta{{"generator", "wsan patch"},
+                      {"meta", {{"patched_from", a.scenario}, {"added", r.added}, {"holes_before", r.holes_before}, {"holes_after", r.holes_after},
+                                {"placement", a.placement}, {"detector", a.detector}, {"complete", r.complete}}}};
   if (!a.out.empty()) {  // the CLI requires --out; the report may skip the file
     save_scenario(a.out, r.patched, meta);
     out << "out=" << a.out << "\n";

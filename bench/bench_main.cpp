@@ -24,6 +24,9 @@
 //     N = 10^6: the unit-density network above (σ ≈ 10), from a node 100 levels from the targets.
 //   holes_betti/N      coverage holes: the Rips complex and β₁ with the fundamental-cycle basis (holes.hpp)
 //   holes_tight/N      the same plus tight boundary cycles (items = holes)
+//   holes_centralized/N    Fig. 7.10-density networks with carved holes: the centralized detector (tight cycles)
+//   holes_decentralized/N  the same networks: the node program of holes/decentralized.hpp under rounds
+//                          (counters: messages per node, rounds, core nodes, β₁; the ratio to the centralized one)
 //   scenario_load/N    wsan::parse_scenario of the text `wsan deploy` writes for N nodes (strict JSON:
 //                      duplicate keys refused, every field checked, the unit-disk graph built) ...
 //   json_parse/N       ... against nlohmann::json::parse of the same text alone
@@ -58,6 +61,7 @@
 #include "wsan/run/explorer.hpp"
 #include "wsan/run/tbb_executor.hpp"
 #include "wsan/core/deployment.hpp"
+#include "wsan/holes/decentralized.hpp"
 #include "wsan/holes/holes.hpp"
 #include "wsan/core/scenario.hpp"
 #include "wsan/levels/level_assignment.hpp"
@@ -312,6 +316,48 @@ void holes_bench(benchmark::State& st, bool tight) {
   st.SetItemsProcessed(std::int64_t(st.iterations() * b1));
 }
 
+/// A network of the report's Fig. 7.10 kind at any size: n nodes at 800 per 600 x 450 (mean degree about
+/// 19 with r_c = 45), holes of radius 50 carved at 3 per 800 nodes, spatially numbered.
+const graph& coverage_network(std::size_t n) {
+  static std::map<std::size_t, std::unique_ptr<graph>> cache;
+  auto& slot = cache[n];
+  if (!slot) {
+    const double scale = std::sqrt(double(n) / 800.0), w = 600 * scale, h = 450 * scale;
+    auto pts = deploy_uniform(n, w, h, 2024, true);
+    rng r(7);
+    std::vector<point> centres;
+    for (std::size_t k = 0; k < 3 * n / 800; ++k) centres.emplace_back(r.uniform(0, w), r.uniform(0, h));
+    carve_holes(pts, centres, 50);
+    slot = std::make_unique<graph>(unit_disk_graph(pts, 45));
+  }
+  return *slot;
+}
+/// Hole detection on that network: the centralized detector (tight cycles), the baseline ...
+void holes_centralized(benchmark::State& st) {
+  const graph& g = coverage_network(std::size_t(st.range(0)));
+  std::size_t b1 = 0;
+  for (auto _ : st) {
+    const auto r = detect_holes(g);
+    b1 = r.beta1;
+    benchmark::DoNotOptimize(r.cycles.data());
+  }
+  st.counters["beta1"] = double(b1);
+  st.counters["nodes"] = double(g.num_nodes());
+}
+/// ... and the decentralized node program under synchronous rounds (every node's handlers, in one process).
+void holes_decentralized(benchmark::State& st) {
+  const graph& g = coverage_network(std::size_t(st.range(0)));
+  decentralized_hole_run run;
+  for (auto _ : st) {
+    run = detect_holes_decentralized(g);
+    benchmark::DoNotOptimize(run.report.cycles.data());
+  }
+  st.counters["beta1"] = double(run.report.beta1);
+  st.counters["messages_per_node"] = double(run.messages()) / double(g.num_nodes());
+  st.counters["core_nodes"] = double(run.summary.core_nodes);
+  st.counters["rounds"] = double(run.rounds);
+}
+
 /// The scenario text of n nodes as `wsan deploy` writes it (to_json, one-space indentation).
 const std::string& scenario_text(std::size_t n) {
   static std::map<std::size_t, std::string> cache;
@@ -349,13 +395,17 @@ void json_parse(benchmark::State& st) {
 class ratio_reporter : public benchmark::ConsoleReporter {
 public:
   std::map<std::string, std::vector<double>> cpu_runs, rate_runs;
+  std::map<std::string, double> counter;
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& r : runs) {
       if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
-      const std::string name = r.run_name.str();  // without the repetition suffix
+      std::string name = r.run_name.str();  // without the repetition suffix
+      for (const char* tag : {"/iterations:", "/repeats:"})  // nor the settings of a benchmark with its own
+        if (const auto at = name.find(tag); at != std::string::npos) name.erase(at);
       cpu_runs[name].push_back(r.cpu_accumulated_time / double(r.iterations));
       if (auto it = r.counters.find("items_per_second"); it != r.counters.end()) rate_runs[name].push_back(it->second);
+      for (const auto& [k, c] : r.counters) counter[name + "/" + k] = c.value;  // the last repetition's (they are deterministic)
     }
   }
   bool has(const std::string& name) const { return cpu_runs.count(name) != 0; }
@@ -533,6 +583,11 @@ std::uint64_t explore_dfs_run(unsigned t, double& wall, double& cpu) {
 
 BENCHMARK_CAPTURE(holes_bench, betti, false)->Name("holes_betti")->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(holes_bench, tight, true)->Name("holes_tight")->Arg(10'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(holes_centralized)->Arg(1'000)->Arg(10'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(holes_decentralized)->Arg(1'000)->Arg(10'000)->Unit(benchmark::kMillisecond);
+// 10⁵: about 20 s and 30 s an iteration here, so one iteration, three repetitions
+BENCHMARK(holes_centralized)->Arg(100'000)->Iterations(1)->Repetitions(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(holes_decentralized)->Arg(100'000)->Iterations(1)->Repetitions(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(graph_build)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(graph_renumber_then_build)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(graph_build_presorted)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
@@ -625,6 +680,13 @@ int main(int argc, char** argv) {
   }
   for (const char* n : {"10000", "100000"}) ratio(std::string("holes_betti/") + n, std::string("alg1/") + n, "holes vs Algorithm 1");
   ratio("holes_tight/10000", "holes_betti/10000", "tight cycles on top");
+  for (const char* n : {"1000", "10000", "100000"}) {
+    const std::string d = std::string("holes_decentralized/") + n, c = std::string("holes_centralized/") + n;
+    ratio(d, c, "the node program under rounds vs the centralized detector, Fig. 7.10 density");
+    if (rep.has(d) && rep.counter.count(d + "/messages_per_node"))
+      std::printf("holes_decentralized_messages_per_node/%-7s = %.1f  (broadcasts + unicasts; %.0f rounds; core %.0f nodes; beta1 %.0f)\n", n,
+                  rep.counter.at(d + "/messages_per_node"), rep.counter.at(d + "/rounds"), rep.counter.at(d + "/core_nodes"), rep.counter.at(d + "/beta1"));
+  }
   for (const char* n : {"100000", "1000000"})
     ratio(std::string("scenario_load/") + n, std::string("json_parse/") + n, "strict scenario parse vs nlohmann::json::parse");
   if (!growth.empty()) {

@@ -52,6 +52,11 @@ def parse(text):
             name, med, mx = m.groups()
             rows.append((f"dps:{name}", f"deliveries/s, `{name}`", f"{med} (max {mx})"))
             continue
+        m = re.match(r"(holes_decentralized_messages_per_node/\S+)\s*= (\S+)\s+\((.*)\)$", line)
+        if m:
+            key, v, what = m.groups()
+            rows.append((key, f"`{key}` ({what})", v))
+            continue
         if line.startswith("growth ("):
             continue
         m = re.match(r"growth\s+(.*)$", line)

@@ -72,7 +72,7 @@ done
 "$wsan" view --scenario m.json --trace t.csv --triplets p.csv --out m.html >/dev/null
 check "a mission moves the UGV and lights its actuators" bash -c "s=\$(state m.html clicks=last); grep -q '^ugv=[0-9.-]*,[0-9.-]*$' <<<\"\$s\" && grep -q '^active=[0-9]' <<<\"\$s\" && [[ \$(grep ^ugv= <<<\"\$s\") == ugv=\$(tail -1 t.csv | cut -d, -f2,3) ]]"
 "$wsan" report --quick --only fig7.11 --out rep >/dev/null 2>&1
-check "the report's page renders its figures offline" bash -c "chrome --dump-dom file://$work/rep/index.html | grep -c '<svg' | grep -qx 2"
+check "the report's page renders its figures offline (Fig. 7.10, 7.11 and 7.11 with the survey placement)" bash -c "chrome --dump-dom file://$work/rep/index.html | grep -c '<svg' | grep -qx 3"
 
 echo "failures=$fails"
 [[ $fails == 0 ]]

@@ -98,7 +98,7 @@ figure_output fig7_11(const context& ctx) {
   {  // the distribution of survey / reference over the networks
     auto v = values_of(f.trials, [](const record&) { return true; }, "survey_ratio");
     std::sort(v.begin(), v.end());
-    if (!v.empty()) row.set("survey / reference (median)", (v[(v.size() - 1) / 2] + v[v.size() / 2]) / 2);
+    row.set("survey / reference (median)", v.empty() ? NAN : (v[(v.size() - 1) / 2] + v[v.size() / 2]) / 2);  // (a shard may hold none)
   }
   f.table.push_back(row);
   // Fig. 7.10 and 7.11: the first network, before and after, drawn.

@@ -12,20 +12,25 @@
 //    lists; an edge leaves unless a dominated edge of lower key lies in D(e) = {uw, vw} ∪ {wx : x common}
 //    — an edge collapse (Boissonnat–Pritam). Both ends of an edge decide it alike from the same facts.
 //    Every step keeps the flag complex's homotopy type, whatever was decided in parallel (proof file §2).
-// 2. Gathering: each node left in the reduced complex (the core) floods one record — its core neighbours
-//    and its alive original neighbours that are core — over core edges only. A node that holds the record
-//    of every node its records reach knows its core component exactly; it then computes the component's
-//    holes with the centralized detector (holes.hpp) on the component, the same deterministic function at
-//    every node, and keeps the hole cycles it lies on.
+// 2. Gathering: each node left in the reduced complex (the core) makes one record — its core neighbours and
+//    its alive original neighbours that are core. An echo wave with extinction over core edges gathers the
+//    records of each core component at its least id: a node below all its core neighbours starts a wave,
+//    a lower wave replaces a higher one, and a node that has heard every core neighbour in its wave sends
+//    its subtree's records to its parent (unicast). Only the least id's wave completes, at that id, which
+//    then computes the component's holes with the centralized detector (holes.hpp) and sends each child the
+//    cycles through its subtree (unicast); every node keeps the cycles it lies on (proof file §4).
 // 3. Tight cycles: the core's cycles go round the holes but the edge collapses removed short cuts. The
 //    component's induced original graph G[C] is used instead when its β₁ equals the core's (then its
 //    cycles are a basis too, proof file §3), and every cycle is shortened by the triangle rule x–y–z → x–z
 //    when xz is an original edge (the triangle xyz is filled: the class is unchanged).
 // Decisions where the published descriptions are silent: static tie-breaking keys (so parallel collapses
 // cannot undo each other), a fixed number of reduction rounds (soundness never depends on it, only the
-// core's size), no termination detection (the gathering ends on its own: a component is known once closed).
+// core's size), the core gathered at one node per component (Dlotko et al. gather the reduced complex too;
+// the echo also tells every node when the answer is final, so no separate termination detection).
+// Costs: 3 broadcasts per step pair per node, then per wave a node joins one broadcast and one echo, and one
+// result message; echoes carry subtrees (the leader receives its component's records: O(core) words).
 // Limits: crashes during detection are outside the model (a node waits for every neighbour it discovered);
-// the gathering costs O(core component size) broadcasts per core node.
+// extinction can make a node join several waves (each lower than the last) before the least one arrives.
 #pragma once
 
 #include <algorithm>  // std::sort, std::lower_bound, std::binary_search, std::unique, std::rotate, std::reverse
@@ -158,9 +163,11 @@ public:
   using state = hole_detection_state;
   /// A copy this node ignores now it ignores in every later state (explorer --absorb, proofs/explorer.md):
   /// a round message for a past round or a filled slot (rounds only grow), any round message once gathering,
-  /// a record whose origin is known or that came from a non-core neighbour once gathering (the core is final
-  /// then), anything at a node that left the complex, anything from a node it did not discover. (A round
-  /// message two rounds ahead would be ignored and later accepted, but the synchroniser never lets one exist.)
+  /// once gathering a wave message of a higher wave than its own (its wave only ever gets lower), of its own
+  /// wave from a neighbour already heard or from its child, a result not from its parent in its wave, any
+  /// gathering message from a non-core neighbour (the core is final then) or after its result; anything at a
+  /// node that left the complex, anything from a node it did not discover. (A round message two rounds ahead
+  /// would be ignored and later accepted, but the synchroniser never lets one exist.)
   static constexpr bool ignored_messages_stay_ignored = true;
 
   hole_detection_program(const graph& g, std::span<const char> dead = {}, decentralized_hole_options o = {}) : o_(o) {

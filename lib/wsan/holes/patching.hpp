@@ -28,6 +28,20 @@
 //   run with a reason, never a hang.
 // False alarms of Rips detection (covered chordless cycles, holes.hpp) are patched like real holes; those
 // nodes are redundant, as the seed warns ("some redundant nodes might be added").
+//
+// Beyond the seed (issue #23), tested in tests/test_patching.cpp:
+// - `placement = survey`: the UGV goes round the hole's boundary nodes and ranges every node it hears there
+//   (the boundary and its neighbours: the positions Algorithm 10's bisector points already need, measured,
+//   not known). It then places one node at a time at the point of a boundary edge's bisector (within
+//   reach · r_c of both ends, either side) whose sensing disk covers the most lattice points it measured
+//   uncovered inside the boundary, re-detects, and follows the hole; a boundary measured covered gets no
+//   more nodes — a false alarm none at all. The lattice is the audit's (coverage.hpp's cell centres), so
+//   "measured covered" and the audit agree; nodes not heard make the measurement err towards "uncovered",
+//   never a miss. Complete: every Rips cycle left is measured covered (so β₁ may stay > 0).
+// - `detector = decentralized`: the node program of holes/decentralized.hpp (vertex collapses only, so
+//   the cycles stay tight enough to follow a hole by shared nodes) runs over the network once per pass
+//   over the holes; before and after every placement only the nodes within window_hops of the hole's nodes
+//   take part. A pass that adds no node ends the patching; its network run is the final check.
 #pragma once
 
 #include <algorithm>  // std::find, std::count
