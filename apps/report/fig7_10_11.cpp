@@ -158,8 +158,9 @@ figure_output fig7_11(const context& ctx) {
               fixed(row.num("new holes (survey, audit)"), 2) + " new holes after (ground-truth audit), for a UGV distance of " +
               fixed(row.num("UGV distance (survey)"), 0) + " (" + fixed(row.num("of which going round holes (survey)"), 0) + " of it going round "
               "holes; Algorithm 10: " + fixed(row.num("UGV distance"), 0) + "). Its certificate is the measurement, not β₁ = 0: the " + fixed(row.num("Rips holes after (survey)"), 1) + " Rips holes per network "
-              "left afterwards are all measured covered — false alarms (" + fixed(row.num("cycles measured covered (survey)"), 1) + " per network "
-              "got no node at all) and cycles its own placements closed. "
+              "left afterwards are all measured covered — false alarms and cycles its own placements closed (" +
+              fixed(row.num("cycles measured covered (survey)"), 1) + " surveys per network found a boundary covered on arrival; a false "
+              "alarm whose cycle the next detection draws differently is surveyed again). "
               "With the decentralized detector (the node program over the network once per pass and, after every placement, in a window of "
               "2 hops around the hole; " + fmt_count(row.num("networks (decentralized patching)")) + " networks): Algorithm 10 adds " +
               fixed(row.num("nodes added (Alg. 10, decentralized)"), 1) + " nodes (" + signed_fixed(row.num("minus centralized (Alg. 10)"), 1) +
