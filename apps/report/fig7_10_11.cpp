@@ -111,31 +111,21 @@ figure_output fig7_11(const context& ctx) {
   lo.coverage = true;
   lo.holes = before.cycles;
   f.svgs.emplace_back("fig7_10.svg", render::to_svg(w, lo, 720));
-  const fs::path patched_file = ctx.dir / "data" / "fig7_11_patched.json";
-  patch_args a;
-  a.ugvs = 2, a.out = patched_file.string();
-  (void)summary_of([&](std::ostream& o) { return run_patch(a, &w, o); });
-  const world after = load_scenario(a.out).w;
-  render::layer_options la;
-  la.coverage = true;
-  la.first_patch_node = w.num_nodes();
-  la.holes = detect_holes(after.comm, after.dead).cycles;
-  la.title = "Fig. 7.11: after Algorithm 10: " + std::to_string(after.num_nodes() - w.num_nodes()) + " nodes added (green squares)";
-  f.svgs.emplace_back("fig7_11.svg", render::to_svg(after, la, 720));
-  {  // the same network patched by the survey placement
-    const fs::path survey_file = ctx.dir / "data" / "fig7_11_survey_patched.json";
-    patch_args b = a;
-    b.placement = "survey", b.out = survey_file.string();
-    (void)summary_of([&](std::ostream& o) { return run_patch(b, &w, o); });
-    const world surveyed = load_scenario(b.out).w;
-    render::layer_options ls;
-    ls.coverage = true;
-    ls.first_patch_node = w.num_nodes();
-    ls.holes = detect_holes(surveyed.comm, surveyed.dead).cycles;
-    ls.title = "Fig. 7.11, survey placement (beyond the seed): " + std::to_string(surveyed.num_nodes() - w.num_nodes()) +
-               " nodes added; the red cycles left were measured covered";
-    f.svgs.emplace_back("fig7_11_survey.svg", render::to_svg(surveyed, ls, 720));
-  }
+  // Fig. 7.11: the same network after Algorithm 10, and after the survey placement.
+  const auto draw_patched = [&](const std::string& placement, const std::string& name, const std::string& title) {
+    patch_args a;
+    a.ugvs = 2, a.placement = placement, a.out = (ctx.dir / "data" / (name + "_patched.json")).string();
+    (void)summary_of([&](std::ostream& o) { return run_patch(a, &w, o); });
+    const world after = load_scenario(a.out).w;
+    render::layer_options la;
+    la.coverage = true;
+    la.first_patch_node = w.num_nodes();
+    la.holes = detect_holes(after.comm, after.dead).cycles;
+    la.title = title + std::to_string(after.num_nodes() - w.num_nodes()) + " nodes added (green squares)";
+    f.svgs.emplace_back(name + ".svg", render::to_svg(after, la, 720));
+  };
+  draw_patched("seed", "fig7_11", "Fig. 7.11: after Algorithm 10: ");
+  draw_patched("survey", "fig7_11_survey", "Fig. 7.11, survey placement (beyond the seed; the red cycles left were measured covered): ");
   f.finding = "Patched " + fixed(100 * row.num("patched (share)"), 0) + " % of the networks; mean " + fixed(row.num("nodes added (Alg. 10)"), 1) +
               " nodes added against " + fixed(row.num("nodes added (farthest-point reference)"), 1) + " for the coordinate-based reference and an area "
               "bound of " + fixed(row.num("area lower bound"), 1) + "; uncovered components after: " + fixed(row.num("uncovered components after"), 2) + ". "

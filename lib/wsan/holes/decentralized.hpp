@@ -365,7 +365,7 @@ private:
   void gather(state& s, node_id from, const message& m, context<message>& ctx) const {
     if (!detail::sorted_has(s.nbrs, from) || s.result.done) return;
     if (m.what == message::kind::result) {
-      if (m.label == s.label && from == s.parent && s.echoed) finish(s, m.label, m.size, m.beta1, m.cycles, ctx);
+      if (m.label == s.label && from == s.parent) finish(s, m.label, m.size, m.beta1, m.cycles, ctx);  // (it echoed: its parent waited for it)
       return;
     }
     if (m.label > s.label) return;  // an extinguished wave (no_node, "none yet", is above every id)
