@@ -33,8 +33,9 @@
 // extinction can make a node join several waves (each lower than the last) before the least one arrives.
 #pragma once
 
-#include <algorithm>  // std::sort, std::lower_bound, std::binary_search, std::unique, std::rotate, std::reverse
+#include <algorithm>  // std::sort, std::lower_bound, std::binary_search, std::unique, std::rotate, std::reverse, std::merge
 #include <cstdint>    // std::uint8_t, std::uint32_t, std::uint64_t
+#include <iterator>   // std::back_inserter
 #include <memory>     // std::shared_ptr, std::make_shared
 #include <mutex>      // std::mutex, std::lock_guard
 #include <span>       // std::span

@@ -45,9 +45,11 @@
 #pragma once
 
 #include <algorithm>  // std::find, std::count
-#include <cmath>      // std::sqrt
+#include <cmath>      // std::sqrt, std::floor, std::ceil
+#include <cstdint>    // std::uint64_t
 #include <limits>     // std::numeric_limits
 #include <set>        // std::set
+#include <span>       // std::span
 #include <stdexcept>  // std::invalid_argument
 #include <string>     // std::string
 #include <vector>     // std::vector
