@@ -184,6 +184,18 @@ inline std::vector<point> uncovered_inside(const world& w, const std::vector<nod
   return out;
 }
 
+/// The perpendicular bisector of ab: its midpoint, the unit normal to the left of a→b, and how far along it
+/// a point stays within r of both ends (0 when |ab| >= 2r).
+struct bisector_line {
+  point mid{0, 0}, left{0, 0};
+  double reach = 0;
+};
+inline bisector_line bisector(point pa, point pb, double r) {
+  const point dir = pb - pa;
+  const double half = dir.norm() / 2;
+  return {(pa + pb) / 2, point(-dir.y(), dir.x()).normalized(), half < r ? std::sqrt(r * r - half * half) : 0.0};
+}
+
 /// The nodes a UGV going round `cycle` ranges: the cycle's nodes and their alive neighbours.
 inline std::vector<node_id> ranged_nodes(const world& w, const std::vector<node_id>& cycle) {
   std::vector<node_id> out(cycle.begin(), cycle.end());
@@ -366,6 +378,10 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
     if (!navigated) move_to(u, w.positions[entry]);
 
     std::vector<node_id> known = detail::sorted_nodes(cycle);  // its boundary nodes and the nodes added to it
+    auto learn = [&](const std::vector<node_id>& c) {  // the hole's new boundary: its nodes are the hole's too
+      for (node_id v : c)
+        if (!std::binary_search(known.begin(), known.end(), v)) known.insert(std::upper_bound(known.begin(), known.end(), v), v);
+    };
     // A kept placement at p on the bisector of ab: the detector's verdict, the audit, and whether the hole
     // is gone (no cycle left around its nodes); `rep` becomes the new report.
     auto keep = [&](patch_step st, node_id c) {
@@ -426,14 +442,11 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
         node_id ba = no_node, bb = no_node;
         for (std::size_t k = 0; k < cycle.size(); ++k) {
           const node_id a = cycle[k], b = cycle[(k + 1) % cycle.size()];
-          const point pa = w.positions[a], pb = w.positions[b], mid = (pa + pb) / 2, dir = pb - pa;
-          const double half = dir.norm() / 2;
-          if (!(half > 0)) continue;
-          const point left = point(-dir.y(), dir.x()).normalized();
-          const double tmax = half < r ? std::sqrt(r * r - half * half) : 0.0;
+          if (!(distance(w.positions[a], w.positions[b]) > 0)) continue;
+          const auto line = detail::bisector(w.positions[a], w.positions[b], r);
           for (int side : {1, -1})
             for (std::size_t j = 0; j <= o.bisector_samples; ++j) {
-              const point p = mid + double(side) * (tmax * double(j) / double(o.bisector_samples)) * left;
+              const point p = line.mid + double(side) * (line.reach * double(j) / double(o.bisector_samples)) * line.left;
               if (w.field.area() > 0 && !w.field.contains(p)) continue;  // the UGV stays in the field
               long score = 0;
               double near = std::numeric_limits<double>::infinity();
@@ -456,8 +469,7 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
         if (gone) break;
         const long f = detail::follow_hole(rep, known);
         cycle = rep.cycles[std::size_t(f)];
-        for (node_id v : cycle)
-          if (!std::binary_search(known.begin(), known.end(), v)) known.insert(std::upper_bound(known.begin(), known.end(), v), v);
+        learn(cycle);
       }
       finish_hole();
       continue;
@@ -472,11 +484,7 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
       while (!stack.empty() && !gone && res.reason.empty()) {
         const auto [a, b] = stack.back();
         stack.pop_back();
-        const point pa = w.positions[a], pb = w.positions[b], mid = (pa + pb) / 2;
-        const point dir = pb - pa;
-        const point left = point(-dir.y(), dir.x()).normalized();
-        const double half = dir.norm() / 2, r = o.reach * w.rc;
-        const double t = half < r ? std::sqrt(r * r - half * half) : 0.0;
+        const auto line = detail::bisector(w.positions[a], w.positions[b], o.reach * w.rc);
         // Try one side, then the other; a side is valid when the new node hears only the hole's nodes.
         // When neither is, the side where it hears strictly fewer other nodes is taken (nearer the hole).
         long score[2] = {-1, -1};
@@ -486,7 +494,7 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
           if (k == 2 && score[0] == score[1]) break;  // no side is nearer the hole: skip the edge
           if (res.trials >= o.max_trials) { res.reason = "trial limit"; break; }
           if (res.added >= o.max_added) { res.reason = "node limit"; break; }
-          const point p = mid + double(side) * t * left;
+          const point p = line.mid + double(side) * line.reach * line.left;
           if (w.field.area() > 0 && !w.field.contains(p)) {  // the UGV stays in the field
             if (k < 2) score[k] = std::numeric_limits<long>::max();
             continue;
@@ -518,8 +526,7 @@ inline patch_result patch_holes(world w, std::span<const point> starts, const pa
       const long f = detail::follow_hole(rep, known);
       if (f < 0) break;
       cycle = rep.cycles[std::size_t(f)];
-      for (node_id v : cycle)
-        if (!std::binary_search(known.begin(), known.end(), v)) known.insert(std::upper_bound(known.begin(), known.end(), v), v);
+      learn(cycle);
     }
     finish_hole();
   }
