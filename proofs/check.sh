@@ -16,7 +16,9 @@ log=${WSAN_PROOFS_LOG:-$(mktemp -d)}
 mkdir -p "$log"
 for b in "$unit" "$props" "$wsan"; do [[ -x "$b" ]] || { echo "proofs/check.sh: $b is not built (run scripts/build.sh)" >&2; exit 1; }; done
 command -v z3 >/dev/null || { echo "proofs/check.sh: z3 is not installed (scripts/install-deps.sh)" >&2; exit 1; }
-if $quick; then nmax=5 rc=100; else nmax=6 rc=1000; fi
+# RapidCheck's seed: fixed under --quick (CI's verdict must not depend on a draw), fresh otherwise; both
+# printed in the status, and WSAN_RC_SEED sets it.
+if $quick; then nmax=5 rc=100 rcseed=${WSAN_RC_SEED:-20261224}; else nmax=6 rc=1000 rcseed=${WSAN_RC_SEED:-$(od -An -N4 -tu4 /dev/urandom | tr -d ' ')}; fi
 failed=0
 
 # Each check prints "STATUS: ..." lines that say what it established, computed from what it measured;
@@ -39,9 +41,9 @@ gtest() {
   echo "STATUS: $(passed_count <<<"$out") tests pass ($1)"
 }
 rcheck() {
-  local out; out=$(RC_PARAMS="max_success=$rc" ran "$props" --gtest_brief=1 --gtest_filter="$1") || { echo "$out"; return 1; }
+  local out; out=$(RC_PARAMS="max_success=$rc seed=$rcseed" ran "$props" --gtest_brief=1 --gtest_filter="$1") || { echo "$out"; return 1; }
   echo "$out"
-  echo "STATUS: tested by RapidCheck, $rc random cases for each of $(passed_count <<<"$out") properties ($1)"
+  echo "STATUS: tested by RapidCheck, $rc random cases for each of $(passed_count <<<"$out") properties ($1, RC_PARAMS=\"seed=$rcseed\")"
 }
 # prove N: Algorithm 2 on every connected graph with up to N nodes; the status says how many cases hold.
 prove() {

@@ -79,6 +79,10 @@ if(TARGET wsan_cli)
   set_tests_properties(slurm PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
+# The fresh-seed property campaign (proofs/property_campaign.sh): passes on real properties, reports a failure.
+add_test(NAME property_campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/property_campaign_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(property_campaign PROPERTIES LABELS "proofs;property")
+
 # The claim dossier's quick subset (proofs/check.sh): bounded proofs, SMT certificates, property runs.
 add_test(NAME proofs_quick COMMAND ${PROJECT_SOURCE_DIR}/proofs/check.sh --quick)
 set_tests_properties(proofs_quick PROPERTIES LABELS proofs ENVIRONMENT "WSAN_BUILD_DIR=${PROJECT_BINARY_DIR}")

@@ -120,6 +120,81 @@ TEST(PotentialField, LocateMinimumFindsKnownMinimisers) {
   EXPECT_LT(distance(locate_minimum(s, obtuse), point(0, 1)), 1e-6);
 }
 
+namespace {
+/// |∇U(p)| relative to Σ_i |∇ term_i(p)|: 0 at a smooth minimiser, O(1) away from one.
+double relative_gradient(const signal_model& s, const std::vector<actuator>& abc, const point& p) {
+  point g(0, 0);
+  double scale = 0;
+  for (const auto& a : abc) {
+    const double d = distance(p, a.position);
+    const point t = s.exponent * std::pow(d, s.exponent - 2) / a.amplitude * (p - a.position);
+    g += t;
+    scale += t.norm();
+  }
+  return g.norm() / scale;
+}
+
+/// The broken variant: the zooming grid search locate_minimum used before, which kept two cells around its
+/// best grid point (a convex function's minimiser need not be that close).
+point zooming_grid_minimum(const signal_model& s, const std::vector<actuator>& active) {
+  point lo = active[0].position, hi = lo;
+  for (const auto& a : active) { lo = lo.cwiseMin(a.position); hi = hi.cwiseMax(a.position); }
+  point centre = (lo + hi) / 2;
+  double half = (hi - lo).maxCoeff() / 2;
+  constexpr int cells = 40;
+  for (int round = 0; round < 60 && half > 1e-12 * std::max(1.0, (hi - lo).maxCoeff()); ++round) {
+    point best = centre;
+    double best_u = artificial_potential(s, active, centre);
+    for (int i = 0; i <= cells; ++i)
+      for (int j = 0; j <= cells; ++j) {
+        const point p = centre + half * point(2.0 * i / cells - 1, 2.0 * j / cells - 1);
+        if (const double u = artificial_potential(s, active, p); u < best_u) { best_u = u; best = p; }
+      }
+    centre = best;
+    half *= 4.0 / cells;
+  }
+  return centre;
+}
+}  // namespace
+
+TEST(PotentialField, LocateMinimumKeepsTheMinimiserOnAThinSublevelSet) {
+  // RapidCheck's case 35674 of Lemma41.AnyAmplitudesAreSafeWhenAllThreeSidesAreWithinRc: m = 1.009 and
+  // amplitudes 0.0078, 0.0087, 1.03 put the minimiser 3.3e-6 from A, on a thin convex sublevel set.
+  signal_model s;
+  s.exponent = 0x1.026ddeeaa32d5p+0;
+  const std::vector<actuator> abc{{{-0x1.2537ad22c7a82p-4, -0x1.c086454b96721p-2}, 0x1.006a147c996d3p-7, 0},
+                                  {{0, 0}, 0x1.1ea84c25daca2p-7, 1},
+                                  {{0x1.14af172f686a2p-1, -0x1.29208cea67b6p-1}, 0x1.07f42739dfb7bp+0, 2}};
+  const point p = locate_minimum(s, abc);
+  EXPECT_LT(relative_gradient(s, abc, p), 1e-6) << "p=(" << p.x() << ", " << p.y() << ")";
+  EXPECT_NEAR(distance(p, abc[0].position), 3.312e-6, 1e-9);
+  // The zooming grid lost it by 6e-7 (its point is 3.9e-6 from A, and U there is 5e-8 higher).
+  const point old = zooming_grid_minimum(s, abc);
+  EXPECT_GT(relative_gradient(s, abc, old), 1e-4);
+  EXPECT_GT(artificial_potential(s, abc, old), artificial_potential(s, abc, p) + 1e-8);
+}
+
+TEST(PotentialField, LocateMinimumOnDegenerateHulls) {
+  // Values resolve a quadratic minimum to about √ε of the hull (the documented accuracy): 1e-7 here.
+  signal_model s;
+  s.exponent = 2;
+  const std::vector<actuator> one{{{3, 4}, 2, 0}};
+  EXPECT_EQ(locate_minimum(s, one), point(3, 4));
+  // Two actuators, m = 2: the weighted mean on their segment, vertical or slanted.
+  const std::vector<actuator> vertical{{{1, 0}, 1, 0}, {{1, 6}, 2, 1}};
+  EXPECT_LT(distance(locate_minimum(s, vertical), point(1, 2)), 1e-7);
+  const std::vector<actuator> slanted{{{0, 0}, 1, 0}, {{3, 6}, 2, 1}};
+  EXPECT_LT(distance(locate_minimum(s, slanted), point(1, 2)), 1e-7);
+  // Three on a line, and two at the same place.
+  const std::vector<actuator> line{{{0, 0}, 1, 0}, {{1, 1}, 1, 1}, {{2, 2}, 1, 2}};
+  EXPECT_LT(distance(locate_minimum(s, line), point(1, 1)), 1e-7);
+  const std::vector<actuator> twin{{{0, 0}, 1, 0}, {{0, 0}, 1, 1}, {{3, 0}, 1, 2}};
+  EXPECT_LT(distance(locate_minimum(s, twin), point(1, 0)), 1e-7);
+  // A finite r_a is ignored by the search: the minimum is the field's (here heard by every actuator).
+  s.range = 100;
+  EXPECT_LT(distance(locate_minimum(s, line), point(1, 1)), 1e-7);
+}
+
 TEST(PotentialField, UnequalAmplitudesBreakLemma41sConclusion) {
   // The seed (end of §4.1.2) says the minimum stays within r_c of A, B and C for unequal amplitudes too.
   // Smallest counterexample kept as a regression: A, B, C on a line at spacing r_c = 1 (|AB| = |BC| = 1),

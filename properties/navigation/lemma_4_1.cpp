@@ -48,8 +48,9 @@ triplet_case make_case(std::uint64_t seed, bool boundary, double amp_a = 1) {
   return c;
 }
 
-/// Where NLopt's Nelder–Mead ends from 12 random starts around the triplet, with the value there.
-/// Nelder–Mead can stall on a kink of U (m close to 1, near an actuator), so not every end is a minimum.
+/// Where NLopt's Nelder–Mead ends from 12 random starts around the triplet, with the value there, each
+/// restarted from its end until it stays. Nelder–Mead can stall on a kink of U (m close to 1, near an
+/// actuator), so not every end is a minimum.
 std::vector<std::pair<point, double>> nlopt_ends(const triplet_case& c, std::uint64_t seed) {
   signal_model s;
   s.exponent = c.m;
@@ -66,11 +67,18 @@ std::vector<std::pair<point, double>> nlopt_ends(const triplet_case& c, std::uin
     opt.set_maxeval(20000);
     const point start = in_disk(r, point(0, 0), 3 * r_c);
     std::vector<double> x{start.x(), start.y()};
-    double f = 0;
-    try {
-      opt.optimize(x, f);
-    } catch (const nlopt::roundoff_limited&) {
-      // converged as far as rounding allows: keep x
+    // Nelder–Mead can also stall where U is smooth, on a collapsed simplex (seed 174069, m = 2.16: an end
+    // 0.19 r_c from the minimum, U 6 % above it). Restarting from the end with a fresh simplex moves on
+    // from a stall and stays at a minimum, so an end is kept only once a restart no longer moves it.
+    for (int restart = 0; restart < 8; ++restart) {
+      const std::vector<double> before = x;
+      double f = 0;
+      try {
+        opt.optimize(x, f);
+      } catch (const nlopt::roundoff_limited&) {
+        // converged as far as rounding allows: keep x
+      }
+      if (std::hypot(x[0] - before[0], x[1] - before[1]) <= 1e-9 * r_c) break;
     }
     found.emplace_back(point(x[0], x[1]), artificial_potential(s, c.abc, point(x[0], x[1])));
   }

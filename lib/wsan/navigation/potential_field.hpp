@@ -78,32 +78,76 @@ inline void validate_actuators(std::span<const actuator> active) {
   }
 }
 
-/// The minimiser of Eq. 3.3 over the plane, by grid search with zooming (no derivatives, so it also
-/// handles m = 1, where U is not smooth at the actuators). U is convex for m >= 1 (a positively weighted
-/// sum of convex d^m), so its local minimum is global and lies in the convex hull of the actuators; the
-/// search starts on their bounding box. Accuracy: a search by values resolves U only to its rounding
-/// error, so the minimiser is found to about 1e-7 of the box size (√ε). Pre: all actuators heard
-/// everywhere in the hull (r_a large enough), at least one actuator.
+namespace detail {
+/// A minimiser of a convex f on [a, b] by golden-section search, to width `tol`. Sound for convex f: when
+/// f(c) <= f(d) (c < d) some minimiser lies in [a, d], otherwise in [c, b]; ties keep a minimiser too.
+/// Returns the best point evaluated, so the value returned is never above f at any probe.
+template <class F>
+double golden_section_min(F&& f, double a, double b, double tol) {
+  constexpr double inv_phi = 0.6180339887498949;  // 1/φ
+  if (!(b - a > tol)) return (a + b) / 2;
+  double c = b - inv_phi * (b - a), d = a + inv_phi * (b - a);
+  double fc = f(c), fd = f(d);
+  for (int it = 0; it < 400 && b - a > tol; ++it) {
+    if (fc <= fd) {
+      b = d; d = c; fd = fc;
+      c = b - inv_phi * (b - a); fc = f(c);
+    } else {
+      a = c; c = d; fc = fd;
+      d = a + inv_phi * (b - a); fd = f(d);
+    }
+  }
+  return fc <= fd ? c : d;
+}
+
+/// The slice of the convex hull of `pts` on the vertical line at x: [lo, hi] (lo > hi when the line misses
+/// it). Every edge of the hull joins two of the points and every such segment lies in the hull, so the
+/// slice is spanned by the crossings of all pairwise segments (and the points on the line).
+inline std::pair<double, double> hull_slice(std::span<const actuator> pts, double x) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const point& p = pts[i].position;
+    if (p.x() == x) { lo = std::min(lo, p.y()); hi = std::max(hi, p.y()); }
+    for (std::size_t j = i + 1; j < pts.size(); ++j) {
+      const point& q = pts[j].position;
+      if ((p.x() - x) * (q.x() - x) < 0) {
+        const double y = p.y() + (q.y() - p.y()) * (x - p.x()) / (q.x() - p.x());
+        lo = std::min(lo, y); hi = std::max(hi, y);
+      }
+    }
+  }
+  return {lo, hi};
+}
+}  // namespace detail
+
+/// The minimiser of Eq. 3.3 over the plane, derivative-free (so it also handles m = 1, where U is not
+/// smooth at the actuators). U(p) = Σ max(d_i, floor)^m / a_i is convex for m >= 1, so its minimum lies in
+/// the convex hull of the actuators, and φ(x) = min_y U(x, y) over the hull's slice at x is convex as well:
+/// a golden-section search over x of a golden-section search over y finds it, every step provably keeping
+/// a minimiser. Accuracy: a search by values resolves U only to its rounding error, so where U is flat
+/// (m close to 1, weighted Fermat points) the minimiser is found to about √ε of the hull's size.
+/// Decision (a zooming grid search was used before): the grid kept a box of two cells around its best
+/// point, assuming the minimiser of a convex function is that close to it; on thin convex sublevel sets
+/// (m = 1.009, amplitudes 10⁻³..1) it lost the minimiser by 6·10⁻⁷ r_c, which RapidCheck found
+/// (tests/test_potential_field.cpp keeps that case). The search ignores r_a: with every actuator heard on
+/// the hull (Assumption 6) this is the minimum the UGV reaches; otherwise the point returned may be
+/// unheard, and `minimum_within_range_of_all` then reports it out of range.
 inline point locate_minimum(const signal_model& s, std::span<const actuator> active) {
   if (active.empty()) throw std::invalid_argument("locate_minimum: no actuator");
+  if (active.size() == 1) return active[0].position;
+  signal_model heard = s;
+  heard.range = std::numeric_limits<double>::infinity();
   point lo = active[0].position, hi = lo;
   for (const auto& a : active) { lo = lo.cwiseMin(a.position); hi = hi.cwiseMax(a.position); }
-  point centre = (lo + hi) / 2;
-  double half = std::max({(hi - lo).maxCoeff() / 2, 1e-12});
-  constexpr int cells = 40;
-  for (int round = 0; round < 60 && half > 1e-12 * std::max(1.0, (hi - lo).maxCoeff()); ++round) {
-    point best = centre;
-    double best_u = artificial_potential(s, active, centre);
-    for (int i = 0; i <= cells; ++i)
-      for (int j = 0; j <= cells; ++j) {
-        const point p = centre + half * point(2.0 * i / cells - 1, 2.0 * j / cells - 1);
-        const double u = artificial_potential(s, active, p);
-        if (u < best_u) { best_u = u; best = p; }
-      }
-    centre = best;
-    half *= 4.0 / cells;  // the minimiser of a convex U lies within one cell of the best grid point
-  }
-  return centre;
+  const double tol = 1e-12 * std::max(1.0, (hi - lo).maxCoeff());
+  auto best_y = [&](double x) {
+    auto [ylo, yhi] = detail::hull_slice(active, x);
+    if (ylo > yhi) ylo = yhi = std::clamp((lo.y() + hi.y()) / 2, lo.y(), hi.y());  // rounding at a hull vertex
+    return detail::golden_section_min([&](double y) { return artificial_potential(heard, active, point(x, y)); }, ylo, yhi, tol);
+  };
+  const double x = detail::golden_section_min(
+      [&](double xx) { return artificial_potential(heard, active, point(xx, best_y(xx))); }, lo.x(), hi.x(), tol);
+  return point(x, best_y(x));
 }
 
 /// Lemma 4.1's conclusion for this triplet and these amplitudes: the minimum of Eq. 3.3 is within r_c
