@@ -35,8 +35,9 @@
 // (10^4 … WSAN_BENCH_GROWTH_MAX, default 10^7; 0 skips it): one child per size times build, Algorithm 1,
 // rounds and simulator in CPU seconds, with the peak resident set after each stage.
 // After them, explore_bfs_speedup: the explorer's breadth-first search on 1 and on 2 threads (oneTBB),
-// alternated 5 times (Algorithm 2 on the 4x4 grid, one target, absorbed, up to 400 000 states): a
-// speed-up is a wall-time quantity, so this one ratio is in wall time (with the CPU-time ratio beside it).
+// alternated 5 times (Algorithm 2 on the 4x4 grid, one target, absorbed, up to 400 000 states) in a
+// fresh child process, then 3 times in this one (explore_bfs_speedup_in_bench_process): a speed-up is a
+// wall-time quantity, so this one ratio is in wall time (with the CPU-time ratio beside it).
 #include <benchmark/benchmark.h>
 
 #include <boost/graph/breadth_first_search.hpp>
@@ -546,7 +547,7 @@ double explore_independent_copies(unsigned copies) {
 /// (T · the wall of one fresh one-thread process / the wall of T at once: the throughput T independent
 /// processes get), states}.
 struct speedup { double wall_median, wall_best, cpu_median, ceiling_median; std::uint64_t states; };
-speedup explore_bfs_speedup(unsigned threads, int reps) {
+speedup explore_bfs_speedup(unsigned threads, int reps, bool with_ceiling = true) {
   std::vector<double> wall_ratio, cpu_ratio, ceiling;
   std::uint64_t states = 0;
   for (int i = 0; i < reps; ++i) {
@@ -554,7 +555,7 @@ speedup explore_bfs_speedup(unsigned threads, int reps) {
     states = explore_bfs_run(1, w1, c1);
     if (explore_bfs_run(threads, wn, cn) != states) return {-1, -1, -1, -1, 0};  // the same search, or no figure at all
     // the ceiling between fresh processes on both sides (a process's first search pays its page faults)
-    const double alone = explore_independent_copies(1), together = explore_independent_copies(threads);
+    const double alone = with_ceiling ? explore_independent_copies(1) : -1, together = with_ceiling ? explore_independent_copies(threads) : -1;
     wall_ratio.push_back(w1 / wn);
     cpu_ratio.push_back(cn / c1);
     ceiling.push_back(alone > 0 && together > 0 ? threads * alone / together : -1);
@@ -607,7 +608,38 @@ BENCHMARK(nav_distributed)->Arg(400)->Arg(1'000'000)->Unit(benchmark::kMilliseco
 BENCHMARK(scenario_load)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(json_parse)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 
+/// The explorer's parallel speed-ups (explore_bfs_speedup, explore_bfs_ceiling, explore_dfs_speedup
+/// lines), printed by a fresh child process (--explore-speedup-child): the benchmarks before them leave
+/// this process's glibc heap fragmented by 10^6-node networks, and two threads allocating from it ran
+/// at 1.2x one where a fresh process gives 1.7-1.9x (proofs/explorer.md, "Every core"). The second
+/// figure is printed too (explore_bfs_speedup_in_bench_process), measured here afterwards.
+void print_explore_speedups() {
+  const auto sp = explore_bfs_speedup(2, 5);
+  std::printf("explore_bfs_speedup 2 threads / 1 = %.2f median, %.2f least of 5 alternated runs (wall); CPU ratio %.2f; %llu states (4x4 grid, absorbed)\n",
+              sp.wall_median, sp.wall_best, sp.cpu_median, static_cast<unsigned long long>(sp.states));
+  std::printf("explore_bfs_ceiling 2 independent 1-thread searches at once: throughput %.2f x one alone (median; the most 2 threads could give here)\n",
+              sp.ceiling_median);
+  std::vector<double> wall_ratio, cpu_ratio;
+  bool same = true;
+  for (int i = 0; i < 3; ++i) {
+    double w1 = 0, c1 = 0, w2 = 0, c2 = 0;
+    const auto a = explore_dfs_run(1, w1, c1), b = explore_dfs_run(2, w2, c2);
+    same = same && a != 0 && a == b;
+    wall_ratio.push_back(w1 / w2), cpu_ratio.push_back(c2 / c1);
+  }
+  std::sort(wall_ratio.begin(), wall_ratio.end()), std::sort(cpu_ratio.begin(), cpu_ratio.end());
+  if (same)
+    std::printf("explore_dfs_speedup 2 threads / 1 = %.2f median, %.2f least of 3 alternated runs (wall); CPU ratio %.2f; the same states and exact counts "
+                "(8-node GCrvvw, absorbed, bags; 2 threads store the graph)\n", wall_ratio[1], wall_ratio[0], cpu_ratio[1]);
+  else
+    std::printf("explore_dfs_speedup: the searches on 1 and 2 threads disagreed (no figure)\n");
+}
+
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--explore-speedup-child") {
+    print_explore_speedups();
+    return 0;
+  }
   if (argc == 2 && std::string(argv[1]) == "--explore-one-thread-child") {  // explore_independent_copies
     double wall = 0, cpu = 0;
     return explore_bfs_run(1, wall, cpu) > 0 ? 0 : 1;
@@ -698,25 +730,21 @@ int main(int argc, char** argv) {
                   r.sim_s > 0 ? r.sim_deliveries / r.sim_s : 0.0, r.build_mib, r.alg1_mib, r.rounds_mib, r.sim_mib);
   }
   if (const char* e = std::getenv("WSAN_BENCH_SKIP_SPEEDUP"); !e || !*e) {
-    const auto sp = explore_bfs_speedup(2, 5);
-    std::printf("explore_bfs_speedup 2 threads / 1 = %.2f median, %.2f least of 5 alternated runs (wall); CPU ratio %.2f; %llu states (4x4 grid, absorbed)\n",
-                sp.wall_median, sp.wall_best, sp.cpu_median, static_cast<unsigned long long>(sp.states));
-    std::printf("explore_bfs_ceiling 2 independent 1-thread searches at once: throughput %.2f x one alone (median; the most 2 threads could give here)\n",
-                sp.ceiling_median);
-    std::vector<double> wall_ratio, cpu_ratio;
-    bool same = true;
-    for (int i = 0; i < 3; ++i) {
-      double w1 = 0, c1 = 0, w2 = 0, c2 = 0;
-      const auto a = explore_dfs_run(1, w1, c1), b = explore_dfs_run(2, w2, c2);
-      same = same && a != 0 && a == b;
-      wall_ratio.push_back(w1 / w2), cpu_ratio.push_back(c2 / c1);
-    }
-    std::sort(wall_ratio.begin(), wall_ratio.end()), std::sort(cpu_ratio.begin(), cpu_ratio.end());
-    if (same)
-      std::printf("explore_dfs_speedup 2 threads / 1 = %.2f median, %.2f least of 3 alternated runs (wall); CPU ratio %.2f; the same states and exact counts "
-                  "(8-node GCrvvw, absorbed, bags; 2 threads store the graph)\n", wall_ratio[1], wall_ratio[0], cpu_ratio[1]);
-    else
-      std::printf("explore_dfs_speedup: the searches on 1 and 2 threads disagreed (no figure)\n");
+    std::fflush(stdout);
+    char self[4096];
+    const ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);
+    pid_t pid = 0;
+    int status = 0;
+    char arg0[] = "wsan_bench", arg1[] = "--explore-speedup-child";
+    char* child_argv[] = {arg0, arg1, nullptr};
+    if (len > 0) self[len] = 0;
+    if (len <= 0 || ::posix_spawn(&pid, self, nullptr, nullptr, child_argv, environ) != 0 || ::waitpid(pid, &status, 0) != pid ||
+        !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      std::printf("explore_bfs_speedup: the child process failed (no figure)\n");
+    std::fflush(stdout);
+    const auto warm = explore_bfs_speedup(2, 3, false);
+    std::printf("explore_bfs_speedup_in_bench_process 2 threads / 1 = %.2f median, %.2f least of 3 alternated runs (wall); CPU ratio %.2f; "
+                "the same search in this process, after the benchmarks above\n", warm.wall_median, warm.wall_best, warm.cpu_median);
   }
   return 0;
 }
