@@ -18,8 +18,9 @@ command -v parallel >/dev/null || { echo "run_levels_targets.sh: GNU parallel is
 [[ -x $wsan ]] || { echo "run_levels_targets.sh: no wsan binary at $wsan (build it, or set WSAN)" >&2; exit 2; }
 [[ $n =~ ^[2-8]$ ]] || { echo "run_levels_targets.sh: N must be 2..8, got $n" >&2; exit 2; }
 mkdir -p "$data"
+# The cheap rows first (k = N down to 2): a campaign stopped early still leaves whole rows to merge.
 jobs=()
-for k in $(seq 2 "$n"); do
+for k in $(seq "$n" -1 2); do
   case $k in 2) s=${SHARDS_2:-100} ;; 3) s=${SHARDS_3:-10} ;; *) s=1 ;; esac
   for i in $(seq 0 $((s - 1))); do [[ -s $data/k$k-shard-$i.csv ]] || jobs+=("$k $i $s"); done
 done
