@@ -190,6 +190,17 @@ TEST(PotentialField, LocateMinimumOnDegenerateHulls) {
   EXPECT_LT(distance(locate_minimum(s, line), point(1, 1)), 1e-7);
   const std::vector<actuator> twin{{{0, 0}, 1, 0}, {{0, 0}, 1, 1}, {{3, 0}, 1, 2}};
   EXPECT_LT(distance(locate_minimum(s, twin), point(1, 0)), 1e-7);
+  // More actuators than Assumption 1 allows (the search takes their convex hull once): m = 2 gives the
+  // weighted centroid of 200 of them.
+  std::vector<actuator> many;
+  point weighted(0, 0);
+  double weights = 0;
+  for (int i = 0; i < 200; ++i) {
+    const point at(std::cos(i * 2.399) * (1 + i % 7), std::sin(i * 2.399) * (2 + i % 5));
+    many.push_back({at, 1.0 + i % 3, 0});
+    weighted += at / (1.0 + i % 3), weights += 1 / (1.0 + i % 3);
+  }
+  EXPECT_LT(distance(locate_minimum(s, many), weighted / weights), 1e-7);
   // A finite r_a is ignored by the search: the minimum is the field's (here heard by every actuator).
   s.range = 100;
   EXPECT_LT(distance(locate_minimum(s, line), point(1, 1)), 1e-7);

@@ -100,20 +100,40 @@ double golden_section_min(F&& f, double a, double b, double tol) {
   return fc <= fd ? c : d;
 }
 
-/// The slice of the convex hull of `pts` on the vertical line at x: [lo, hi] (lo > hi when the line misses
-/// it). Every edge of the hull joins two of the points and every such segment lies in the hull, so the
-/// slice is spanned by the crossings of all pairwise segments (and the points on the line).
-inline std::pair<double, double> hull_slice(std::span<const actuator> pts, double x) {
+/// The convex hull of `pts` (Andrew's monotone chain), counter-clockwise, without repeated or collinear
+/// points: one point when all coincide, two when all lie on a segment.
+inline std::vector<point> convex_hull(std::span<const actuator> pts) {
+  std::vector<point> p;
+  for (const auto& a : pts) p.push_back(a.position);
+  std::sort(p.begin(), p.end(), [](const point& u, const point& v) { return u.x() != v.x() ? u.x() < v.x() : u.y() < v.y(); });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  auto cross = [](const point& o, const point& u, const point& v) { return (u.x() - o.x()) * (v.y() - o.y()) - (u.y() - o.y()) * (v.x() - o.x()); };
+  std::vector<point> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {  // lower chain
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {  // upper chain
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+/// The slice of a convex polygon `hull` (convex_hull's output) on the vertical line at x: [lo, hi] (lo >
+/// hi when the line misses it), from the crossings of its edges and its vertices on the line.
+inline std::pair<double, double> hull_slice(const std::vector<point>& hull, double x) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const point& p = pts[i].position;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const point& p = hull[i];
+    const point& q = hull[(i + 1) % hull.size()];
     if (p.x() == x) { lo = std::min(lo, p.y()); hi = std::max(hi, p.y()); }
-    for (std::size_t j = i + 1; j < pts.size(); ++j) {
-      const point& q = pts[j].position;
-      if ((p.x() - x) * (q.x() - x) < 0) {
-        const double y = p.y() + (q.y() - p.y()) * (x - p.x()) / (q.x() - p.x());
-        lo = std::min(lo, y); hi = std::max(hi, y);
-      }
+    if ((p.x() - x) * (q.x() - x) < 0) {
+      const double y = p.y() + (q.y() - p.y()) * (x - p.x()) / (q.x() - p.x());
+      lo = std::min(lo, y); hi = std::max(hi, y);
     }
   }
   return {lo, hi};
@@ -140,8 +160,9 @@ inline point locate_minimum(const signal_model& s, std::span<const actuator> act
   point lo = active[0].position, hi = lo;
   for (const auto& a : active) { lo = lo.cwiseMin(a.position); hi = hi.cwiseMax(a.position); }
   const double tol = 1e-12 * std::max(1.0, (hi - lo).maxCoeff());
+  const std::vector<point> hull = detail::convex_hull(active);
   auto best_y = [&](double x) {
-    auto [ylo, yhi] = detail::hull_slice(active, x);
+    auto [ylo, yhi] = detail::hull_slice(hull, x);
     if (ylo > yhi) ylo = yhi = std::clamp((lo.y() + hi.y()) / 2, lo.y(), hi.y());  // rounding at a hull vertex
     return detail::golden_section_min([&](double y) { return artificial_potential(heard, active, point(x, y)); }, ylo, yhi, tol);
   };
