@@ -18,6 +18,8 @@ command -v parallel >/dev/null || { echo "run_levels_targets.sh: GNU parallel is
 [[ -x $wsan ]] || { echo "run_levels_targets.sh: no wsan binary at $wsan (build it, or set WSAN)" >&2; exit 2; }
 [[ $n =~ ^[2-8]$ ]] || { echo "run_levels_targets.sh: N must be 2..8, got $n" >&2; exit 2; }
 mkdir -p "$data"
+# Leading its own session (setsid), the script lowers its autogroup too, as run_levels_n8.sh does.
+if [[ $(ps -o sid= -p $$ | tr -d ' ') == "$$" && -w /proc/self/autogroup ]]; then echo "${NICE:-19}" >/proc/self/autogroup 2>/dev/null || true; fi
 # The cheap rows first (k = N down to 2): a campaign stopped early still leaves whole rows to merge.
 jobs=()
 for k in $(seq "$n" -1 2); do
