@@ -609,10 +609,10 @@ BENCHMARK(scenario_load)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillise
 BENCHMARK(json_parse)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 
 /// The explorer's parallel speed-ups (explore_bfs_speedup, explore_bfs_ceiling, explore_dfs_speedup
-/// lines), printed by a fresh child process (--explore-speedup-child): the benchmarks before them leave
-/// this process's glibc heap fragmented by 10^6-node networks, and two threads allocating from it ran
-/// at 1.2x one where a fresh process gives 1.7-1.9x (proofs/explorer.md, "Every core"). The second
-/// figure is printed too (explore_bfs_speedup_in_bench_process), measured here afterwards.
+/// lines), printed by a fresh child process (--explore-speedup-child), so that they do not depend on what
+/// the benchmarks before them left in this process's glibc heap (after a 3·10^6-state search in the same
+/// process, two threads ran at 1.2x one where a fresh process gave 1.7-1.9x: proofs/explorer.md, "Every
+/// core"). The figure in this process is printed too (explore_bfs_speedup_in_bench_process), afterwards.
 void print_explore_speedups() {
   const auto sp = explore_bfs_speedup(2, 5);
   std::printf("explore_bfs_speedup 2 threads / 1 = %.2f median, %.2f least of 5 alternated runs (wall); CPU ratio %.2f; %llu states (4x4 grid, absorbed)\n",
