@@ -16,7 +16,12 @@ for k in 2 3 4 5; do
     bash -c "diff <(grep -E '^(cases|verdict|violated|bounded)=|^row ' '$work/ref$k.txt' | sed 's/ seconds=[^ ]*//') <(grep -E '^(cases|verdict|violated|bounded)=|^row ' '$work/data/k$k.txt' | sed 's/ seconds=[^ ]*//')"
 done
 check "a second run has no shard left to run" bash -c "$(declare -f run); export root='$root' wsan='$wsan' work='$work'; run 2>&1 | grep -q '0 shards to run'"
-rm -f "$work/data/k2-shard-1.csv"
-check "with a shard missing (and not rerun: parallel off) the merge refuses" bash -c "! '$wsan' prove merge '$work'/data/k2-shard-0.csv '$work'/data/k2-shard-2.csv --out '$work/x.csv' >/dev/null 2>&1"
+check "every shard and every merged table is compressed, and no raw CSV is left" \
+  bash -c "ls '$work'/data/k2-shard-1.csv.xz '$work'/data/k5.csv.xz >/dev/null && ! ls '$work'/data/*.csv >/dev/null 2>&1"
+check "the merged table holds every case" bash -c "[[ \$(xz -dc '$work/data/k2.csv.xz' | grep -vc '^#\\|^n,') == \$(sed -n 's/^cases=//p' '$work/data/k2.txt') ]]"
+xz -dc "$work/data/k2-shard-0.csv.xz" > "$work/s0.csv" && xz -dc "$work/data/k2-shard-2.csv.xz" > "$work/s2.csv"
+check "with a shard missing the merge refuses" bash -c "! '$wsan' prove merge '$work/s0.csv' '$work/s2.csv' --out '$work/x.csv' >/dev/null 2>&1"
+rm -f "$work/data/k2-shard-1.csv.xz"
+check "with a shard missing the script runs it again" bash -c "$(declare -f run); export root='$root' wsan='$wsan' work='$work'; run 2>&1 | grep -q '1 shards to run'"
 echo "failures=$fail"
 exit $fail
