@@ -518,27 +518,37 @@ std::uint64_t explore_bfs_run(unsigned t, double& wall, double& cpu) {
   }
 }
 
-/// The machine's own ceiling for that workload: `copies` one-thread searches at once, each in a process
-/// of its own (this binary run with --explore-one-thread-child), wall seconds until the last ends.
-double explore_independent_copies(unsigned copies) {
+/// Starts this binary again with the one argument `flag` (a child mode of main); the child's pid, or -1.
+pid_t spawn_self(const char* flag) {
   char self[4096];
   const ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);
   if (len <= 0) return -1;
   self[len] = 0;
+  std::string arg1 = flag;
+  char arg0[] = "wsan_bench";
+  char* argv[] = {arg0, arg1.data(), nullptr};
+  pid_t pid = 0;
+  return ::posix_spawn(&pid, self, nullptr, nullptr, argv, environ) == 0 ? pid : -1;
+}
+
+/// Whether child `pid` ended with exit status 0.
+bool child_succeeded(pid_t pid) {
+  int status = 0;
+  return pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+/// The machine's own ceiling for that workload: `copies` one-thread searches at once, each in a process
+/// of its own (this binary run with --explore-one-thread-child), wall seconds until the last ends.
+double explore_independent_copies(unsigned copies) {
   const auto w0 = std::chrono::steady_clock::now();
   std::vector<pid_t> kids;
   for (unsigned i = 0; i < copies; ++i) {
-    pid_t pid = 0;
-    char arg0[] = "wsan_bench", arg1[] = "--explore-one-thread-child";
-    char* argv[] = {arg0, arg1, nullptr};
-    if (::posix_spawn(&pid, self, nullptr, nullptr, argv, environ) != 0) return -1;
+    const pid_t pid = spawn_self("--explore-one-thread-child");
+    if (pid < 0) return -1;
     kids.push_back(pid);
   }
   bool ok = true;
-  for (pid_t k : kids) {
-    int status = 0;
-    ok = ::waitpid(k, &status, 0) == k && WIFEXITED(status) && WEXITSTATUS(status) == 0 && ok;
-  }
+  for (pid_t k : kids) ok = child_succeeded(k) && ok;
   return ok ? std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() : -1;
 }
 
@@ -731,16 +741,7 @@ int main(int argc, char** argv) {
   }
   if (const char* e = std::getenv("WSAN_BENCH_SKIP_SPEEDUP"); !e || !*e) {
     std::fflush(stdout);
-    char self[4096];
-    const ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);
-    pid_t pid = 0;
-    int status = 0;
-    char arg0[] = "wsan_bench", arg1[] = "--explore-speedup-child";
-    char* child_argv[] = {arg0, arg1, nullptr};
-    if (len > 0) self[len] = 0;
-    if (len <= 0 || ::posix_spawn(&pid, self, nullptr, nullptr, child_argv, environ) != 0 || ::waitpid(pid, &status, 0) != pid ||
-        !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      std::printf("explore_bfs_speedup: the child process failed (no figure)\n");
+    if (!child_succeeded(spawn_self("--explore-speedup-child"))) std::printf("explore_bfs_speedup: the child process failed (no figure)\n");
     std::fflush(stdout);
     const auto warm = explore_bfs_speedup(2, 3, false);
     std::printf("explore_bfs_speedup_in_bench_process 2 threads / 1 = %.2f median, %.2f least of 3 alternated runs (wall); CPU ratio %.2f; "

@@ -17,7 +17,7 @@
 #include <cmath>      // std::pow, std::isfinite
 #include <limits>     // std::numeric_limits
 #include <span>       // std::span
-#include <stdexcept>  // std::invalid_argument
+#include <stdexcept>  // std::invalid_argument, std::logic_error
 #include <string>     // std::to_string
 #include <utility>    // std::pair
 #include <vector>     // std::vector
@@ -163,7 +163,8 @@ inline point locate_minimum(const signal_model& s, std::span<const actuator> act
   const std::vector<point> hull = detail::convex_hull(active);
   auto best_y = [&](double x) {
     auto [ylo, yhi] = detail::hull_slice(hull, x);
-    if (ylo > yhi) ylo = yhi = std::clamp((lo.y() + hi.y()) / 2, lo.y(), hi.y());  // rounding at a hull vertex
+    // x lies in [lo.x, hi.x]: strictly inside, some hull edge crosses the line; at an end, a vertex is on it
+    if (ylo > yhi) throw std::logic_error("locate_minimum: the hull has no slice at x inside its x-range");
     return detail::golden_section_min([&](double y) { return artificial_potential(heard, active, point(x, y)); }, ylo, yhi, tol);
   };
   const double x = detail::golden_section_min(
