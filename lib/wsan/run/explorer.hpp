@@ -52,7 +52,6 @@
 #include <functional>  // std::function
 #include <iterator>    // std::back_inserter
 #include <memory>      // std::unique_ptr
-#include <mutex>       // std::mutex (the breadth-first table's stripes)
 #include <numeric>     // std::iota
 #include <unordered_map>  // std::unordered_map
 #include <optional>    // std::optional

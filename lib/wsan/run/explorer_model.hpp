@@ -264,8 +264,8 @@ struct explore_options {
   /// threads > 1: take each block's parents in reverse order in the sequential phase (as a merge in the
   /// order the workers finish might), the broken variant ExplorerParallel must catch. Never set it otherwise.
   bool testing_parallel_merge_reversed = false;
-  /// threads > 1: trust "first when inserted" without looking the key up again after the block (so two
-  /// workers that insert one state both keep it), the broken variant ExplorerParallel must catch.
+  /// threads > 1: the owner settles a key by arrival, not by its least tag (so two transitions of a block
+  /// to one new state both count as its first discovery), the broken variant ExplorerParallel must catch.
   bool testing_parallel_skip_recheck = false;
   /// search dfs with threads > 1: leave out the transitions that end in a state found before (the
   /// hits) from the stored graph, so back edges and folds through them are lost: the broken variant

@@ -12,11 +12,14 @@
 namespace wsan {
 
 /// Breadth-first search's visited set: 128-bit keys, each with the least *discovery tag* seen so far,
-/// in 2^k stripes (by the key's high bits) each under its own lock, so that T threads insert at once.
-/// A tag names a transition: (id of its source + 1) · 2^24 + its action's index (0 for the initial
-/// state). Sources get their ids in breadth-first order, so tags order the transitions exactly as a
-/// one-state-at-a-time search takes them, and the least tag of a key is the transition by which that
-/// search first found the state.
+/// in 2^k stripes (by the key's high bits). A tag names a transition: (id of its source + 1) · 2^24 +
+/// its action's index (0 for the initial state). Sources get their ids in breadth-first order, so tags
+/// order the transitions exactly as a one-state-at-a-time search takes them, and the least tag of a key
+/// is the transition by which that search first found the state.
+/// On T threads each stripe has an owner (stripe index mod T), the only thread that ever writes it
+/// (phase 2 of run_bfs): no locks, and no cache line of the table moves between cores on a write
+/// (with one lock per stripe, taking the lock's and the slot's lines from the other core cost a third
+/// of a 2-thread search on this VM's EPYC: proofs/explorer.md, "Every core").
 template <node_program P>
 struct explorer<P>::tag_table {
   static constexpr std::uint64_t empty = ~std::uint64_t{0};
@@ -24,20 +27,26 @@ struct explorer<P>::tag_table {
     fp key;
     std::uint64_t tag = empty;  // empty = free slot
   };
-  struct stripe {
-    std::mutex m;
+  struct alignas(64) stripe {  // a line of its own: the owners of neighbouring stripes never share one
     std::vector<slot> slots;  // key and tag side by side: one cache line a probe (as visited_table)
     std::size_t count = 0;
   };
   std::unique_ptr<stripe[]> stripes;
   unsigned bits;
-  bool locking;
   std::atomic<std::size_t> total_bytes{0};
-  explicit tag_table(unsigned threads) : bits(threads > 1 ? 10 : 0), locking(threads > 1) {
+  static unsigned bits_for(unsigned threads) {
+    if (threads <= 1) return 0;
+    unsigned b = 10;  // 1024 stripes; at least 16 a thread beyond 64 threads
+    while ((std::size_t{1} << b) < 16 * std::size_t(threads)) ++b;
+    return b;
+  }
+  explicit tag_table(unsigned threads) : bits(bits_for(threads)) {
     stripes = std::make_unique<stripe[]>(std::size_t{1} << bits);
     for (std::size_t i = 0; i < (std::size_t{1} << bits); ++i) grow(stripes[i], 1024 >> std::min(bits, 6u));
   }
-  stripe& of(const fp& k) const { return stripes[bits ? std::size_t(k.second >> (64 - bits)) : 0]; }
+  std::size_t stripe_of(const fp& k) const { return bits ? std::size_t(k.second >> (64 - bits)) : 0; }
+  /// The thread of T that owns key k's stripe.
+  unsigned owner(const fp& k, unsigned threads) const { return unsigned(stripe_of(k) % threads); }
   static std::size_t probe(const stripe& st, const fp& k) {
     std::size_t i = std::size_t(k.first) & (st.slots.size() - 1);
     while (st.slots[i].tag != empty && !(st.slots[i].key == k)) i = (i + 1) & (st.slots.size() - 1);
@@ -50,12 +59,10 @@ struct explorer<P>::tag_table {
       if (e.tag != empty) st.slots[probe(st, e.key)] = e;
     total_bytes += (n - old.size()) * sizeof(slot);
   }
-  /// Records the discovery `tag` of key k; returns the key's least tag afterwards (== tag: this is,
-  /// for now, the first discovery; another thread may still lower it within the block).
+  /// Records the discovery `tag` of key k; returns the key's least tag afterwards. On T threads only the
+  /// key's owner may call it.
   std::uint64_t insert_min(const fp& k, std::uint64_t tag) {
-    stripe& st = of(k);
-    std::unique_lock<std::mutex> lock(st.m, std::defer_lock);
-    if (locking) lock.lock();
+    stripe& st = stripes[stripe_of(k)];
     if (2 * (st.count + 1) > st.slots.size()) grow(st, 2 * st.slots.size());
     slot& e = st.slots[probe(st, k)];
     if (e.tag == empty) {
@@ -64,9 +71,9 @@ struct explorer<P>::tag_table {
     }
     return e.tag = std::min(e.tag, tag);
   }
-  /// The key's least tag (empty if absent). Not concurrent with insert_min.
+  /// The key's least tag (empty if absent). Not concurrent with an insert_min into the key's stripe.
   std::uint64_t least(const fp& k) const {
-    const stripe& st = of(k);
+    const stripe& st = stripes[stripe_of(k)];
     return st.slots[probe(st, k)].tag;
   }
   std::size_t bytes() const { return total_bytes; }
@@ -80,21 +87,28 @@ struct explorer<P>::tag_table {
 
 /// Breadth-first search, on one thread or on T (explore_options::threads, through the executor), with
 /// the same result. The frontier is taken in blocks of parents (64 states on one thread, 256·T on T),
-/// in id order, each block in three phases:
-///  1. (parallel) each parent is expanded — actions, successors and their keys, the costly part — by a
-///     worker with its own copy of the explorer (outboxes are per explorer); every successor's tag goes
-///     into the table at once (insert_min), and a successor whose key already holds a smaller tag is a
-///     hit, dropped there (kept for the comparison when checking fingerprints);
-///  2. (parallel, T > 1) the successors that were first when inserted look their key up again: a
-///     smaller tag from another worker of the block makes them hits. A block's tags all exceed those
-///     of earlier blocks, so after it every key first found in the block holds its least tag for good;
-///  3. (sequential, cheap) the transitions in tag order: budget checks before each, and each successor
-///     that holds its key's least tag gets the next id, its record, its property checks and its place
-///     in the frontier.
+/// in id order. On one thread each parent is expanded and each successor's key inserted into the table
+/// at once (insert_min): tags rise within a block, so a key's first insertion is its least tag, and a
+/// successor whose key holds a smaller one is a hit, dropped there (kept for the comparison when checking
+/// fingerprints); then phase 3 below. On T threads, in four phases:
+///  1. (parallel, by parent) each parent is expanded — actions, successors and their keys, the costly
+///     part — by a worker with its own copy of the explorer (outboxes are per explorer), which reads no
+///     table: each transition's key and tag go to the outbox of the worker that owns the key's stripe;
+///  2. (parallel, by owner) each owner inserts the keys sent to it (insert_min), then reads each one's
+///     least tag back into its transition's record: the first discovery of a key is the transition whose
+///     tag is its least. A block's tags all exceed those of earlier blocks, so after it every key first
+///     found in the block holds its least tag for good;
+///  2b. (parallel, by parent) each first discovery's successor is computed again (apply_into, a pure
+///     function of the parent and the action) and kept; the parent is freed; storing the graph, a hit on
+///     a state of an earlier block gets that state's id;
+///  3. (sequential, cheap) the transitions in tag order: budget checks before each, and each first
+///     discovery gets the next id, its record, its property checks and its place in the frontier.
 /// Phase 3 visits exactly the states, in exactly the order, of a search that takes one transition at
 /// a time and keeps the first discovery of each state (the least tag), so ids, parents, counterexamples,
 /// witnesses and budget stops are those of that search (proofs/explorer.md, "Every core";
-/// ExplorerParallel.* compares 1 and 2 threads, and catches a phase 2 left out and a phase 3 out of order).
+/// ExplorerParallel.* compares 1 and 2 threads, and catches a phase 2 that settles keys by arrival and a
+/// phase 3 out of order). No thread writes a line of the table that another thread reads or writes: on
+/// this VM, locked stripes written by both threads cost 2-thread searches a third more CPU than one.
 template <node_program P>
 auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
   const bool parallel = opt_.threads > 1;
@@ -109,7 +123,8 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
   const auto t0 = std::chrono::steady_clock::now();
   result r;
   checker chk(props);
-  tag_table seen(opt_.threads);
+  const unsigned threads = parallel ? opt_.threads : 1;
+  tag_table seen(threads);
   struct record { std::uint64_t parent; action via; std::uint64_t depth; };
   std::vector<record> rec;  // by state id
   std::deque<std::pair<std::uint64_t, gstate>> frontier;
@@ -158,7 +173,26 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
   // storing the graph, the other hits too, as their key and least tag only (hit_record).
   struct successor { std::uint32_t index; bool first; std::uint32_t sent; action via; gstate s; fp key; std::uint64_t least; };
   struct hit_record { std::uint32_t index, sent; fp key; std::uint64_t least, to = ~std::uint64_t{0}; };
-  struct expansion { std::uint64_t actions = 0; std::size_t parent_bytes = 0; std::vector<successor> kept; std::vector<hit_record> hits; };
+  // T threads, phases 1-2b: each transition's key, the messages it sends and, once its owner settled it,
+  // its key's least tag; the parent's actions, to compute the first discoveries again
+  struct transition_record { fp key; std::uint64_t least; std::uint32_t sent; bool first; };
+  struct expansion {
+    std::uint64_t actions = 0;
+    std::size_t parent_bytes = 0;
+    std::vector<successor> kept;
+    std::vector<hit_record> hits;
+    std::vector<action> acts;
+    std::vector<transition_record> trans;
+  };
+  // T threads: a transition's key and tag, sent to the worker that owns the key's stripe (phase 2)
+  struct key_message { fp key; std::uint64_t tag; transition_record* at; };
+  // A worker's outboxes, one an owner. A successor is made twice (in phase 1 for its key, in phase 2b if
+  // it is a first discovery) rather than kept from phase 1 in a state of its own: making it in a scratch
+  // state whose buffers are warm costs less than making every successor in memory of its own (measured:
+  // 1.37x against 1.53x on 2 threads, proofs/explorer.md, "Every core").
+  struct alignas(64) outbox_set { std::vector<std::vector<key_message>> to; };
+  std::vector<outbox_set> outboxes(parallel ? threads : 0);
+  for (auto& o : outboxes) o.to.resize(threads);
   auto expand_into = [&seen, checking, graph](const explorer& x, std::uint64_t parent, const gstate& s, expansion& out) {
     const auto acts = x.expand(s);
     if (acts.size() >> tag_action_bits) throw std::length_error("explorer: a state with 2^24 actions or more");
@@ -171,6 +205,23 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
       const std::uint64_t tag = ((parent + 1) << tag_action_bits) | j, least = seen.insert_min(k, tag);
       if (least == tag || checking) out.kept.push_back({std::uint32_t(j), least == tag, std::uint32_t(sent), acts[j], std::move(t), k, least});
       else if (graph) out.hits.push_back({std::uint32_t(j), std::uint32_t(sent), k, least, ~std::uint64_t{0}});
+    }
+  };
+  // T threads, phase 1: the parent's transitions' records, each key sent to its owner; nothing kept
+  // unless checking fingerprints (then every successor, settled in phase 2b).
+  auto expand_keys = [&seen, checking, threads](const explorer& x, std::uint64_t parent, const gstate& s, expansion& out, outbox_set& outbox) {
+    out.acts = x.expand(s);
+    if (out.acts.size() >> tag_action_bits) throw std::length_error("explorer: a state with 2^24 actions or more");
+    out.actions = out.acts.size();
+    out.trans.resize(out.acts.size());
+    gstate t;  // the scratch successor: its buffers reused (moved out only when checking)
+    for (std::size_t j = 0; j < out.acts.size(); ++j) {
+      std::uint64_t sent = 0;
+      x.apply_into(s, out.acts[j], t, &sent);
+      transition_record& tr = out.trans[j];
+      tr = {x.visit_key(t), tag_table::empty, std::uint32_t(sent), false};
+      outbox.to[seen.owner(tr.key, threads)].push_back({tr.key, ((parent + 1) << tag_action_bits) | j, &tr});
+      if (checking) out.kept.push_back({std::uint32_t(j), false, std::uint32_t(sent), out.acts[j], std::move(t), tr.key, tag_table::empty});
     }
   };
   // Storing the graph: the id of the state whose least tag is `least` (visited already: an earlier tag).
@@ -190,8 +241,8 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
   // slower together than one alone.
   struct alignas(64) worker_slot { explorer x; };
   std::vector<worker_slot> workers;
-  if (parallel) workers.assign(opt_.threads, worker_slot{*this});
-  const std::size_t block_size = parallel ? 256 * std::size_t(opt_.threads) : 64;
+  if (parallel) workers.assign(threads, worker_slot{*this});
+  const std::size_t block_size = parallel ? 256 * std::size_t(threads) : 64;
   struct block_t {
     std::vector<std::pair<std::uint64_t, gstate>> parents;
     std::vector<expansion> out;
@@ -203,35 +254,70 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
       frontier.pop_front();
     }
     b.out.resize(b.parents.size());
-    for (auto& e : b.out) e.actions = 0, e.parent_bytes = 0, e.kept.clear(), e.hits.clear();
+    for (auto& e : b.out) e.actions = 0, e.parent_bytes = 0, e.kept.clear(), e.hits.clear(), e.trans.clear();
+    for (auto& o : outboxes)
+      for (auto& q : o.to) q.clear();
   };
   auto on_worker = [&](unsigned w) -> const explorer& {
     if (w >= workers.size()) throw std::logic_error("explorer: the executor named a worker beyond threads");
     return workers[w].x;
   };
-  // The parent is freed by the worker that expanded it, and a demoted successor by the worker that
-  // re-checked it: freeing them all later on the calling thread cost 8 % of the 2-thread time (glibc's
-  // frees into another thread's arena); phase 3 needs only the parent's size.
-  auto phase1 = [&](block_t& b, std::size_t i, const explorer& x) {
-    expand_into(x, b.parents[i].first, b.parents[i].second, b.out[i]);
-    b.out[i].parent_bytes = x.state_bytes(b.parents[i].second);
+  // One thread: phase 1 for a parent, which is freed there.
+  auto phase1 = [&](block_t& b, std::size_t i) {
+    expand_into(*this, b.parents[i].first, b.parents[i].second, b.out[i]);
+    b.out[i].parent_bytes = state_bytes(b.parents[i].second);
     { const gstate done = std::move(b.parents[i].second); }
   };
+  // T threads: phase 1 for a parent on worker w.
+  auto phase1_keys = [&](block_t& b, std::size_t i, unsigned w) {
+    if (w >= outboxes.size()) throw std::logic_error("explorer: the executor named a worker beyond threads");
+    expand_keys(on_worker(w), b.parents[i].first, b.parents[i].second, b.out[i], outboxes[w]);
+  };
+  // T threads: phases 2 and 2b. The parent is freed by a worker, not later on the calling thread (that
+  // cost 8 % of the 2-thread time: glibc's frees into another thread's arena); phase 3 needs its size only.
   auto phase2 = [&](block_t& b) {
-    if (opt_.testing_parallel_skip_recheck) return;
-    opt_.executor(b.parents.size(), [&](std::size_t i, unsigned) {
-      for (auto& x : b.out[i].kept) {
-        x.least = seen.least(x.key);
-        x.first = x.least == ((b.parents[i].first + 1) << tag_action_bits | x.index);
-        if (!x.first && !checking) { const gstate done = std::move(x.s); }
+    const std::uint64_t block_first = (b.parents.front().first + 1) << tag_action_bits;
+    opt_.executor(threads, [&](std::size_t o, unsigned) {
+      for (const auto& from : outboxes)
+        for (const key_message& m : from.to[o]) {
+          if (opt_.testing_parallel_skip_recheck) {  // the broken variant: settled by arrival, within the block
+            const std::uint64_t before = seen.least(m.key);
+            seen.insert_min(m.key, m.tag);
+            m.at->first = before == tag_table::empty || before >= block_first;
+            m.at->least = m.at->first ? m.tag : before;
+          } else {
+            seen.insert_min(m.key, m.tag);
+          }
+        }
+      if (opt_.testing_parallel_skip_recheck) return;
+      for (const auto& from : outboxes)
+        for (const key_message& m : from.to[o]) {
+          m.at->least = seen.least(m.key);
+          m.at->first = m.at->least == m.tag;
+        }
+    });
+    opt_.executor(b.parents.size(), [&](std::size_t i, unsigned w) {
+      expansion& e = b.out[i];
+      const explorer& x = on_worker(w);
+      const gstate& parent = b.parents[i].second;
+      if (checking) {
+        for (auto& k : e.kept) k.first = e.trans[k.index].first, k.least = e.trans[k.index].least;
+      } else {
+        gstate t;
+        for (std::size_t j = 0; j < e.trans.size(); ++j) {
+          const transition_record& tr = e.trans[j];
+          if (tr.first) {
+            x.apply_into(parent, e.acts[j], t);
+            e.kept.push_back({std::uint32_t(j), true, tr.sent, e.acts[j], std::move(t), tr.key, tr.least});
+          } else if (graph) {
+            // a hit on a state of an earlier block gets its id here, in parallel: those ids are final
+            // (the earlier block's phase 3 is done, and this block's has not begun)
+            e.hits.push_back({std::uint32_t(j), tr.sent, tr.key, tr.least, tr.least < block_first ? id_of_least(tr.least) : ~std::uint64_t{0}});
+          }
+        }
       }
-      // Storing the graph, a hit on a state of an earlier block gets its id here, in parallel: those ids
-      // are final (the earlier block's phase 3 is done, and this block's has not begun).
-      const std::uint64_t block_first = (b.parents.front().first + 1) << tag_action_bits;
-      for (auto& h : b.out[i].hits) {
-        h.least = seen.least(h.key);
-        if (h.least < block_first) h.to = id_of_least(h.least);
-      }
+      e.parent_bytes = x.state_bytes(parent);
+      { const gstate done = std::move(b.parents[i].second); }
     });
   };
   // phase 3: true when the search ends here (violation or budget; r is final)
@@ -272,12 +358,12 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
         successor& x = kept[next++];
         out_bytes -= std::min(out_bytes, state_bytes(x.s) + sizeof(successor));
         if (graph && !(opt_.testing_parallel_dfs_drop_hits && !x.first)) {
-          // a first discovery gets the id visit gives next; a hit (demoted in phase 2, or kept for the
-          // fingerprint check) that of its state's first discovery
+          // a first discovery gets the id visit gives next; a hit kept for the fingerprint check that of
+          // its state's first discovery
           edge_to.push_back(x.first ? rec.size() : id_of_least(x.least));
           edge_sent.push_back(x.sent);
         }
-        if (!x.first) {  // a hit: found first by another worker of the block, kept for the fingerprint check, or for the graph
+        if (!x.first) {  // a hit kept for the fingerprint check
           if (checking) {
             const auto stored = id_of_tag.find(x.least);
             if (stored == id_of_tag.end()) throw std::logic_error("explorer: breadth-first phase 3 met a hit before the state's first discovery (out of tag order)");
@@ -293,31 +379,32 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
   block_t cur, nxt;
   take(cur);
   if (parallel) {
-    opt_.executor(cur.parents.size(), [&](std::size_t i, unsigned w) { phase1(cur, i, on_worker(w)); });
+    opt_.executor(cur.parents.size(), [&](std::size_t i, unsigned w) { phase1_keys(cur, i, w); });
     phase2(cur);
     // Pipelined: the sequential phase of a block runs as one task beside the expansion of the next one
-    // (taken from the frontier before that phase adds to it). Sound because the next block's tags all
-    // exceed this block's, so its insertions cannot change this block's least tags, and phase 3 does not
-    // touch the table (it reads only its size, for the memory budget).
+    // (taken from the frontier before that phase adds to it). Sound because phase 1 does not touch the
+    // table, the next block's tags all exceed this block's (so settling them in its phase 2 cannot change
+    // this block's least tags), and phase 3 does not touch the table (it reads only its size, for the
+    // memory budget).
     for (;;) {
       take(nxt);
       bool stop = false;
       opt_.executor(1 + nxt.parents.size(), [&](std::size_t k, unsigned w) {
         if (k == 0) stop = phase3(cur);
-        else phase1(nxt, k - 1, on_worker(w));
+        else phase1_keys(nxt, k - 1, w);
       });
       if (stop) { finish(r, t0); return r; }
       if (nxt.parents.empty()) {  // the frontier was empty before cur's phase 3: take what it added
         take(nxt);
         if (nxt.parents.empty()) break;
-        opt_.executor(nxt.parents.size(), [&](std::size_t i, unsigned w) { phase1(nxt, i, on_worker(w)); });
+        opt_.executor(nxt.parents.size(), [&](std::size_t i, unsigned w) { phase1_keys(nxt, i, w); });
       }
       phase2(nxt);
       std::swap(cur, nxt);
     }
   } else {
     while (!cur.parents.empty()) {
-      for (std::size_t i = 0; i < cur.parents.size(); ++i) phase1(cur, i, *this);
+      for (std::size_t i = 0; i < cur.parents.size(); ++i) phase1(cur, i);
       if (phase3(cur)) { finish(r, t0); return r; }
       take(cur);
     }
