@@ -1,7 +1,8 @@
 // The explorer's parallel searches on real threads without oneTBB (wsan/run/thread_executor.hpp): built
 // into wsan_thread_tests, which .ci/run runs under ThreadSanitizer, so the explorer's own sharing (the
-// striped table, the worker copies, the pipelined phase 3, the stored graph) is checked for data races;
-// TSan cannot see through TBB's uninstrumented scheduler. Small cases: TSan is 5-15x slower.
+// owners' stripes and outboxes, the worker copies, the pipelined phase 3, the stored graph) is checked
+// for data races; TSan cannot see through TBB's uninstrumented scheduler. Small cases: TSan is 5-15x
+// slower.
 #include <gtest/gtest.h>
 
 #include <atomic>

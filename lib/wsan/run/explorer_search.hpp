@@ -186,10 +186,10 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
   };
   // T threads: a transition's key and tag, sent to the worker that owns the key's stripe (phase 2)
   struct key_message { fp key; std::uint64_t tag; transition_record* at; };
-  // A worker's outboxes, one an owner. A successor is made twice (in phase 1 for its key, in phase 2b if
-  // it is a first discovery) rather than kept from phase 1 in a state of its own: making it in a scratch
-  // state whose buffers are warm costs less than making every successor in memory of its own (measured:
-  // 1.37x against 1.53x on 2 threads, proofs/explorer.md, "Every core").
+  // A worker's outboxes, one an owner. A first discovery is made twice (in phase 1 for its key, in phase
+  // 2b to keep it) rather than kept from phase 1: making every successor in one scratch state whose
+  // buffers stay warm costs less than making each in a state of its own, even one recycled from the hits
+  // and parents (that was 1.37x against 1.53x on 2 threads: proofs/explorer.md, "Every core").
   struct alignas(64) outbox_set { std::vector<std::vector<key_message>> to; };
   std::vector<outbox_set> outboxes(parallel ? threads : 0);
   for (auto& o : outboxes) o.to.resize(threads);
