@@ -36,8 +36,10 @@
 // rounds and simulator in CPU seconds, with the peak resident set after each stage.
 // After them, explore_bfs_speedup: the explorer's breadth-first search on 1 and on 2 threads (oneTBB),
 // alternated 5 times (Algorithm 2 on the 4x4 grid, one target, absorbed, up to 400 000 states) in a
-// fresh child process, then 3 times in this one (explore_bfs_speedup_in_bench_process): a speed-up is a
-// wall-time quantity, so this one ratio is in wall time (with the CPU-time ratio beside it).
+// fresh child process, then 3 times in this one (explore_bfs_speedup_in_bench_process), and 5 times with
+// each run the only search of a fresh process of its own (explore_bfs_speedup_fresh_processes: page faults
+// and a cold heap included, which two threads share well): a speed-up is a wall-time quantity, so these
+// ratios are in wall time (with the CPU-time ratio beside them).
 #include <benchmark/benchmark.h>
 
 #include <boost/graph/breadth_first_search.hpp>
@@ -55,6 +57,8 @@
 #include <spawn.h>
 #include <string>
 #include <unistd.h>
+#include <fcntl.h>  // O_CLOEXEC
+#include <vector>
 
 #include "wsan/core/boost_graph.hpp"
 #include "wsan/core/graph6.hpp"
@@ -518,23 +522,49 @@ std::uint64_t explore_bfs_run(unsigned t, double& wall, double& cpu) {
   }
 }
 
-/// Starts this binary again with the one argument `flag` (a child mode of main); the child's pid, or -1.
-pid_t spawn_self(const char* flag) {
+/// Starts this binary again with the arguments `args` (a child mode of main), its standard output
+/// into `out_fd` unless that is -1; the child's pid, or -1.
+pid_t spawn_self(const std::vector<std::string>& args, int out_fd = -1) {
   char self[4096];
   const ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);
   if (len <= 0) return -1;
   self[len] = 0;
-  std::string arg1 = flag;
-  char arg0[] = "wsan_bench";
-  char* argv[] = {arg0, arg1.data(), nullptr};
+  std::vector<std::string> words{"wsan_bench"};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  if (::posix_spawn_file_actions_init(&actions) != 0) return -1;
   pid_t pid = 0;
-  return ::posix_spawn(&pid, self, nullptr, nullptr, argv, environ) == 0 ? pid : -1;
+  const bool ok = (out_fd < 0 || ::posix_spawn_file_actions_adddup2(&actions, out_fd, STDOUT_FILENO) == 0) &&
+                  ::posix_spawn(&pid, self, &actions, nullptr, argv.data(), environ) == 0;
+  ::posix_spawn_file_actions_destroy(&actions);
+  return ok ? pid : -1;
 }
+pid_t spawn_self(const char* flag) { return spawn_self(std::vector<std::string>{flag}); }
 
 /// Whether child `pid` ended with exit status 0.
 bool child_succeeded(pid_t pid) {
   int status = 0;
   return pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+/// The speed-up's workload on t threads as the only search of a fresh process (this binary run with
+/// --explore-one-run-child t, which prints "wall cpu states"): sets its seconds; its states, or 0 when the
+/// child failed.
+std::uint64_t explore_bfs_fresh_run(unsigned t, double& wall, double& cpu) {
+  int fd[2];
+  if (::pipe2(fd, O_CLOEXEC) != 0) return 0;
+  const pid_t pid = spawn_self({"--explore-one-run-child", std::to_string(t)}, fd[1]);
+  ::close(fd[1]);
+  std::string text;
+  char buf[256];
+  for (ssize_t n; (n = ::read(fd[0], buf, sizeof buf)) > 0;) text.append(buf, std::size_t(n));
+  ::close(fd[0]);
+  unsigned long long states = 0;
+  if (!child_succeeded(pid) || std::sscanf(text.c_str(), "%lf %lf %llu", &wall, &cpu, &states) != 3) return 0;
+  return states;
 }
 
 /// The machine's own ceiling for that workload: `copies` one-thread searches at once, each in a process
@@ -557,6 +587,10 @@ double explore_independent_copies(unsigned copies) {
 /// (T · the wall of one fresh one-thread process / the wall of T at once: the throughput T independent
 /// processes get), states}.
 struct speedup { double wall_median, wall_best, cpu_median, ceiling_median; std::uint64_t states; };
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? -1 : v[v.size() / 2];
+}
 speedup explore_bfs_speedup(unsigned threads, int reps, bool with_ceiling = true) {
   std::vector<double> wall_ratio, cpu_ratio, ceiling;
   std::uint64_t states = 0;
@@ -570,8 +604,7 @@ speedup explore_bfs_speedup(unsigned threads, int reps, bool with_ceiling = true
     cpu_ratio.push_back(cn / c1);
     ceiling.push_back(alone > 0 && together > 0 ? threads * alone / together : -1);
   }
-  auto med = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
-  return {med(wall_ratio), *std::min_element(wall_ratio.begin(), wall_ratio.end()), med(cpu_ratio), med(ceiling), states};
+  return {median_of(wall_ratio), *std::min_element(wall_ratio.begin(), wall_ratio.end()), median_of(cpu_ratio), median_of(ceiling), states};
 }
 
 /// The depth-first search (termination, exact message counts) on t threads — one: run_dfs; more: the
@@ -629,6 +662,21 @@ void print_explore_speedups() {
               sp.wall_median, sp.wall_best, sp.cpu_median, static_cast<unsigned long long>(sp.states));
   std::printf("explore_bfs_ceiling 2 independent 1-thread searches at once: throughput %.2f x one alone (median; the most 2 threads could give here)\n",
               sp.ceiling_median);
+  {  // the same search, each run the only one of a fresh process: page faults and a cold heap included
+    std::vector<double> wall_ratio, cpu_ratio;
+    bool same = true;
+    for (int i = 0; i < 5; ++i) {
+      double w1 = 0, c1 = 0, w2 = 0, c2 = 0;
+      const auto a = explore_bfs_fresh_run(1, w1, c1), b = explore_bfs_fresh_run(2, w2, c2);
+      same = same && a != 0 && a == b && w2 > 0 && c1 > 0;
+      if (same) wall_ratio.push_back(w1 / w2), cpu_ratio.push_back(c2 / c1);
+    }
+    if (same)
+      std::printf("explore_bfs_speedup_fresh_processes 2 threads / 1 = %.2f median, %.2f least of 5 alternated runs (wall), each the first search of a "
+                  "fresh process; CPU ratio %.2f\n", median_of(wall_ratio), *std::min_element(wall_ratio.begin(), wall_ratio.end()), median_of(cpu_ratio));
+    else
+      std::printf("explore_bfs_speedup_fresh_processes: a child failed or the searches disagreed (no figure)\n");
+  }
   std::vector<double> wall_ratio, cpu_ratio;
   bool same = true;
   for (int i = 0; i < 3; ++i) {
@@ -649,6 +697,12 @@ int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--explore-speedup-child") {
     print_explore_speedups();
     return 0;
+  }
+  if (argc == 3 && std::string(argv[1]) == "--explore-one-run-child") {  // explore_bfs_fresh_run
+    double wall = 0, cpu = 0;
+    const auto states = explore_bfs_run(unsigned(std::strtoul(argv[2], nullptr, 10)), wall, cpu);
+    std::printf("%.6f %.6f %llu\n", wall, cpu, static_cast<unsigned long long>(states));
+    return states > 0 ? 0 : 1;
   }
   if (argc == 2 && std::string(argv[1]) == "--explore-one-thread-child") {  // explore_independent_copies
     double wall = 0, cpu = 0;
