@@ -5,6 +5,9 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <numeric>
+#include <random>
 #include <set>
 #include <string>
 
@@ -107,6 +110,21 @@ explore_executor reversed_executor(unsigned threads) {
     for (std::size_t k = tasks; k-- > 0;) task(k, unsigned(k % threads));
   };
 }
+/// An executor that runs a call's tasks on the calling thread in a shuffled order, naming a worker drawn
+/// at random for each task (seeded: the seed is printed by the tests that use it). The explorer may rely
+/// neither on the order of tasks nor on which worker runs which: an owner of the table's stripes is a
+/// task, not a worker, and a worker's explorer copy and outboxes must be whichever worker it is. (The
+/// reversed executor names worker k mod T for task k, so it cannot tell an owner taken from the worker
+/// index apart from one taken from the task index: this one does.)
+explore_executor shuffled_executor(unsigned threads, std::uint64_t seed) {
+  auto rng = std::make_shared<std::mt19937_64>(seed);
+  return [threads, rng](std::size_t tasks, const std::function<void(std::size_t, unsigned)>& task) {
+    std::vector<std::size_t> order(tasks);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::shuffle(order.begin(), order.end(), *rng);
+    for (std::size_t k : order) task(k, unsigned((*rng)() % threads));
+  };
+}
 }  // namespace
 
 TEST(ExplorerParallel, AnyTaskOrderGivesTheSequentialResultAndTheReCheckIsNeeded) {
@@ -167,12 +185,16 @@ TEST(ExplorerParallel, EqualsTheSequentialSearchOnRandomPrograms) {
       rev.threads = 3;
       rev.executor = reversed_executor(3);
       EXPECT_EQ(summary(explorer<R>(g, p, rev).run(props)), summary(one)) << graph_name(g) << " " << spec.describe() << ", tasks reversed";
+      // and in a shuffled task order with workers named at random
+      explore_options shuffled = rev;
+      shuffled.executor = shuffled_executor(3, 977 + seed);
+      EXPECT_EQ(summary(explorer<R>(g, p, shuffled).run(props)), summary(one)) << graph_name(g) << " " << spec.describe() << ", tasks shuffled, seed " << 977 + seed;
       rev.testing_parallel_skip_recheck = true;
       caught_broken += summary(explorer<R>(g, p, rev).run(props)) != summary(one);
       ++cases;
       violated += one.verdict == explore_verdict::violated;
     }
-  std::cout << cases << " random-program cases on 2 threads and with the tasks reversed equal to 1 (" << violated << " violated); the search without the re-check differs in "
+  std::cout << cases << " random-program cases on 2 threads, with the tasks reversed and shuffled (seeds 978..989) equal to 1 (" << violated << " violated); the search without the re-check differs in "
             << caught_broken << "\n";
   EXPECT_GT(caught_broken, 0u) << "the search without the re-check was never told apart on random programs";
   EXPECT_GT(violated, 0u);
@@ -280,6 +302,13 @@ TEST(ExplorerParallelDfs, FindsTheSequentialSearchsCycleOnRandomPrograms) {
       }
       EXPECT_EQ(dfs_summary(two), dfs_summary(one)) << graph_name(g) << " " << spec.describe();
       EXPECT_EQ(dfs_summary(dfs_on(g, p, {}, 3, o, true)), dfs_summary(one)) << graph_name(g) << " " << spec.describe() << ", tasks reversed";
+      {  // and in a shuffled task order with workers named at random (the stored graph's ids come from phase 2b)
+        explore_options shuffled = o;
+        shuffled.search = search_order::dfs;
+        shuffled.threads = 3;
+        shuffled.executor = shuffled_executor(3, 1313 + seed);
+        EXPECT_EQ(dfs_summary(explorer<R>(g, p, shuffled).run({})), dfs_summary(one)) << graph_name(g) << " " << spec.describe() << ", tasks shuffled, seed " << 1313 + seed;
+      }
       const std::uint64_t m = 3 + seed % 5;
       const std::vector<explore_property<R>> props = {
           explore_property<R>::always("hash of node 0 not 0 mod m", [m](const global_state<R>& s) { return hash_value(s.nodes[0]) % (3 * m) != 0; })};
