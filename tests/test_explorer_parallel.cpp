@@ -127,10 +127,11 @@ explore_executor shuffled_executor(unsigned threads, std::uint64_t seed) {
 }
 }  // namespace
 
-TEST(ExplorerParallel, AnyTaskOrderGivesTheSequentialResultAndTheReCheckIsNeeded) {
-  // The executor may run a block's tasks in any order. Run last-first, a successor with a larger tag is
-  // inserted before a sibling's smaller one: phase 2 must demote it. Without phase 2 (the broken
-  // variant) both are kept, and the count shows it; with it, the result is one thread's, exactly.
+TEST(ExplorerParallel, AnyTaskOrderGivesTheSequentialResultAndSettlingByArrivalIsCaught) {
+  // The executor may run a block's tasks in any order. Run last-first, a successor with a larger tag
+  // reaches its owner before a sibling's smaller one: the owner must settle the key by its least tag.
+  // Settled by arrival (the broken variant), both are kept, and the count shows it; by the least tag, the
+  // result is one thread's, exactly.
   const graph g = complete_graph(6), grid = grid_graph(3, 3);
   for (const auto& [gr, absorb] : {std::pair{&g, true}, std::pair{&grid, true}}) {
     const level_assignment_program p = prog(gr->num_nodes(), {0});
@@ -146,8 +147,8 @@ TEST(ExplorerParallel, AnyTaskOrderGivesTheSequentialResultAndTheReCheckIsNeeded
     EXPECT_EQ(summary(two), summary(one)) << graph_name(*gr);
     rev.testing_parallel_skip_recheck = true;
     const auto bad = explorer<level_assignment_program>(*gr, p, rev).run({levels_match(*gr, {0})});
-    EXPECT_GT(bad.states, one.states) << graph_name(*gr) << ": the search without the re-check was not told apart";
-    std::cout << graph_name(*gr) << ", absorbed: " << one.states << " states on one thread and with the tasks reversed; without the re-check "
+    EXPECT_GT(bad.states, one.states) << graph_name(*gr) << ": the owners settling keys by arrival were not told apart";
+    std::cout << graph_name(*gr) << ", absorbed: " << one.states << " states on one thread and with the tasks reversed; settled by arrival "
               << bad.states << "\n";
   }
   // and the buggy echo's shortest counterexample, tasks reversed
@@ -194,9 +195,9 @@ TEST(ExplorerParallel, EqualsTheSequentialSearchOnRandomPrograms) {
       ++cases;
       violated += one.verdict == explore_verdict::violated;
     }
-  std::cout << cases << " random-program cases on 2 threads, with the tasks reversed and shuffled (seeds 978..989) equal to 1 (" << violated << " violated); the search without the re-check differs in "
+  std::cout << cases << " random-program cases on 2 threads, with the tasks reversed and shuffled (seeds 978..989) equal to 1 (" << violated << " violated); settled by arrival, it differs in "
             << caught_broken << "\n";
-  EXPECT_GT(caught_broken, 0u) << "the search without the re-check was never told apart on random programs";
+  EXPECT_GT(caught_broken, 0u) << "owners settling keys by arrival were never told apart on random programs";
   EXPECT_GT(violated, 0u);
   EXPECT_LT(violated, cases);
 }

@@ -576,12 +576,13 @@ using wsan::testing::random_program_spec;
 struct mutation {
   bool ignore_disabling = false, symmetry_without_renaming = false, wrong_independence = false, no_races = false, liveness_without_cycles = false,
        ignore_visibility = false, merge_undeclared = false, labeller_without_classes = false, dpor_absorb = false,
-       key_without_bags = false;
+       key_without_bags = false, parallel_by_arrival = false;
   std::string name() const {
     return ignore_disabling ? "dpor ignores disabling" : symmetry_without_renaming ? "symmetry without renaming" : wrong_independence ? "wrong independence"
          : no_races ? "dpor without races" : liveness_without_cycles ? "liveness without cycles" : ignore_visibility ? "dpor ignores visibility"
          : merge_undeclared ? "bags for a program that reads its sender" : labeller_without_classes ? "canonical labelling without classes"
-         : dpor_absorb ? "absorb with dpor" : key_without_bags ? "symmetric key without the bags" : "none";
+         : dpor_absorb ? "absorb with dpor" : key_without_bags ? "symmetric key without the bags"
+         : parallel_by_arrival ? "2-thread bfs settling keys by arrival" : "none";
   }
 };
 
@@ -608,6 +609,7 @@ explore_options mutated(explore_options o, const mutation& m) {
   o.testing_merge_senders_undeclared = m.merge_undeclared;
   o.testing_labeller_without_classes = m.labeller_without_classes;
   o.testing_key_without_bags = m.key_without_bags;
+  o.testing_parallel_skip_recheck = m.parallel_by_arrival;  // acts on the "bfs (2 threads)" variant only
   o.max_states = campaign_max_states;
   return o;
 }
@@ -997,7 +999,7 @@ TEST(ExplorerCampaign, CatchesEveryDeliberatelyBrokenReduction) {
   for (const mutation m : {mutation{.ignore_disabling = true}, mutation{.symmetry_without_renaming = true}, mutation{.wrong_independence = true},
                            mutation{.no_races = true}, mutation{.liveness_without_cycles = true}, mutation{.ignore_visibility = true},
                            mutation{.merge_undeclared = true}, mutation{.labeller_without_classes = true}, mutation{.dpor_absorb = true},
-                           mutation{.key_without_bags = true}}) {
+                           mutation{.key_without_bags = true}, mutation{.parallel_by_arrival = true}}) {
     const auto c = run_campaign(m, 4, campaign_seeds(4), true);
     print(c, "broken: " + m.name());
     EXPECT_FALSE(c.disagreements.empty()) << m.name() << " was not caught";

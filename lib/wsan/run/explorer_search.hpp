@@ -168,11 +168,10 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
     seen.insert_min(k0, 0);
     if (!visit(std::move(s0), k0, 0, ~std::uint64_t{0}, action{}, 0)) { finish(r, t0); return r; }
   }
-  // A parent's successors that may be new (or, checking fingerprints, every successor), in action order.
   // A parent's successors that may be new (or, checking fingerprints, every successor), in action order;
-  // storing the graph, the other hits too, as their key and least tag only (hit_record).
+  // storing the graph (T threads), the other hits too, as their least tag and target only (hit_record).
   struct successor { std::uint32_t index; bool first; std::uint32_t sent; action via; gstate s; fp key; std::uint64_t least; };
-  struct hit_record { std::uint32_t index, sent; fp key; std::uint64_t least, to = ~std::uint64_t{0}; };
+  struct hit_record { std::uint32_t index, sent; std::uint64_t least, to = ~std::uint64_t{0}; };
   // T threads, phases 1-2b: each transition's key, the messages it sends and, once its owner settled it,
   // its key's least tag; the parent's actions, to compute the first discoveries again
   struct transition_record { fp key; std::uint64_t least; std::uint32_t sent; bool first; };
@@ -193,7 +192,8 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
   struct alignas(64) outbox_set { std::vector<std::vector<key_message>> to; };
   std::vector<outbox_set> outboxes(parallel ? threads : 0);
   for (auto& o : outboxes) o.to.resize(threads);
-  auto expand_into = [&seen, checking, graph](const explorer& x, std::uint64_t parent, const gstate& s, expansion& out) {
+  // One thread (the stored graph is for T threads only: run() sends dfs on one thread to run_dfs).
+  auto expand_into = [&seen, checking](const explorer& x, std::uint64_t parent, const gstate& s, expansion& out) {
     const auto acts = x.expand(s);
     if (acts.size() >> tag_action_bits) throw std::length_error("explorer: a state with 2^24 actions or more");
     out.actions = acts.size();
@@ -204,7 +204,6 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
       const fp k = x.visit_key(t);
       const std::uint64_t tag = ((parent + 1) << tag_action_bits) | j, least = seen.insert_min(k, tag);
       if (least == tag || checking) out.kept.push_back({std::uint32_t(j), least == tag, std::uint32_t(sent), acts[j], std::move(t), k, least});
-      else if (graph) out.hits.push_back({std::uint32_t(j), std::uint32_t(sent), k, least, ~std::uint64_t{0}});
     }
   };
   // T threads, phase 1: the parent's transitions' records, each key sent to its owner; nothing kept
@@ -312,7 +311,7 @@ auto explorer<P>::run_bfs(const std::vector<property>& props) const -> result {
           } else if (graph) {
             // a hit on a state of an earlier block gets its id here, in parallel: those ids are final
             // (the earlier block's phase 3 is done, and this block's has not begun)
-            e.hits.push_back({std::uint32_t(j), tr.sent, tr.key, tr.least, tr.least < block_first ? id_of_least(tr.least) : ~std::uint64_t{0}});
+            e.hits.push_back({std::uint32_t(j), tr.sent, tr.least, tr.least < block_first ? id_of_least(tr.least) : ~std::uint64_t{0}});
           }
         }
       }
